@@ -1,0 +1,13 @@
+# Benchmarks live apart from tests; their figures go into docs/BENCHMARKS.md.
+file(GLOB FRAMEWORK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/framework_*.cpp)
+if(FRAMEWORK_BENCH_SOURCES)
+  add_executable(framework_bench ${FRAMEWORK_BENCH_SOURCES})
+  target_link_libraries(framework_bench PRIVATE feudalnav_framework feudalnav_example_actors benchmark::benchmark)
+endif()
+if(FEUDALNAV_BUILD_SIM)
+  file(GLOB SIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*.cpp)
+  if(SIM_BENCH_SOURCES)
+    add_executable(sim_bench ${SIM_BENCH_SOURCES})
+    target_link_libraries(sim_bench PRIVATE feudalnav_sim benchmark::benchmark)
+  endif()
+endif()

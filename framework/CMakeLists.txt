@@ -1,0 +1,41 @@
+# The actor framework: knows nothing of navigation.
+find_package(CycloneDDS REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Messages are defined once, in IDL; idlc generates the C types and their
+# DDS type descriptors, which C++ code uses directly.
+idlc_generate(TARGET feudalnav_framework_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/framework.idl WARNINGS no-implicit-extensibility)
+
+get_target_property(FEUDALNAV_IDL_SOURCES feudalnav_framework_idl INTERFACE_SOURCES)
+file(GLOB FEUDALNAV_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(feudalnav_framework ${FEUDALNAV_FRAMEWORK_SOURCES} ${FEUDALNAV_IDL_SOURCES})
+add_library(feudalnav::framework ALIAS feudalnav_framework)
+target_include_directories(feudalnav_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(feudalnav_framework
+  PUBLIC CycloneDDS::ddsc Threads::Threads ${CMAKE_DL_LIBS}
+  PRIVATE yaml-cpp)
+
+# Export so that another project can find_package(feudalnav) and link
+# feudalnav::framework (see docs/FRAMEWORK.md).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS feudalnav_framework EXPORT feudalnavTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/framework.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT feudalnavTargets NAMESPACE feudalnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/feudalnav)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/feudalnavConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/feudalnavConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/feudalnav)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/feudalnavConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/feudalnavConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/feudalnavConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/feudalnav)
+
+# Example actors: the framework's test subjects and demo graphs. An OBJECT
+# library so their static registrations are always linked in.
+add_library(feudalnav_example_actors OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/examples/example_actors.cpp)
+target_link_libraries(feudalnav_example_actors PUBLIC feudalnav_framework)

@@ -1,0 +1,42 @@
+// Errors about user input (graph files, parameters) that point at the place
+// in the file and say how to fix it.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fn {
+
+/// A place in a source file; line and column are 1-based, 0 when unknown.
+struct SourceLocation {
+  SourceLocation() = default;
+  SourceLocation(std::string f, int l, int c) : file(std::move(f)), line(l), column(c) {}
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string str() const;  ///< "file:line:column"
+};
+
+/// One problem: where, what, and how to fix it.
+struct Diagnostic {
+  Diagnostic() = default;
+  Diagnostic(SourceLocation w, std::string m, std::string f = "")
+      : where(std::move(w)), message(std::move(m)), fix(std::move(f)) {}
+  SourceLocation where;
+  std::string message;
+  std::string fix;  ///< may be empty
+  std::string str() const;  ///< "file:line:col: error: message (fix: ...)"
+};
+
+/// Thrown when a graph (or its parameters) is invalid; carries every problem found.
+class GraphError : public std::runtime_error {
+ public:
+  explicit GraphError(std::vector<Diagnostic> diagnostics);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace fn

@@ -1,0 +1,73 @@
+// The executor: K pipelines (graph instances) over a pool of N threads,
+// pulling episodes from a shared queue and delivering each result as soon as
+// its episode completes. Read-only resources (resources()) are shared by all
+// pipelines.
+//
+// In a deployed run (options.group set) each process runs one group, and the
+// processes must agree on who runs what: pipeline i then runs episodes
+// i, i+K, i+2K ... in order, each pipeline on its own thread.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/pipeline.hpp"
+#include "feudalnav/framework/resources.hpp"
+
+namespace fn {
+
+struct ExecutorOptions {
+  int threads = 0;    ///< 0 = the machine's cores
+  int pipelines = 0;  ///< 0 = threads
+  std::string group;  ///< deploy group of this process; "" = the whole graph
+  std::string run_id; ///< shared by the processes of one run; "" = graph name
+  bool digest = false;
+  bool taps = false;
+  int dds_domain = 0;
+  std::chrono::milliseconds peer_timeout{30000};
+  std::string record_path;  ///< record every channel to this file when set
+};
+
+/// Called before pipelines start with the number of threads each library may
+/// use inside one firing (1 when pipelines fill the cores), so that the pool,
+/// not libtorch or OpenCV, owns the cores. Actor libraries add their hook.
+void add_thread_budget_hook(std::function<void(int threads_per_firing)> hook);
+
+class Executor {
+ public:
+  /// Validates the graph and builds the pipelines (throws GraphError / runtime_error).
+  Executor(const GraphSpec& graph, ExecutorOptions options);
+  ~Executor();
+
+  /// Runs the episodes; `on_result` is called (one at a time) as each
+  /// completes. Returns every result, ordered by episode id. A peer loss
+  /// stops the run: results so far are returned and `aborted()` says why.
+  std::vector<EpisodeResult> run(const std::vector<EpisodeInfo>& episodes,
+                                 const std::function<void(const EpisodeResult&)>& on_result = {});
+  const std::string& aborted() const { return aborted_; }
+  Resources& resources() { return resources_; }
+  int threads() const { return threads_; }
+  int pipelines() const { return int(pipelines_.size()); }
+  /// Queue drops per channel summed over pipelines.
+  std::map<std::string, std::uint64_t> dropped() const;
+
+ private:
+  struct Shared;
+  GraphSpec graph_;
+  ExecutorOptions options_;
+  Resources resources_;
+  int threads_ = 1;
+  std::unique_ptr<Shared> shared_;
+  std::vector<std::unique_ptr<Pipeline>> pipelines_;
+  std::string aborted_;
+};
+
+/// `count` episodes with ids first_id.. and seeds derived from `seed`.
+std::vector<EpisodeInfo> make_episodes(int count, std::uint64_t seed, std::uint64_t first_id = 0,
+                                       const std::string& spec = "");
+
+}  // namespace fn

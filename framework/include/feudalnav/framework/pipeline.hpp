@@ -1,0 +1,87 @@
+// A pipeline: one instance of a graph (or of one deploy group of it) that runs
+// one episode at a time in lockstep.
+//
+// Within a tick, actors fire in a fixed topological order of the delay-0
+// connections (firing_order()); a connection with `delay: d` delivers at tick
+// k + d what was written at tick k. Inputs hold their latest message across
+// ticks. Results therefore depend only on the graph, the episode and its seed,
+// never on threads, pipelines or processes.
+//
+// Across processes the same order is kept: after each actor's turn its group
+// announces which outputs it wrote (fn_ActorDone), consumers wait for exactly
+// those samples, and every group waits for every other at the end of a tick.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "feudalnav/framework/actor.hpp"
+#include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/resources.hpp"
+
+namespace fn {
+
+class DdsContext;
+class Liveness;
+class Recorder;
+
+/// The outcome of one episode.
+struct EpisodeResult {
+  EpisodeInfo episode;
+  std::string status = "ok";  ///< "ok" or "failed"
+  std::string error;          ///< why it failed
+  std::string end_reason;     ///< what ended it ("max_ticks", or the actor's reason)
+  std::uint32_t ticks = 0;
+  std::string group;          ///< deploy group that produced this result ("" = whole graph)
+  std::map<std::string, double> numbers;
+  std::map<std::string, std::string> texts;
+  /// Per channel ("actor.port"): FNV-1a over the CDR bytes of every message
+  /// written this episode, when digests are on. Equal digests = bit-identical.
+  std::map<std::string, std::uint64_t> digests;
+  std::map<std::string, std::uint64_t> message_counts;
+  double wall_seconds = 0.0;
+  /// One JSON object on one line.
+  std::string to_json() const;
+};
+
+struct PipelineOptions {
+  std::string group;                 ///< deploy group to run; "" = every actor
+  std::string run_id;                ///< shared by the processes of a run
+  bool digest = false;               ///< compute per-channel digests
+  bool taps = false;                 ///< publish outputs on tap topics when a tap listens
+  std::chrono::milliseconds peer_timeout{30000};
+  Recorder* recorder = nullptr;      ///< records every local output when set
+};
+
+class Pipeline {
+ public:
+  /// Instantiates, parameterises, configures and wires the actors of
+  /// `options.group`. `dds` may be null when the graph needs no DDS.
+  Pipeline(const GraphSpec& graph, std::uint32_t index, Resources& resources, DdsContext* dds, Liveness* liveness,
+           PipelineOptions options);
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  /// Runs one episode to its end. Actor exceptions fail the episode (recorded
+  /// in the result); PeerLost propagates.
+  EpisodeResult run_episode(const EpisodeInfo& episode);
+  /// Waits until every DDS writer of this pipeline sees its readers (so no
+  /// first sample is lost); throws PeerLost after the timeout.
+  void wait_for_readers(std::chrono::milliseconds timeout);
+  std::uint32_t index() const { return index_; }
+  /// Messages dropped by full queues, per channel, over the pipeline's life.
+  std::map<std::string, std::uint64_t> dropped() const;
+
+  struct Impl;
+
+ private:
+  std::uint32_t index_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fn

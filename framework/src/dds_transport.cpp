@@ -1,0 +1,174 @@
+#include "feudalnav/framework/dds_transport.hpp"
+
+#include <cctype>
+#include <stdexcept>
+
+#include "feudalnav/framework/messages.hpp"
+
+namespace fn {
+
+namespace {
+void check(dds_return_t rc, const std::string& what) {
+  if (rc < 0) throw std::runtime_error("DDS: " + what + ": " + dds_strretcode(rc));
+}
+}  // namespace
+
+std::string topic_safe(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+  return out;
+}
+
+DdsContext::DdsContext(int domain) {
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+  check(participant_, "cannot create participant");
+}
+
+DdsContext::~DdsContext() { dds_delete(participant_); }
+
+dds_entity_t DdsContext::topic(const MessageType& type, const std::string& name) {
+  return topic(type.descriptor, name);
+}
+
+dds_entity_t DdsContext::topic(const dds_topic_descriptor_t* desc, const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  dds_entity_t t = dds_create_topic(participant_, desc, name.c_str(), nullptr, nullptr);
+  check(t, "cannot create topic " + name);
+  topics_[name] = t;
+  return t;
+}
+
+static dds_qos_t* make_qos(const QosSpec& q) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(10));
+  if (q.keep_all) {
+    dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+    // Bounded so that a stalled reader applies back-pressure instead of
+    // growing the writer's memory without end.
+    dds_qset_resource_limits(qos, 64, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  } else {
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, q.history_depth);
+  }
+  return qos;
+}
+
+dds_entity_t DdsContext::writer(dds_entity_t topic, const QosSpec& q) {
+  dds_qos_t* qos = make_qos(q);
+  dds_entity_t w = dds_create_writer(participant_, topic, qos, nullptr);
+  dds_delete_qos(qos);
+  check(w, "cannot create writer");
+  return w;
+}
+
+dds_entity_t DdsContext::reader(dds_entity_t topic, const QosSpec& q) {
+  dds_qos_t* qos = make_qos(q);
+  dds_entity_t r = dds_create_reader(participant_, topic, qos, nullptr);
+  dds_delete_qos(qos);
+  check(r, "cannot create reader");
+  return r;
+}
+
+std::vector<TakenSample> take_all(dds_entity_t reader, const MessageType& type) {
+  std::vector<TakenSample> out;
+  for (;;) {
+    // Cyclone deserialises straight into our zeroed sample (its sequences are
+    // allocated with dds_alloc), so the message is owned like any other.
+    std::shared_ptr<void> msg = make_message(type);
+    void* samples[1] = {msg.get()};
+    dds_sample_info_t info;
+    const dds_return_t n = dds_take(reader, samples, &info, 1, 1);
+    if (n <= 0) break;
+    if (!info.valid_data) continue;
+    TakenSample s;
+    s.why = type.validate(msg.get());
+    s.valid = s.why.empty();
+    s.message = std::move(msg);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Liveness::Liveness(DdsContext& dds, std::string run_id, std::string self, std::vector<std::string> groups,
+                   std::chrono::milliseconds period, std::chrono::milliseconds lease)
+    : dds_(dds), run_id_(std::move(run_id)), self_(std::move(self)), groups_(std::move(groups)), period_(period),
+      lease_(lease) {
+  const dds_entity_t t = dds_.topic(&fn_Heartbeat_desc, "fn_" + topic_safe(run_id_) + "_heartbeat");
+  QosSpec q;
+  q.reliable = false;
+  q.keep_all = false;
+  q.history_depth = 16;
+  writer_ = dds_.writer(t, q);
+  reader_ = dds_.reader(t, q);
+  thread_ = std::thread([this] { beat(); });
+}
+
+Liveness::~Liveness() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+  dds_delete(writer_);
+  dds_delete(reader_);
+}
+
+void Liveness::beat() {
+  fn_Heartbeat hb{};
+  hb.run_id = const_cast<char*>(run_id_.c_str());
+  hb.group = const_cast<char*>(self_.c_str());
+  while (!stop_) {
+    ++hb.sequence_number;
+    dds_write(writer_, &hb);
+    std::this_thread::sleep_for(period_);
+  }
+}
+
+void Liveness::poll() const {
+  for (;;) {
+    void* samples[8] = {nullptr};
+    dds_sample_info_t infos[8];
+    const dds_return_t n = dds_take(reader_, samples, infos, 8, 8);
+    if (n <= 0) break;
+    const auto now = std::chrono::steady_clock::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (int i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        const auto* hb = static_cast<const fn_Heartbeat*>(samples[i]);
+        if (hb->run_id && hb->group && run_id_ == hb->run_id && self_ != hb->group) last_heard_[hb->group] = now;
+      }
+    }
+    dds_return_loan(reader_, samples, n);
+  }
+}
+
+void Liveness::wait_for_peers(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    poll();
+    std::string missing;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& g : groups_)
+        if (g != self_ && !last_heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
+    }
+    if (missing.empty()) return;
+    if (std::chrono::steady_clock::now() > deadline)
+      throw PeerLost("no process for deploy group(s) " + missing + " of run '" + run_id_ + "' appeared within " +
+                     std::to_string(timeout.count() / 1000.0).substr(0, 4) +
+                     " s (start them with `feudalnav run GRAPH --group NAME`)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+void Liveness::check() const {
+  poll();
+  const auto now = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [group, when] : last_heard_)
+    if (now - when > lease_)
+      throw PeerLost("peer group '" + group + "' of run '" + run_id_ + "' stopped responding (no heartbeat for " +
+                     std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now - when).count()) +
+                     " ms)");
+}
+
+}  // namespace fn

@@ -1,0 +1,174 @@
+#include "feudalnav/framework/executor.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+
+#include "feudalnav/framework/dds_transport.hpp"
+#include "feudalnav/framework/recorder.hpp"
+
+namespace fn {
+
+namespace {
+std::vector<std::function<void(int)>>& budget_hooks() {
+  static std::vector<std::function<void(int)>> hooks;
+  return hooks;
+}
+
+bool needs_dds(const GraphSpec& g, const ExecutorOptions& o) {
+  if (o.taps || !o.group.empty()) return true;
+  for (const auto& c : g.connections)
+    if (c.transport == "dds") return true;
+  return false;
+}
+}  // namespace
+
+void add_thread_budget_hook(std::function<void(int)> hook) { budget_hooks().push_back(std::move(hook)); }
+
+struct Executor::Shared {
+  std::unique_ptr<DdsContext> dds;
+  std::unique_ptr<Liveness> liveness;
+  std::unique_ptr<Recorder> recorder;
+};
+
+Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
+    : graph_(graph), options_(std::move(options)), shared_(std::make_unique<Shared>()) {
+  validate_graph(graph_);
+  if (!options_.group.empty()) {
+    const auto groups = graph_.groups();
+    if (std::find(groups.begin(), groups.end(), options_.group) == groups.end()) {
+      std::string list;
+      for (const auto& g : groups) list += (list.empty() ? "" : ", ") + g;
+      throw GraphError({{graph_.deploy_where.file.empty() ? SourceLocation{graph_.file, 0, 0} : graph_.deploy_where,
+                         "unknown deploy group '" + options_.group + "'", "run one of: " + list}});
+    }
+    if (groups.size() == 1) options_.group.clear();  // nothing to deploy across
+  }
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  threads_ = options_.threads > 0 ? options_.threads : cores;
+  int k = options_.pipelines > 0 ? options_.pipelines : threads_;
+  // Deployed runs give each pipeline its own thread: a pipeline may wait on
+  // its peer pipeline in another process, and must not hold up the others.
+  if (!options_.group.empty()) threads_ = k;
+  for (auto& hook : budget_hooks()) hook(std::max(1, cores / std::min(threads_, k)));
+  if (needs_dds(graph_, options_)) shared_->dds = std::make_unique<DdsContext>(options_.dds_domain);
+  const std::string run_id = options_.run_id.empty() ? graph_.name : options_.run_id;
+  if (!options_.group.empty())
+    shared_->liveness = std::make_unique<Liveness>(*shared_->dds, run_id, options_.group, graph_.groups());
+  if (!options_.record_path.empty()) shared_->recorder = std::make_unique<Recorder>(options_.record_path);
+  PipelineOptions po;
+  po.group = options_.group;
+  po.run_id = run_id;
+  po.digest = options_.digest;
+  po.taps = options_.taps;
+  po.peer_timeout = options_.peer_timeout;
+  po.recorder = shared_->recorder.get();
+  for (int i = 0; i < k; ++i)
+    pipelines_.push_back(std::make_unique<Pipeline>(graph_, std::uint32_t(i), resources_, shared_->dds.get(),
+                                                    shared_->liveness.get(), po));
+}
+
+Executor::~Executor() = default;
+
+std::vector<EpisodeResult> Executor::run(const std::vector<EpisodeInfo>& episodes,
+                                         const std::function<void(const EpisodeResult&)>& on_result) {
+  std::mutex mutex;
+  std::vector<EpisodeResult> results;
+  std::atomic<bool> stop{false};
+  auto deliver = [&](EpisodeResult r) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (on_result) on_result(r);
+    results.push_back(std::move(r));
+  };
+  auto abort_with = [&](const std::string& why) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (aborted_.empty()) aborted_ = why;
+    stop = true;
+  };
+
+  if (!options_.group.empty()) {
+    shared_->liveness->wait_for_peers(options_.peer_timeout);
+    std::vector<std::thread> threads;
+    for (auto& p : pipelines_) {
+      Pipeline* pipe = p.get();
+      threads.emplace_back([&, pipe] {
+        try {
+          pipe->wait_for_readers(options_.peer_timeout);
+          for (std::size_t e = pipe->index(); e < episodes.size() && !stop; e += pipelines_.size())
+            deliver(pipe->run_episode(episodes[e]));
+        } catch (const std::exception& ex) {
+          abort_with(ex.what());
+        }
+      });
+    }
+    for (auto& t : threads) t.join();
+  } else {
+    // Shared queue of episodes; a free pipeline takes the next one.
+    std::deque<const EpisodeInfo*> queue;
+    for (const auto& e : episodes) queue.push_back(&e);
+    std::deque<Pipeline*> free_pipelines;
+    for (auto& p : pipelines_) free_pipelines.push_back(p.get());
+    std::condition_variable cv;
+    for (auto& p : pipelines_) p->wait_for_readers(options_.peer_timeout);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < threads_; ++t) {
+      threads.emplace_back([&] {
+        for (;;) {
+          const EpisodeInfo* ep = nullptr;
+          Pipeline* pipe = nullptr;
+          {
+            std::unique_lock<std::mutex> lock(mutex);
+            cv.wait(lock, [&] { return queue.empty() || stop || !free_pipelines.empty(); });
+            if (queue.empty() || stop) return;
+            ep = queue.front();
+            queue.pop_front();
+            pipe = free_pipelines.front();
+            free_pipelines.pop_front();
+          }
+          try {
+            deliver(pipe->run_episode(*ep));
+          } catch (const std::exception& ex) {
+            abort_with(ex.what());
+          }
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            free_pipelines.push_back(pipe);
+          }
+          cv.notify_all();
+        }
+      });
+    }
+    for (auto& t : threads) t.join();
+  }
+  std::sort(results.begin(), results.end(),
+            [](const EpisodeResult& a, const EpisodeResult& b) { return a.episode.id < b.episode.id; });
+  return results;
+}
+
+std::map<std::string, std::uint64_t> Executor::dropped() const {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& p : pipelines_)
+    for (const auto& [k, v] : p->dropped()) out[k] += v;
+  return out;
+}
+
+std::vector<EpisodeInfo> make_episodes(int count, std::uint64_t seed, std::uint64_t first_id, const std::string& spec) {
+  std::vector<EpisodeInfo> out;
+  for (int i = 0; i < count; ++i) {
+    EpisodeInfo e;
+    e.id = first_id + std::uint64_t(i);
+    // SplitMix64 of (seed, id): independent, reproducible per-episode seeds.
+    std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (e.id + 1);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    e.seed = z ^ (z >> 31);
+    e.spec = spec;
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace fn

@@ -1,0 +1,342 @@
+// Parsing graph YAML into a GraphSpec. Structure only: what the actor classes
+// say about ports and parameters is checked in graph_validator.cpp.
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "feudalnav/framework/graph.hpp"
+
+namespace fn {
+namespace {
+
+class Loader {
+ public:
+  explicit Loader(std::string file) : file_(std::move(file)) {}
+
+  SourceLocation at(const YAML::Node& n) const {
+    const YAML::Mark m = n.Mark();
+    if (m.line < 0) return {file_, 0, 0};
+    return {file_, m.line + 1, m.column + 1};
+  }
+  void error(const YAML::Node& n, std::string msg, std::string fix = "") {
+    diags_.push_back({at(n), std::move(msg), std::move(fix)});
+  }
+
+  void check_keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) {
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        error(it->first, "unknown key '" + k + "' in " + what, "use one of: " + list);
+      }
+      if (!seen.insert(k).second) error(it->first, "duplicate key '" + k + "' in " + what, "remove one of them");
+    }
+  }
+
+  bool scalar_int(const YAML::Node& n, int& out, const std::string& what) {
+    try {
+      out = n.as<int>();
+      return true;
+    } catch (const YAML::Exception&) {
+      error(n, what + " must be an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
+      return false;
+    }
+  }
+
+  ParamValue param_value(const YAML::Node& n) {
+    ParamValue v;
+    v.where = at(n);
+    if (n.IsSequence()) {
+      v.is_list = true;
+      for (const auto& e : n) {
+        if (!e.IsScalar()) error(e, "parameter lists may hold only scalars");
+        else v.list.push_back(e.Scalar());
+      }
+    } else if (n.IsScalar()) {
+      v.scalar = n.Scalar();
+    } else if (n.IsNull()) {
+      v.scalar = "";
+    } else {
+      error(n, "a parameter must be a scalar or a list", "write e.g. `beta: 0.7` or `size: [96, 128]`");
+    }
+    return v;
+  }
+
+  ClockSpec clock(const YAML::Node& n) {
+    ClockSpec c;
+    c.where = at(n);
+    if (!n.IsMap()) {
+      error(n, "clock must be a map", "write e.g. `clock: {every: 2}` or `clock: {on: observation}`");
+      return c;
+    }
+    check_keys(n, {"every", "offset", "on", "hz"}, "clock");
+    if (n["every"] && scalar_int(n["every"], c.every, "clock.every") && c.every < 1)
+      error(n["every"], "clock.every must be >= 1, got " + std::to_string(c.every));
+    if (n["offset"] && scalar_int(n["offset"], c.offset, "clock.offset") && (c.offset < 0 || c.offset >= std::max(c.every, 1)))
+      error(n["offset"], "clock.offset must be in [0, every)");
+    if (n["on"]) c.on = n["on"].Scalar();
+    if (n["hz"]) {
+      try {
+        c.hz = n["hz"].as<double>();
+        if (!(c.hz > 0)) error(n["hz"], "clock.hz must be > 0");
+      } catch (const YAML::Exception&) {
+        error(n["hz"], "clock.hz must be a number");
+      }
+    }
+    if (n["on"] && n["every"]) error(n, "a clock has either `every` or `on`, not both");
+    return c;
+  }
+
+  bool port_ref(const YAML::Node& node, const std::string& text, PortRef& out) {
+    static const std::regex re(R"(^\s*([A-Za-z_][A-Za-z0-9_]*)\.([A-Za-z_][A-Za-z0-9_]*)\s*$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, re)) {
+      error(node, "'" + text + "' is not a port reference", "write actor.port, e.g. sim.observation");
+      return false;
+    }
+    out.actor = m[1], out.port = m[2], out.where = at(node);
+    return true;
+  }
+
+  void connection(const YAML::Node& n, GraphSpec& g) {
+    std::vector<ConnectionSpec> made;
+    ConnectionSpec base;
+    base.where = at(n);
+    base.transport = g.transport;
+    std::string from_text;
+    std::vector<std::string> to_texts;
+    if (n.IsScalar()) {
+      static const std::regex arrow(R"(^(.*?)->\s*(.*)$)");
+      std::smatch m;
+      const std::string s = n.Scalar();
+      if (!std::regex_match(s, m, arrow)) {
+        error(n, "connection '" + s + "' has no '->'", "write `producer.port -> consumer.port` or `a.x -> [b.y, c.z]`");
+        return;
+      }
+      from_text = m[1];
+      std::string rhs = m[2];
+      rhs = std::regex_replace(rhs, std::regex(R"(^\s+|\s+$)"), "");
+      if (!rhs.empty() && rhs.front() == '[') {
+        if (rhs.back() != ']') {
+          error(n, "unclosed '[' in connection '" + s + "'", "close the list with ']'");
+          return;
+        }
+        std::stringstream ss(rhs.substr(1, rhs.size() - 2));
+        for (std::string item; std::getline(ss, item, ',');) to_texts.push_back(item);
+      } else {
+        to_texts.push_back(rhs);
+      }
+    } else if (n.IsMap()) {
+      check_keys(n, {"from", "to", "delay", "transport", "depth", "policy", "qos"}, "connection");
+      if (!n["from"] || !n["to"]) {
+        error(n, "connection needs `from` and `to`", "write {from: a.x, to: b.y}");
+        return;
+      }
+      from_text = n["from"].Scalar();
+      if (n["to"].IsSequence())
+        for (const auto& t : n["to"]) to_texts.push_back(t.Scalar());
+      else
+        to_texts.push_back(n["to"].Scalar());
+      if (n["delay"] && scalar_int(n["delay"], base.delay, "delay") && base.delay < 0)
+        error(n["delay"], "delay must be >= 0");
+      if (n["transport"]) {
+        base.transport = n["transport"].Scalar();
+        if (base.transport != "inproc" && base.transport != "dds")
+          error(n["transport"], "unknown transport '" + base.transport + "'", "use inproc or dds");
+      }
+      if (n["depth"]) {
+        int d = 0;
+        if (scalar_int(n["depth"], d, "depth") && d < 1) error(n["depth"], "depth must be >= 1");
+        base.depth = std::size_t(std::max(d, 1));
+      }
+      if (n["policy"]) {
+        const std::string p = n["policy"].Scalar();
+        if (p == "drop_oldest") base.policy = QueuePolicy::DropOldest;
+        else if (p == "block") base.policy = QueuePolicy::Block;
+        else error(n["policy"], "unknown queue policy '" + p + "'", "use drop_oldest or block");
+      }
+      if (const YAML::Node q = n["qos"]) {
+        if (!q.IsMap()) {
+          error(q, "qos must be a map", "write qos: {reliability: reliable, history: keep_last, depth: 8}");
+        } else {
+          check_keys(q, {"reliability", "history", "depth"}, "qos");
+          if (q["reliability"]) {
+            const std::string r = q["reliability"].Scalar();
+            if (r == "reliable") base.qos.reliable = true;
+            else if (r == "best_effort") base.qos.reliable = false;
+            else error(q["reliability"], "unknown reliability '" + r + "'", "use reliable or best_effort");
+          }
+          if (q["history"]) {
+            const std::string h = q["history"].Scalar();
+            if (h == "keep_all") base.qos.keep_all = true;
+            else if (h == "keep_last") base.qos.keep_all = false;
+            else error(q["history"], "unknown history '" + h + "'", "use keep_all or keep_last");
+          }
+          if (q["depth"] && scalar_int(q["depth"], base.qos.history_depth, "qos.depth") && base.qos.history_depth < 1)
+            error(q["depth"], "qos.depth must be >= 1");
+        }
+      }
+    } else {
+      error(n, "a connection is a string `a.x -> b.y` or a map {from: a.x, to: b.y}");
+      return;
+    }
+    if (!port_ref(n, from_text, base.from)) return;
+    if (to_texts.empty()) error(n, "connection from " + from_text + " goes nowhere", "name at least one consumer port");
+    for (const auto& t : to_texts) {
+      ConnectionSpec c = base;
+      if (port_ref(n, t, c.to)) g.connections.push_back(c);
+    }
+  }
+
+  GraphSpec parse(const std::string& text) {
+    GraphSpec g;
+    g.file = file_;
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      diags_.push_back({{file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg, "fix the YAML syntax"});
+      throw GraphError(diags_);
+    }
+    if (!root.IsMap()) {
+      diags_.push_back({{file_, 1, 1}, "a graph file must be a YAML map", "start with `name:` and `actors:`"});
+      throw GraphError(diags_);
+    }
+    check_keys(root, {"name", "mode", "max_ticks", "transport", "actors", "connect", "deploy", "plugins"}, "graph");
+    g.name = root["name"] ? root["name"].Scalar() : std::string("graph");
+    if (root["mode"]) {
+      g.mode = root["mode"].Scalar();
+      if (g.mode != "lockstep" && g.mode != "free_running")
+        error(root["mode"], "unknown mode '" + g.mode + "'", "use lockstep or free_running");
+    }
+    if (root["max_ticks"] && scalar_int(root["max_ticks"], g.max_ticks, "max_ticks") && g.max_ticks < 1)
+      error(root["max_ticks"], "max_ticks must be >= 1");
+    if (root["transport"]) {
+      g.transport = root["transport"].Scalar();
+      if (g.transport != "inproc" && g.transport != "dds")
+        error(root["transport"], "unknown transport '" + g.transport + "'", "use inproc or dds");
+    }
+    if (const YAML::Node p = root["plugins"]) {
+      if (!p.IsSequence()) error(p, "plugins must be a list of shared libraries");
+      else
+        for (const auto& e : p) g.plugins.push_back(e.Scalar());
+    }
+    const YAML::Node actors = root["actors"];
+    if (!actors || !actors.IsMap() || actors.size() == 0) {
+      error(actors ? actors : root, "the graph has no actors", "add an `actors:` map of name: {type: ...}");
+    } else {
+      std::set<std::string> names;
+      for (auto it = actors.begin(); it != actors.end(); ++it) {
+        ActorSpec a;
+        a.name = it->first.Scalar();
+        a.where = at(it->first);
+        if (!names.insert(a.name).second) {
+          error(it->first, "duplicate actor name '" + a.name + "'", "give each actor a unique name");
+          continue;
+        }
+        const YAML::Node body = it->second;
+        if (!body.IsMap()) {
+          error(body, "actor '" + a.name + "' must be a map", "write " + a.name + ": {type: SomeType}");
+          continue;
+        }
+        check_keys(body, {"type", "params", "clock", "agent"}, "actor '" + a.name + "'");
+        if (!body["type"]) {
+          error(body, "actor '" + a.name + "' has no type", "add `type: <ActorType>` (see `feudalnav validate --list`)");
+          continue;
+        }
+        a.type = body["type"].Scalar();
+        a.type_where = at(body["type"]);
+        if (const YAML::Node ps = body["params"]) {
+          if (!ps.IsMap()) error(ps, "params of '" + a.name + "' must be a map");
+          else
+            for (auto p = ps.begin(); p != ps.end(); ++p) {
+              const std::string key = p->first.Scalar();
+              if (a.params.count(key)) error(p->first, "duplicate parameter '" + key + "'", "remove one");
+              ParamValue v = param_value(p->second);
+              v.where = at(p->first);
+              a.params[key] = v;
+            }
+        }
+        if (body["clock"]) a.clock = clock(body["clock"]);
+        else a.clock.where = a.where;
+        if (body["agent"]) {
+          try {
+            a.agent = body["agent"].as<bool>();
+          } catch (const YAML::Exception&) {
+            error(body["agent"], "agent must be true or false");
+          }
+        }
+        g.actors.push_back(std::move(a));
+      }
+    }
+    if (const YAML::Node c = root["connect"]) {
+      if (!c.IsSequence()) error(c, "connect must be a list", "write connect: [- a.x -> b.y]");
+      else
+        for (const auto& e : c) connection(e, g);
+    }
+    if (const YAML::Node d = root["deploy"]) {
+      g.deploy_where = at(d);
+      if (!d.IsMap()) {
+        error(d, "deploy must map group names to lists of actors", "write deploy: {planner: [hlm, mlm]}");
+      } else {
+        for (auto it = d.begin(); it != d.end(); ++it) {
+          const std::string group = it->first.Scalar();
+          if (!it->second.IsSequence()) {
+            error(it->second, "deploy group '" + group + "' must list actors", "write " + group + ": [a, b]");
+            continue;
+          }
+          for (const auto& a : it->second) g.deploy[group].push_back(a.Scalar());
+        }
+      }
+    }
+    if (!diags_.empty()) throw GraphError(diags_);
+    return g;
+  }
+
+ private:
+  std::string file_;
+  std::vector<Diagnostic> diags_;
+};
+
+}  // namespace
+
+GraphSpec parse_graph(const std::string& text, const std::string& file) { return Loader(file).parse(text); }
+
+GraphSpec load_graph_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw GraphError({{{path, 0, 0}, "cannot open graph file", "check the path"}});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_graph(ss.str(), path);
+}
+
+const ActorSpec* GraphSpec::find_actor(const std::string& n) const {
+  for (const auto& a : actors)
+    if (a.name == n) return &a;
+  return nullptr;
+}
+
+std::string GraphSpec::group_of(const std::string& actor) const {
+  for (const auto& [g, members] : deploy)
+    for (const auto& m : members)
+      if (m == actor) return g;
+  return "main";
+}
+
+std::vector<std::string> GraphSpec::groups() const {
+  std::vector<std::string> out;
+  for (const auto& [g, m] : deploy) out.push_back(g);
+  for (const auto& a : actors)
+    if (group_of(a.name) == "main") {
+      if (std::find(out.begin(), out.end(), "main") == out.end()) out.push_back("main");
+      break;
+    }
+  return out;
+}
+
+}  // namespace fn

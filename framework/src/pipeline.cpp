@@ -1,0 +1,579 @@
+#include "feudalnav/framework/pipeline.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "feudalnav/framework/cdr.hpp"
+#include "feudalnav/framework/dds_transport.hpp"
+#include "feudalnav/framework/messages.hpp"
+#include "feudalnav/framework/recorder.hpp"
+#include "feudalnav/framework/registry.hpp"
+
+namespace fn {
+
+namespace {
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o;
+}
+
+using TickKey = std::pair<std::uint64_t, std::uint32_t>;  // (episode, tick)
+
+struct DoneRecord {
+  std::uint64_t bits = 0;
+  bool end = false, failed = false;
+  std::string error;
+};
+
+}  // namespace
+
+std::string EpisodeResult::to_json() const {
+  std::ostringstream o;
+  char num[64];
+  o << "{\"episode\":" << episode.id << ",\"seed\":" << episode.seed << ",\"spec\":\"" << json_escape(episode.spec)
+    << "\",\"pipeline\":" << episode.pipeline << ",\"group\":\"" << json_escape(group) << "\",\"status\":\"" << status
+    << "\",\"error\":\"" << json_escape(error) << "\",\"end_reason\":\"" << json_escape(end_reason)
+    << "\",\"ticks\":" << ticks;
+  o << ",\"numbers\":{";
+  bool first = true;
+  for (const auto& [k, v] : numbers) {
+    std::snprintf(num, sizeof num, "%.17g", v);
+    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":" << num;
+    first = false;
+  }
+  o << "},\"texts\":{";
+  first = true;
+  for (const auto& [k, v] : texts) {
+    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":\"" << json_escape(v) << "\"";
+    first = false;
+  }
+  o << "},\"digests\":{";
+  first = true;
+  for (const auto& [k, v] : digests) {
+    std::snprintf(num, sizeof num, "%016llx", static_cast<unsigned long long>(v));
+    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":\"" << num << "\"";
+    first = false;
+  }
+  o << "},\"messages\":{";
+  first = true;
+  for (const auto& [k, v] : message_counts) {
+    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":" << v;
+    first = false;
+  }
+  std::snprintf(num, sizeof num, "%.4f", wall_seconds);
+  o << "},\"wall_seconds\":" << num << "}";
+  return o.str();
+}
+
+struct Pipeline::Impl {
+  const GraphSpec& graph;
+  std::uint32_t index;
+  PipelineOptions options;
+  DdsContext* dds;
+  Liveness* liveness;
+
+  struct Node {
+    const ActorSpec* spec = nullptr;
+    std::unique_ptr<Actor> actor;  // null for actors of other groups
+    bool local = false;
+    std::mt19937_64 rng;
+  };
+  std::vector<Node> nodes;  // graph order
+  std::map<std::string, int> node_index;
+  std::vector<int> order;
+  bool distributed = false;  // some actor runs in another process
+
+  // A connection whose consumer is local, delivered over DDS.
+  struct DdsIn {
+    const ConnectionSpec* spec;
+    int producer, output_index;
+    const MessageType* type;
+    dds_entity_t reader = 0, readcond = 0;
+    std::shared_ptr<InputMailbox> mailbox;
+    std::map<TickKey, std::shared_ptr<const void>> received;
+    std::map<TickKey, std::string> rejected;
+  };
+  std::vector<DdsIn> dds_inputs;
+  std::vector<std::vector<int>> dds_inputs_of;  // per node
+  struct DdsOut {
+    dds_entity_t writer;
+    int expected_readers;
+    std::string name;
+  };
+  std::vector<DdsOut> dds_outputs;
+
+  struct Pending {
+    std::uint32_t due;
+    std::shared_ptr<InputMailbox> mailbox;
+    std::shared_ptr<const void> msg;
+  };
+  std::vector<Pending> pending;
+  std::vector<std::shared_ptr<InputMailbox>> mailboxes;
+  std::map<std::string, std::shared_ptr<InputMailbox>> mailbox_by_channel;
+
+  // Lockstep control.
+  dds_entity_t control_writer = 0, control_reader = 0, control_cond = 0, waitset = 0;
+  std::map<int, std::map<std::uint32_t, DoneRecord>> done;  // node -> tick -> record (current episode)
+  std::map<std::uint64_t, std::vector<std::shared_ptr<void>>> future_control;  // by episode
+  std::uint64_t current_episode = 0;
+  bool in_episode = false;
+
+  // Per-episode observation of outputs.
+  std::map<std::string, std::uint64_t> digests, counts;
+  std::uint32_t tick = 0;
+
+  Impl(const GraphSpec& g, std::uint32_t i, PipelineOptions o, DdsContext* d, Liveness* l)
+      : graph(g), index(i), options(std::move(o)), dds(d), liveness(l) {}
+
+  bool is_local(const std::string& actor) const {
+    return options.group.empty() || graph.group_of(actor) == options.group;
+  }
+
+  std::string topic_prefix() const {
+    return "fn_" + topic_safe(options.run_id.empty() ? graph.name : options.run_id) + "_p" + std::to_string(index);
+  }
+
+  void build(Resources& resources) {
+    auto& registry = ActorRegistry::instance();
+    for (const auto& a : graph.actors) {
+      Node n;
+      n.spec = &a;
+      n.local = is_local(a.name);
+      if (!n.local) distributed = true;
+      if (n.local) {
+        const ActorClass* cls = registry.find(a.type);
+        if (!cls) throw std::runtime_error("unknown actor type " + a.type);
+        n.actor = cls->make();
+        n.actor->set_name(a.name);
+        for (const auto& [k, v] : a.params) {
+          ParamBase* p = n.actor->find_param(k);
+          if (!p) throw GraphError({{v.where, "unknown parameter " + k, ""}});
+          if (std::string e = p->assign(v); !e.empty()) throw GraphError({{v.where, e, ""}});
+        }
+      }
+      node_index[a.name] = int(nodes.size());
+      nodes.push_back(std::move(n));
+    }
+    order = firing_order(graph);
+    dds_inputs_of.resize(nodes.size());
+    if (distributed && !dds) throw std::runtime_error("a deployed graph needs DDS");
+
+    for (const auto& c : graph.connections) {
+      Node& prod = nodes[node_index.at(c.from.actor)];
+      Node& cons = nodes[node_index.at(c.to.actor)];
+      const bool over_dds = c.transport == "dds" || prod.local != cons.local;
+      if (!prod.local && !cons.local) continue;
+      const std::string channel = c.from.str() + "->" + c.to.str();
+      const std::string topic_name = topic_prefix() + "_" + topic_safe(c.from.actor + "_" + c.from.port + "_to_" +
+                                                                         c.to.actor + "_" + c.to.port);
+      std::shared_ptr<InputMailbox> box;
+      if (cons.local) {
+        box = std::make_shared<InputMailbox>();
+        box->depth = c.depth;
+        box->policy = c.policy;
+        cons.actor->find_input(c.to.port)->bind(box);
+        mailboxes.push_back(box);
+        mailbox_by_channel[channel] = box;
+      }
+      if (!over_dds) {
+        OutputBase* out = prod.actor->find_output(c.from.port);
+        const int delay = c.delay;
+        out->add_sink([this, box, delay](const std::shared_ptr<const void>& m) {
+          if (delay == 0) box->push(m);
+          else pending.push_back({tick + std::uint32_t(delay), box, m});
+        });
+        continue;
+      }
+      if (!dds) throw std::runtime_error("connection " + channel + " uses DDS but no DDS context was given");
+      const MessageType* type = prod.local ? &prod.actor->find_output(c.from.port)->type()
+                                           : &cons.actor->find_input(c.to.port)->type();
+      const dds_entity_t topic = dds->topic(*type, topic_name);
+      if (prod.local) {
+        dds_entity_t w = dds->writer(topic, c.qos);
+        dds_outputs.push_back({w, 1, topic_name});
+        prod.actor->find_output(c.from.port)->add_sink([w](const std::shared_ptr<const void>& m) {
+          dds_write(w, m.get());
+        });
+      }
+      if (cons.local) {
+        DdsIn in;
+        in.spec = &c;
+        in.producer = node_index.at(c.from.actor);
+        in.type = type;
+        in.mailbox = box;
+        in.reader = dds->reader(topic, c.qos);
+        in.readcond = dds_create_readcondition(in.reader, DDS_ANY_STATE);
+        // The producer's output index: from its class when it is remote.
+        in.output_index = -1;
+        if (prod.local) {
+          in.output_index = prod.actor->find_output(c.from.port)->index();
+        } else {
+          std::unique_ptr<Actor> probe = ActorRegistry::instance().find(prod.spec->type)->make();
+          in.output_index = probe->find_output(c.from.port)->index();
+        }
+        dds_inputs_of[node_index.at(c.to.actor)].push_back(int(dds_inputs.size()));
+        dds_inputs.push_back(std::move(in));
+      }
+    }
+    if (dds && (distributed || !dds_inputs.empty())) {
+      waitset = dds_create_waitset(dds->participant());
+      for (auto& in : dds_inputs) dds_waitset_attach(waitset, in.readcond, 0);
+    }
+    if (distributed) {
+      QosSpec q;  // reliable, keep-all
+      const dds_entity_t t = dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control");
+      control_writer = dds->writer(t, q);
+      control_reader = dds->reader(t, q);
+      control_cond = dds_create_readcondition(control_reader, DDS_ANY_STATE);
+      dds_waitset_attach(waitset, control_cond, 0);
+      dds_outputs.push_back({control_writer, int(graph.groups().size()), topic_prefix() + "_control"});
+    }
+    // Observers of every local output: digests, counts, taps, recording.
+    for (auto& n : nodes) {
+      if (!n.local) continue;
+      for (OutputBase* out : n.actor->outputs()) {
+        const std::string channel = n.spec->name + "." + out->name();
+        const MessageType* type = &out->type();
+        out->add_sink([this, channel, type](const std::shared_ptr<const void>& m) {
+          ++counts[channel];
+          if (options.digest) {
+            const std::vector<std::uint8_t> bytes = to_cdr(*type, m.get());
+            auto it = digests.find(channel);
+            digests[channel] = fnv1a(bytes.data(), bytes.size(), it == digests.end() ? 1469598103934665603ull : it->second);
+          }
+          if (options.recorder) options.recorder->write(channel, *type, m.get());
+        });
+        if (options.taps && dds) {
+          QosSpec q;
+          q.reliable = false;
+          q.keep_all = false;
+          q.history_depth = 1;
+          const std::string tname = "fn_tap_" + topic_safe(options.run_id.empty() ? graph.name : options.run_id) + "_" +
+                                    topic_safe(n.spec->name) + "_" + topic_safe(out->name());
+          const dds_entity_t w = dds->writer(dds->topic(*type, tname), q);
+          // Written only while a tap listens: an untapped run pays nothing,
+          // and a tap reads shared messages without touching the run's data.
+          out->add_sink([w](const std::shared_ptr<const void>& m) {
+            dds_publication_matched_status_t st;
+            if (dds_get_publication_matched_status(w, &st) == DDS_RETCODE_OK && st.current_count > 0) dds_write(w, m.get());
+          });
+        }
+      }
+    }
+    for (auto& n : nodes)
+      if (n.local) n.actor->configure(resources);
+  }
+
+  // --- DDS polling -------------------------------------------------------
+  void poll() {
+    for (auto& in : dds_inputs) {
+      for (auto& s : take_all(in.reader, *in.type)) {
+        const fn_Stamp st = stamp_of(s.message.get());
+        if (in_episode && st.episode < current_episode) continue;
+        if (!s.valid) {
+          in.rejected[{st.episode, st.tick}] = s.why;
+          continue;
+        }
+        in.received[{st.episode, st.tick}] = std::move(s.message);
+      }
+    }
+    if (control_reader) {
+      for (auto& s : take_all(control_reader, message_type<fn_ActorDone>())) {
+        if (!s.valid) continue;
+        const auto* d = static_cast<const fn_ActorDone*>(s.message.get());
+        if (in_episode && d->stamp.episode < current_episode) continue;
+        if (!in_episode || d->stamp.episode > current_episode) {
+          future_control[d->stamp.episode].push_back(s.message);
+          continue;
+        }
+        apply_control(d);
+      }
+    }
+  }
+
+  void apply_control(const fn_ActorDone* d) {
+    auto it = node_index.find(d->actor ? d->actor : "");
+    if (it == node_index.end() || nodes[it->second].local) return;  // our own echo, or junk
+    DoneRecord r;
+    r.bits = d->outputs_written;
+    r.end = d->end_episode;
+    r.failed = d->failed;
+    r.error = d->error ? d->error : "";
+    done[it->second][d->stamp.tick] = r;
+  }
+
+  void wait(const std::function<bool()>& ready, const std::string& what) {
+    const auto start = std::chrono::steady_clock::now();
+    poll();
+    while (!ready()) {
+      dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(20));
+      poll();
+      if (liveness) liveness->check();
+      if (std::chrono::steady_clock::now() - start > options.peer_timeout)
+        throw PeerLost("pipeline " + std::to_string(index) + " waited " +
+                       std::to_string(options.peer_timeout.count() / 1000) + " s for " + what);
+    }
+  }
+
+  /// Which outputs of node `p` were written at tick `t` (waits for a remote announcement).
+  std::uint64_t written_bits(int p, std::uint32_t t) {
+    if (!nodes[p].local) {
+      wait([&] { return done[p].count(t) > 0; }, "actor '" + nodes[p].spec->name + "' at tick " + std::to_string(t));
+    }
+    auto it = done[p].find(t);
+    return it == done[p].end() ? 0 : it->second.bits;
+  }
+
+  void gather_dds_inputs(int node, std::uint32_t k) {
+    for (int i : dds_inputs_of[node]) {
+      DdsIn& in = dds_inputs[i];
+      if (int(k) - in.spec->delay < 0) continue;
+      const std::uint32_t source = k - std::uint32_t(in.spec->delay);
+      if (!(written_bits(in.producer, source) & (1ull << in.output_index))) continue;
+      const TickKey key{current_episode, source};
+      wait([&] { return in.received.count(key) > 0 || in.rejected.count(key) > 0; },
+           "channel " + in.spec->from.str() + " at tick " + std::to_string(source));
+      if (auto r = in.rejected.find(key); r != in.rejected.end())
+        throw std::runtime_error("rejected a sample on DDS channel " + in.spec->from.str() + " -> " + in.spec->to.str() +
+                                 ": " + r->second);
+      in.mailbox->push(in.received[key]);
+      in.received.erase(key);
+    }
+  }
+
+  void announce(int node, std::uint32_t k, std::uint64_t bits, bool end, bool failed, const std::string& error) {
+    if (!control_writer) return;
+    fn_ActorDone d{};
+    d.stamp.episode = current_episode;
+    d.stamp.tick = k;
+    d.actor = const_cast<char*>(nodes[node].spec->name.c_str());
+    d.outputs_written = bits;
+    d.end_episode = end;
+    d.failed = failed;
+    d.error = const_cast<char*>(error.c_str());
+    dds_write(control_writer, &d);
+  }
+
+  bool scheduled(const Node& n, std::uint32_t k) const {
+    const ClockSpec& c = n.spec->clock;
+    if (!c.on.empty()) {
+      const InputBase* in = n.actor->find_input(c.on);
+      auto box = mailbox_by_channel_for(n, in);
+      return box && box->fresh;
+    }
+    return int(k) >= c.offset && (int(k) - c.offset) % c.every == 0;
+  }
+
+  std::shared_ptr<InputMailbox> mailbox_by_channel_for(const Node& n, const InputBase* in) const {
+    if (!in) return nullptr;
+    for (const auto& c : graph.connections)
+      if (c.to.actor == n.spec->name && c.to.port == in->name()) {
+        auto it = mailbox_by_channel.find(c.from.str() + "->" + c.to.str());
+        return it == mailbox_by_channel.end() ? nullptr : it->second;
+      }
+    return nullptr;
+  }
+
+  EpisodeResult run(const EpisodeInfo& ep) {
+    EpisodeResult result;
+    result.episode = ep;
+    result.group = options.group;
+    const auto t0 = std::chrono::steady_clock::now();
+    current_episode = ep.id;
+    in_episode = true;
+    done.clear();
+    digests.clear();
+    counts.clear();
+    pending.clear();
+    for (auto& b : mailboxes) b->clear();
+    for (auto& in : dds_inputs) {
+      for (auto it = in.received.begin(); it != in.received.end();)
+        it = it->first.first < ep.id ? in.received.erase(it) : std::next(it);
+      for (auto it = in.rejected.begin(); it != in.rejected.end();)
+        it = it->first.first < ep.id ? in.rejected.erase(it) : std::next(it);
+    }
+    if (auto f = future_control.find(ep.id); f != future_control.end()) {
+      for (auto& m : f->second) apply_control(static_cast<const fn_ActorDone*>(m.get()));
+      future_control.erase(f);
+    }
+    for (auto it = future_control.begin(); it != future_control.end();)
+      it = it->first < ep.id ? future_control.erase(it) : std::next(it);
+
+    bool failed = false;
+    std::string error;
+    std::string end_reason;
+    for (auto& n : nodes) {
+      if (!n.local) continue;
+      std::seed_seq seq{std::uint32_t(ep.seed), std::uint32_t(ep.seed >> 32),
+                        std::uint32_t(fnv1a(n.spec->name.data(), n.spec->name.size()))};
+      n.rng.seed(seq);
+      try {
+        n.actor->reset(ep);
+      } catch (const std::exception& e) {
+        failed = true;
+        error = "actor '" + n.spec->name + "' (" + n.spec->type + ") failed in reset: " + e.what();
+      }
+    }
+    std::uint32_t k = 0;
+    bool end = false;
+    for (; !end && !failed && k < std::uint32_t(graph.max_ticks); ++k) {
+      tick = k;
+      for (auto it = pending.begin(); it != pending.end();) {
+        if (it->due == k) {
+          it->mailbox->push(std::move(it->msg));
+          it = pending.erase(it);
+        } else {
+          ++it;
+        }
+      }
+      bool failed_this_tick = false;
+      for (int i : order) {
+        Node& n = nodes[i];
+        if (!n.local) continue;
+        std::uint64_t bits = 0;
+        bool end_here = false;
+        std::string why;
+        if (!failed_this_tick) {
+          try {
+            gather_dds_inputs(i, k);
+            if (scheduled(n, k)) {
+              for (InputBase* in : n.actor->inputs()) in->begin_firing();
+              n.actor->current_stamp.episode = ep.id;
+              n.actor->current_stamp.tick = k;
+              n.actor->outputs_written = 0;
+              FireContext ctx(ep, k, n.rng);
+              n.actor->fire(ctx);
+              bits = n.actor->outputs_written;
+              for (const auto& [key, v] : ctx.numbers()) result.numbers[key] = v;
+              for (const auto& [key, v] : ctx.texts()) result.texts[key] = v;
+              if (ctx.end_requested()) {
+                end_here = true;
+                if (end_reason.empty()) end_reason = ctx.end_reason();
+              }
+            }
+          } catch (const PeerLost&) {
+            throw;
+          } catch (const std::exception& e) {
+            failed_this_tick = true;
+            why = "actor '" + n.spec->name + "' (" + n.spec->type + ") failed at tick " + std::to_string(k) + ": " + e.what();
+            if (error.empty()) error = why;
+          }
+        }
+        done[i][k] = DoneRecord{bits, end_here, !why.empty(), why};
+        end = end || end_here;
+        announce(i, k, bits, end_here, !why.empty(), why);
+      }
+      failed = failed || failed_this_tick;
+      if (distributed) {
+        // End-of-tick barrier: every remote actor has had its turn.
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+          if (nodes[i].local) continue;
+          const int node = int(i);
+          wait([&] { return done[node].count(k) > 0; },
+               "actor '" + nodes[i].spec->name + "' (group " + graph.group_of(nodes[i].spec->name) + ") to finish tick " +
+                   std::to_string(k));
+          const DoneRecord& r = done[node][k];
+          if (r.end) {
+            end = true;
+            if (end_reason.empty()) end_reason = "ended by " + nodes[i].spec->name;
+          }
+          if (r.failed) {
+            failed = true;
+            if (error.empty()) error = r.error;
+          }
+        }
+      }
+      for (auto& b : mailboxes) b->fresh = false;
+    }
+    in_episode = false;
+    result.ticks = k;
+    if (failed) {
+      result.status = "failed";
+      result.error = error;
+    }
+    result.end_reason = end_reason.empty() ? (failed ? "failed" : "max_ticks") : end_reason;
+    result.digests = digests;
+    result.message_counts = counts;
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  }
+};
+
+Pipeline::Pipeline(const GraphSpec& graph, std::uint32_t index, Resources& resources, DdsContext* dds,
+                   Liveness* liveness, PipelineOptions options)
+    : index_(index), impl_(std::make_unique<Impl>(graph, index, std::move(options), dds, liveness)) {
+  impl_->build(resources);
+}
+
+Pipeline::~Pipeline() {
+  for (auto& b : impl_->mailboxes) {
+    std::lock_guard<std::mutex> lock(b->mutex);
+    b->closing = true;
+    b->space_or_data.notify_all();
+  }
+  for (auto& n : impl_->nodes)
+    if (n.local) {
+      try {
+        n.actor->close();
+      } catch (...) {
+      }
+    }
+  if (impl_->waitset) dds_delete(impl_->waitset);
+  for (auto& in : impl_->dds_inputs) dds_delete(in.reader);
+  for (auto& out : impl_->dds_outputs) dds_delete(out.writer);
+  if (impl_->control_reader) dds_delete(impl_->control_reader);
+}
+
+EpisodeResult Pipeline::run_episode(const EpisodeInfo& episode) {
+  EpisodeInfo ep = episode;
+  ep.pipeline = index_;
+  return impl_->run(ep);
+}
+
+void Pipeline::wait_for_readers(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (const auto& out : impl_->dds_outputs) {
+    for (;;) {
+      dds_publication_matched_status_t st;
+      if (dds_get_publication_matched_status(out.writer, &st) == DDS_RETCODE_OK &&
+          int(st.current_count) >= out.expected_readers)
+        break;
+      if (std::chrono::steady_clock::now() > deadline)
+        throw PeerLost("no reader appeared for DDS topic " + out.name + " within " +
+                       std::to_string(timeout.count() / 1000) + " s: is every deploy group running?");
+      if (impl_->liveness) impl_->liveness->check();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+}
+
+std::map<std::string, std::uint64_t> Pipeline::dropped() const {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& [channel, box] : impl_->mailbox_by_channel) {
+    std::lock_guard<std::mutex> lock(box->mutex);
+    out[channel] = box->dropped;
+  }
+  return out;
+}
+
+}  // namespace fn

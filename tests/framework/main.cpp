@@ -1,0 +1,36 @@
+// Test main. With `--group-runner GRAPH GROUP RUN_ID EPISODES SEED` the binary
+// instead runs one deploy group of a graph and prints each result as a JSON
+// line: the multi-process tests start two of these.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <iostream>
+
+#include "feudalnav/framework/executor.hpp"
+
+int main(int argc, char** argv) {
+  if (argc >= 7 && std::strcmp(argv[1], "--group-runner") == 0) {
+    try {
+      fn::GraphSpec g = fn::load_graph_file(argv[2]);
+      fn::ExecutorOptions o;
+      o.group = argv[3];
+      o.run_id = argv[4];
+      o.digest = true;
+      o.pipelines = 2;
+      o.peer_timeout = std::chrono::milliseconds(20000);
+      fn::Executor ex(g, o);
+      auto results = ex.run(fn::make_episodes(std::atoi(argv[5]), std::strtoull(argv[6], nullptr, 10)),
+                            [](const fn::EpisodeResult& r) { std::cout << r.to_json() << std::endl; });
+      if (!ex.aborted().empty()) {
+        std::cerr << "aborted: " << ex.aborted() << std::endl;
+        return 3;
+      }
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << std::endl;
+      return 1;
+    }
+  }
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,11 @@
+# One executable; each tools/cmd_*.cpp registers its own subcommand.
+file(GLOB FEUDALNAV_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+file(GLOB FEUDALNAV_SIM_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_cmd_*.cpp)
+add_executable(feudalnav main.cpp args.cpp ${FEUDALNAV_COMMAND_SOURCES})
+target_link_libraries(feudalnav PRIVATE feudalnav_framework feudalnav_example_actors)
+if(FEUDALNAV_BUILD_SIM)
+  target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES})
+  target_link_libraries(feudalnav PRIVATE feudalnav_sim)
+endif()
+target_include_directories(feudalnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+install(TARGETS feudalnav RUNTIME DESTINATION bin)

@@ -1,0 +1,59 @@
+// A small, strict command-line parser shared by every subcommand so that they
+// all behave alike: `--name value` or `--name=value`, flags, positionals,
+// `--help`, and a clear error for anything unknown.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fn::tools {
+
+/// Thrown for a usage error; the message says what is wrong.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  /// `usage` is the first help line ("feudalnav render SCENE [options]").
+  Args(std::string usage, std::string description);
+
+  /// Declares an option that takes a value, with its default ("" = none).
+  Args& option(const std::string& name, const std::string& help, const std::string& default_value = "");
+  /// Declares a boolean flag.
+  Args& flag(const std::string& name, const std::string& help);
+  /// Declares a positional argument (required unless `optional`).
+  Args& positional(const std::string& name, const std::string& help, bool optional = false);
+
+  /// Parses; returns false when --help was asked (help already printed).
+  /// Throws UsageError on unknown options, missing values or positionals.
+  bool parse(const std::vector<std::string>& argv);
+
+  std::string get(const std::string& name) const;
+  bool has(const std::string& name) const;  ///< flag set, or option given / defaulted non-empty
+  int get_int(const std::string& name) const;
+  double get_double(const std::string& name) const;
+  bool flag_set(const std::string& name) const;
+  std::string help() const;
+
+ private:
+  struct Spec {
+    std::string name, help, default_value;
+    bool is_flag = false;
+  };
+  std::string usage_, description_;
+  std::vector<Spec> options_;
+  std::vector<std::pair<std::string, std::string>> positionals_;
+  std::vector<bool> positional_optional_;
+  std::map<std::string, std::string> values_;
+};
+
+/// Runs `body`, turning UsageError into exit 2 and other exceptions into exit 1,
+/// each with a one-line message on stderr.
+int guarded(const char* command, const std::function<int()>& body);
+
+}  // namespace fn::tools
