@@ -31,5 +31,5 @@ struct RegisterCommand {
 #define FEUDALNAV_CONCAT_INNER(a, b) a##b
 #define FEUDALNAV_CONCAT(a, b) FEUDALNAV_CONCAT_INNER(a, b)
 /// FEUDALNAV_COMMAND("render", "render a scene view to PNG", run_render);
-#define FEUDALNAV_COMMAND(name, summary, fn) \
-  static ::fn::tools::RegisterCommand FEUDALNAV_CONCAT(feudalnav_command_, __LINE__)(name, summary, fn)
+#define FEUDALNAV_COMMAND(name, summary, function) \
+  static ::fn::tools::RegisterCommand FEUDALNAV_CONCAT(feudalnav_command_, __LINE__)(name, summary, function)

@@ -1,0 +1,123 @@
+// Messages: CDR round trips, DDS round trips, and untrusted samples.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <unistd.h>
+#include <fstream>
+#include <thread>
+
+#include "feudalnav/framework/cdr.hpp"
+#include "feudalnav/framework/dds_transport.hpp"
+#include "feudalnav/framework/messages.hpp"
+#include "feudalnav/framework/recorder.hpp"
+
+namespace {
+
+std::shared_ptr<fn_Image> test_image() {
+  auto img = fn::make_image(8, 4, 3, 0);
+  for (std::uint32_t i = 0; i < img->data._length; ++i) img->data._buffer[i] = std::uint8_t(i * 7);
+  img->stamp.episode = 12;
+  img->stamp.tick = 34;
+  return img;
+}
+
+TEST(Messages, CdrRoundTripKeepsEveryByte) {
+  auto img = test_image();
+  const auto bytes = fn::to_cdr(fn::message_type<fn_Image>(), img.get());
+  auto back = std::static_pointer_cast<fn_Image>(fn::from_cdr(fn::message_type<fn_Image>(), bytes.data(), bytes.size()));
+  EXPECT_EQ(back->stamp.episode, 12u);
+  EXPECT_EQ(back->stamp.tick, 34u);
+  ASSERT_EQ(back->data._length, img->data._length);
+  EXPECT_EQ(0, std::memcmp(back->data._buffer, img->data._buffer, img->data._length));
+}
+
+TEST(Messages, TruncatedCdrIsRejected) {
+  auto img = test_image();
+  auto bytes = fn::to_cdr(fn::message_type<fn_Image>(), img.get());
+  bytes.resize(bytes.size() - 10);
+  EXPECT_THROW(fn::from_cdr(fn::message_type<fn_Image>(), bytes.data(), bytes.size()), std::runtime_error);
+}
+
+TEST(Messages, ImageValidatorChecksDimensionsAgainstTheBuffer) {
+  auto img = test_image();
+  EXPECT_EQ(fn::validate_image(img.get()), "");
+  img->width = 1000;  // claims more pixels than it carries
+  EXPECT_NE(fn::validate_image(img.get()).find("carries 96 bytes"), std::string::npos) << fn::validate_image(img.get());
+  img->width = 8;
+  img->encoding = 9;
+  EXPECT_NE(fn::validate_image(img.get()).find("unknown image encoding"), std::string::npos);
+}
+
+template <class Pred>
+bool eventually(Pred p) {
+  for (int i = 0; i < 400; ++i) {
+    if (p()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+TEST(Messages, DdsRoundTripAndHostileSampleRejected) {
+  fn::DdsContext dds;
+  const auto& type = fn::message_type<fn_Image>();
+  const auto topic = dds.topic(type, "fn_test_hostile_" + std::to_string(::getpid()));
+  fn::QosSpec q;
+  const auto w = dds.writer(topic, q);
+  const auto r = dds.reader(topic, q);
+  ASSERT_TRUE(eventually([&] {
+    dds_publication_matched_status_t st;
+    return dds_get_publication_matched_status(w, &st) == DDS_RETCODE_OK && st.current_count > 0;
+  }));
+  auto good = test_image();
+  ASSERT_EQ(dds_write(w, good.get()), DDS_RETCODE_OK);
+  // A hostile peer: declares 4096 x 4096 x 3 but sends 96 bytes.
+  fn_Image hostile = *good;
+  hostile.width = 4096;
+  hostile.height = 4096;
+  ASSERT_EQ(dds_write(w, &hostile), DDS_RETCODE_OK);
+  std::vector<fn::TakenSample> got;
+  ASSERT_TRUE(eventually([&] {
+    for (auto& s : fn::take_all(r, type)) got.push_back(std::move(s));
+    return got.size() >= 2;
+  }));
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_TRUE(got[0].valid);
+  const auto* first = static_cast<const fn_Image*>(got[0].message.get());
+  EXPECT_EQ(first->data._length, 96u);
+  EXPECT_EQ(first->data._buffer[5], good->data._buffer[5]);
+  EXPECT_FALSE(got[1].valid);
+  EXPECT_NE(got[1].why.find("4096x4096x3"), std::string::npos) << got[1].why;
+}
+
+TEST(Recording, RoundTripAndTruncation) {
+  const std::string path = ::testing::TempDir() + "/rec_" + std::to_string(::getpid()) + ".fnrec";
+  {
+    fn::Recorder rec(path);
+    auto img = test_image();
+    rec.write("cam.frame", fn::message_type<fn_Image>(), img.get());
+    auto s = fn::make_message<fn_Scalar>();
+    s->value = 2.5;
+    rec.write("a.count", fn::message_type<fn_Scalar>(), s.get());
+    EXPECT_EQ(rec.records(), 2u);
+  }
+  const auto all = fn::read_recording(path);
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].channel, "cam.frame");
+  EXPECT_EQ(static_cast<const fn_Image*>(all[0].message.get())->stamp.tick, 34u);
+  EXPECT_DOUBLE_EQ(static_cast<const fn_Scalar*>(all[1].message.get())->value, 2.5);
+  // Cut the file in the middle of the last record.
+  std::ifstream in(path, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << data.substr(0, data.size() - 3);
+  try {
+    fn::read_recording(path);
+    FAIL() << "truncated recording accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace

@@ -1,0 +1,46 @@
+// `feudalnav graph GRAPH`: the graph as Graphviz DOT (and PNG with graphviz).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "feudalnav/framework/graph.hpp"
+
+namespace fn::tools {
+namespace {
+
+int run_graph(const std::vector<std::string>& argv) {
+  return guarded("graph", [&] {
+    Args args("feudalnav graph GRAPH [--png FILE]",
+              "Prints the graph as Graphviz DOT: actors with their clocks, channels (dashed blue =\n"
+              "DDS), deploy groups as clusters. With --png, renders it with graphviz's `dot`.");
+    args.positional("GRAPH", "graph YAML file").option("png", "also write a PNG picture here (needs `dot`)");
+    if (!args.parse(argv)) return 0;
+    GraphSpec g;
+    try {
+      g = load_graph_file(args.get("GRAPH"));
+      validate_graph(g);
+    } catch (const GraphError& e) {
+      std::cerr << e.what() << "\n";
+      return 1;
+    }
+    const std::string dot = to_dot(g);
+    std::cout << dot;
+    if (args.has("png")) {
+      const std::string png = args.get("png");
+      const std::string cmd = "dot -Tpng -o '" + png + "'";
+      FILE* p = popen(cmd.c_str(), "w");
+      if (!p) throw std::runtime_error("cannot run graphviz `dot`");
+      std::fwrite(dot.data(), 1, dot.size(), p);
+      if (pclose(p) != 0)
+        throw std::runtime_error("graphviz `dot` failed writing " + png + " (is graphviz installed? apt-get install graphviz)");
+      std::cerr << "wrote " << png << "\n";
+    }
+    return 0;
+  });
+}
+
+}  // namespace
+FEUDALNAV_COMMAND("graph", "print a graph as DOT / render it to PNG", run_graph);
+}  // namespace fn::tools

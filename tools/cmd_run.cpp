@@ -1,0 +1,110 @@
+// `feudalnav run GRAPH`: run episodes of a graph, in one process or as one
+// deploy group of a multi-process run; results stream to a JSON-lines file.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "feudalnav/framework/executor.hpp"
+#include "feudalnav/framework/free_runner.hpp"
+
+namespace fn::tools {
+namespace {
+
+std::vector<EpisodeInfo> episodes_from(const Args& args) {
+  const std::uint64_t seed = std::uint64_t(args.get_int("seed"));
+  if (!args.has("episodes-file")) return make_episodes(args.get_int("episodes"), seed);
+  std::ifstream in(args.get("episodes-file"));
+  if (!in) throw std::runtime_error("cannot open episodes file " + args.get("episodes-file"));
+  std::vector<std::string> specs;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') specs.push_back(line);
+  std::vector<EpisodeInfo> eps = make_episodes(int(specs.size()), seed);
+  for (std::size_t i = 0; i < specs.size(); ++i) eps[i].spec = specs[i];
+  return eps;
+}
+
+int run_run(const std::vector<std::string>& argv) {
+  return guarded("run", [&] {
+    Args args("feudalnav run GRAPH [options]",
+              "Runs episodes of a graph. Lockstep graphs run K pipelines over N threads; each\n"
+              "episode's result is written as one JSON line as soon as it completes. With --group,\n"
+              "runs only that deploy group: start one process per group with the same --run-id.\n"
+              "Free-running graphs run one episode for --duration seconds.");
+    args.positional("GRAPH", "graph YAML file")
+        .option("episodes", "number of episodes", "4")
+        .option("episodes-file", "one episode spec per line (overrides --episodes)")
+        .option("seed", "run seed: fixes every episode's seed", "1")
+        .option("threads", "worker threads (0 = cores)", "0")
+        .option("pipelines", "graph instances (0 = threads)", "0")
+        .option("group", "deploy group to run in this process")
+        .option("run-id", "shared by the processes of one run (default: graph name)")
+        .option("out", "results file (JSON lines)", "results.jsonl")
+        .option("record", "record every channel of the run to this file")
+        .option("peer-timeout", "seconds to wait for peer processes", "30")
+        .option("duration", "free-running: seconds to run", "5")
+        .option("domain", "DDS domain id", "0")
+        .flag("digest", "add per-channel digests of all messages (bit-identity checks)")
+        .flag("tap", "publish every channel for `feudalnav tap` (written only while a tap listens)")
+        .flag("quiet", "no per-episode progress lines");
+    if (!args.parse(argv)) return 0;
+    GraphSpec g;
+    try {
+      g = load_graph_file(args.get("GRAPH"));
+      validate_graph(g);
+    } catch (const GraphError& e) {
+      std::cerr << e.what() << "\n";
+      return 1;
+    }
+    if (g.mode == "free_running") {
+      Resources res;
+      const auto r = run_free(g, res, EpisodeInfo{0, std::uint64_t(args.get_int("seed")), "", 0},
+                              std::chrono::milliseconds(int(args.get_double("duration") * 1000)));
+      std::cout << "free-running " << r.wall_seconds << " s, ended: " << r.end_reason << "\n";
+      for (const auto& [a, n] : r.firings) std::cout << "  " << a << ": " << n << " firings (" << n / r.wall_seconds << " Hz)\n";
+      for (const auto& [c, n] : r.dropped) std::cout << "  " << c << ": " << r.received.at(c) << " received, " << n << " dropped\n";
+      if (r.status != "ok") std::cerr << "failed: " << r.error << "\n";
+      return r.status == "ok" ? 0 : 1;
+    }
+    ExecutorOptions o;
+    o.threads = args.get_int("threads");
+    o.pipelines = args.get_int("pipelines");
+    o.group = args.get("group");
+    o.run_id = args.get("run-id");
+    o.digest = args.flag_set("digest");
+    o.taps = args.flag_set("tap");
+    o.record_path = args.get("record");
+    o.dds_domain = args.get_int("domain");
+    o.peer_timeout = std::chrono::milliseconds(int(args.get_double("peer-timeout") * 1000));
+    const std::vector<EpisodeInfo> episodes = episodes_from(args);
+    Executor ex(g, o);
+    std::ofstream out(args.get("out"), std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write results file " + args.get("out"));
+    std::size_t done = 0, failed = 0;
+    const bool quiet = args.flag_set("quiet");
+    std::cerr << "running " << episodes.size() << " episodes of " << g.name << " on " << ex.pipelines()
+              << " pipelines, " << ex.threads() << " threads" << (o.group.empty() ? "" : ", group " + o.group) << "\n";
+    const auto t0 = std::chrono::steady_clock::now();
+    ex.run(episodes, [&](const EpisodeResult& r) {
+      out << r.to_json() << "\n";
+      out.flush();  // finished results are never lost
+      ++done;
+      if (r.status != "ok") ++failed;
+      if (!quiet)
+        std::cerr << "[" << done << "/" << episodes.size() << "] episode " << r.episode.id << " " << r.status << " after "
+                  << r.ticks << " ticks (" << r.end_reason << ")" << (r.error.empty() ? "" : ": " + r.error) << "\n";
+    });
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << args.get("out") << "\n";
+    if (!ex.aborted().empty()) {
+      std::cerr << "run aborted: " << ex.aborted() << "\n";
+      return 1;
+    }
+    return 0;
+  });
+}
+
+}  // namespace
+FEUDALNAV_COMMAND("run", "run episodes of a graph (one process, or one deploy group)", run_run);
+}  // namespace fn::tools
