@@ -1,5 +1,6 @@
 // `feudalnav run GRAPH`: run episodes of a graph, in one process or as one
 // deploy group of a multi-process run; results stream to a JSON-lines file.
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -98,8 +99,11 @@ int run_run(const std::vector<std::string>& argv) {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << args.get("out") << "\n";
     if (!ex.aborted().empty()) {
-      std::cerr << "run aborted: " << ex.aborted() << "\n";
-      return 1;
+      std::cerr << "run aborted: " << ex.aborted() << std::endl;
+      out.close();
+      // Results are on disk; skip DDS's graceful teardown, which lingers for
+      // acknowledgements that a dead peer will never send.
+      std::_Exit(1);
     }
     return 0;
   });

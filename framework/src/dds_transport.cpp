@@ -42,7 +42,7 @@ dds_entity_t DdsContext::topic(const dds_topic_descriptor_t* desc, const std::st
 
 static dds_qos_t* make_qos(const QosSpec& q) {
   dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(10));
+  dds_qset_reliability(qos, q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_MSECS(200));
   if (q.keep_all) {
     dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
     // Bounded so that a stalled reader applies back-pressure instead of

@@ -211,9 +211,7 @@ struct Pipeline::Impl {
       if (prod.local) {
         dds_entity_t w = dds->writer(topic, c.qos);
         dds_outputs.push_back({w, 1, topic_name});
-        prod.actor->find_output(c.from.port)->add_sink([w](const std::shared_ptr<const void>& m) {
-          dds_write(w, m.get());
-        });
+        prod.actor->find_output(c.from.port)->add_sink([this, w](const std::shared_ptr<const void>& m) { write(w, m.get()); });
       }
       if (cons.local) {
         DdsIn in;
@@ -361,6 +359,17 @@ struct Pipeline::Impl {
     }
   }
 
+  /// A reliable write that waits while the reader's queue is full, but
+  /// notices a dead peer instead of blocking for ever.
+  void write(dds_entity_t writer, const void* sample) {
+    for (;;) {
+      const dds_return_t rc = dds_write(writer, sample);
+      if (rc == DDS_RETCODE_OK) return;
+      if (rc != DDS_RETCODE_TIMEOUT) throw std::runtime_error(std::string("DDS write failed: ") + dds_strretcode(rc));
+      if (liveness) liveness->check();
+    }
+  }
+
   void announce(int node, std::uint32_t k, std::uint64_t bits, bool end, bool failed, const std::string& error) {
     if (!control_writer) return;
     fn_ActorDone d{};
@@ -371,7 +380,7 @@ struct Pipeline::Impl {
     d.end_episode = end;
     d.failed = failed;
     d.error = const_cast<char*>(error.c_str());
-    dds_write(control_writer, &d);
+    write(control_writer, &d);
   }
 
   bool scheduled(const Node& n, std::uint32_t k) const {

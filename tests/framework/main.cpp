@@ -3,6 +3,7 @@
 // line: the multi-process tests start two of these.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
                             [](const fn::EpisodeResult& r) { std::cout << r.to_json() << std::endl; });
       if (!ex.aborted().empty()) {
         std::cerr << "aborted: " << ex.aborted() << std::endl;
-        return 3;
+        std::_Exit(3);  // as `feudalnav run`: no lingering for a dead peer
       }
       return 0;
     } catch (const std::exception& e) {

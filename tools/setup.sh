@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package the project needs and builds it (Release)
+# into build/. Re-running it is cheap: apt skips what is there, ccache and
+# CMake skip what is built. Needs root for apt-get (or run as a sudoer).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libeigen3-dev libopencv-dev
+  cyclonedds-dev cyclonedds-tools          # libddsc, idlc, ddsperf
+  libembree-dev libassimp-dev
+  libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev
+  libtorch-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  graphviz iproute2
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR=${BUILD_DIR:-build}
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
+cmake --build "$BUILD_DIR" -j"$(nproc)"
+echo "setup: built into $BUILD_DIR/ (feudalnav: $BUILD_DIR/tools/feudalnav)"
