@@ -32,6 +32,7 @@ int run_render(const std::vector<std::string>& argv) {
                          "agent stands at a free spot near the scene centre (or the first room's centre).");
     args.positional("SCENE", "scene spec")
         .option("position", "agent floor position x,y,z (Habitat frame, metres)")
+        .option("room", "stand at a free spot near this room's centre (generated houses)")
         .option("yaw", "heading in degrees about +Y (0 looks down -Z, +90 toward -X); default: the most open view")
         .option("out", "output prefix", "view")
         .option("width", "image width", "640")
@@ -55,6 +56,16 @@ int run_render(const std::vector<std::string>& argv) {
     fn::sim::Pose pose;
     if (args.has("position")) {
       pose.position = parse_vec3(args.get("position"), "position");
+    } else if (args.has("room")) {
+      const int r = args.get_int("room");
+      if (r < 0 || r >= static_cast<int>(scene->rooms.size()))
+        throw fn::tools::UsageError("--room " + std::to_string(r) + ": the scene has " +
+                                    std::to_string(scene->rooms.size()) + " rooms");
+      const auto& room = scene->rooms[r];
+      const Eigen::Vector2f c = 0.5f * (room.min_xz + room.max_xz);
+      auto spot = fn::sim::free_spot_near(*rs, {c.x(), 0.0f, c.y()});
+      if (!spot) throw std::runtime_error("room " + std::to_string(r) + " has no free spot near its centre");
+      pose.position = *spot;
     } else {
       auto spot = fn::sim::default_spot(*rs);
       if (!spot) throw std::runtime_error(args.get("SCENE") + ": no free spot found for a default pose; give --position");

@@ -1,0 +1,37 @@
+// Greedy shortest-path follower, like Habitat's ShortestPathFollower: it uses
+// the agent's own discrete actions and a geodesic field to the goal. Each step
+// it aims at a look-ahead point on the steepest-descent path (the farthest
+// point up to `lookahead` metres along it that is in straight-line sight),
+// turns toward it while the heading error exceeds half a turn, else moves
+// forward; it calls stop once the geodesic distance is within `goal_radius`.
+#pragma once
+
+#include <vector>
+
+#include "feudalnav/sim/agent.hpp"
+#include "feudalnav/sim/geodesic.hpp"
+
+namespace fn::sim {
+
+struct FollowerConfig {
+  float goal_radius = 0.25f;  ///< stop when the geodesic distance to the goal is within this
+  int max_actions = 500;      ///< give up after this many actions (stop included)
+  float lookahead = 1.0f;     ///< metres along the descent path to aim at
+  AgentConfig agent;          ///< action magnitudes and collision mode (noise is ignored)
+};
+
+struct FollowerResult {
+  bool reached = false;             ///< ended with stop within goal_radius
+  std::vector<Action> actions;      ///< including the final stop when reached
+  std::vector<AgentState> poses;    ///< poses[0] = start, poses[k] = after actions[k-1]
+};
+
+/// The next action toward the field's goal from `state` (stop when arrived or
+/// when the goal is unreachable).
+Action next_action(const GeodesicField& to_goal, const AgentState& state, const FollowerConfig& config = {});
+
+/// Walks from `start` to the field's goal with next_action until stop or max_actions.
+FollowerResult follow_shortest_path(const GeodesicField& to_goal, const AgentState& start,
+                                    const FollowerConfig& config = {});
+
+}  // namespace fn::sim

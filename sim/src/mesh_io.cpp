@@ -1,0 +1,201 @@
+// Mesh files through assimp, into Habitat's frame. GLB/glTF headers are
+// checked here first so that truncated or foreign files get a precise error,
+// and so that our own exports (which carry mesh kinds, rooms and a Y-up mark
+// in glTF "extras") load back losslessly.
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "feudalnav/sim/scene_io.hpp"
+
+namespace fn::sim {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) { throw std::runtime_error(file + ": " + what); }
+
+std::string ext_of(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+/// Validates a GLB container and returns its JSON chunk (empty json for non-GLB).
+nlohmann::json glb_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open");
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  unsigned char h[20];
+  if (size < 20 || !in.read(reinterpret_cast<char*>(h), 20)) fail(path, "truncated GLB: file is only " + std::to_string(size) + " bytes");
+  auto u32 = [](const unsigned char* p) {
+    return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+           static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+  };
+  if (std::memcmp(h, "glTF", 4) != 0) fail(path, "not a GLB file (magic is not 'glTF')");
+  if (u32(h + 4) != 2) fail(path, "unsupported GLB version " + std::to_string(u32(h + 4)) + " (need 2)");
+  const std::uint32_t declared = u32(h + 8);
+  if (declared > size)
+    fail(path, "truncated GLB: header declares " + std::to_string(declared) + " bytes but the file has " +
+                   std::to_string(size));
+  const std::uint32_t json_len = u32(h + 12);
+  if (std::memcmp(h + 16, "JSON", 4) != 0) fail(path, "corrupt GLB: first chunk is not JSON");
+  if (20ull + json_len > size) fail(path, "truncated GLB: JSON chunk runs past the end of the file");
+  std::string js(json_len, '\0');
+  in.read(js.data(), json_len);
+  try {
+    return nlohmann::json::parse(js);
+  } catch (const std::exception& e) {
+    fail(path, std::string("corrupt GLB: JSON chunk does not parse: ") + e.what());
+  }
+}
+
+Texture decode_texture(const cv::Mat& bgr, const std::string& name) {
+  Texture t;
+  t.name = name;
+  t.width = bgr.cols;
+  t.height = bgr.rows;
+  t.rgb.resize(static_cast<std::size_t>(t.width) * t.height * 3);
+  for (int y = 0; y < bgr.rows; ++y)
+    for (int x = 0; x < bgr.cols; ++x) {
+      const auto c = bgr.at<cv::Vec3b>(y, x);
+      for (int k = 0; k < 3; ++k) t.rgb[(static_cast<std::size_t>(y) * t.width + x) * 3 + k] = c[2 - k];
+    }
+  return t;
+}
+
+SurfaceKind kind_from(const std::string& s) {
+  if (s == "floor") return SurfaceKind::Floor;
+  if (s == "wall") return SurfaceKind::Wall;
+  if (s == "ceiling") return SurfaceKind::Ceiling;
+  if (s == "furniture") return SurfaceKind::Furniture;
+  if (s == "decoration") return SurfaceKind::Decoration;
+  return SurfaceKind::Other;
+}
+
+}  // namespace
+
+Scene load_mesh_file(const std::string& path, MeshUp up) {
+  if (!std::filesystem::exists(path)) fail(path, "no such file");
+  if (std::filesystem::is_directory(path)) fail(path, "is a directory, not a mesh file");
+  const std::string ext = ext_of(path);
+  nlohmann::json gltf;
+  if (ext == ".glb") gltf = glb_json(path);
+  if (ext == ".gltf") {
+    std::ifstream in(path);
+    try {
+      gltf = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      fail(path, std::string("corrupt glTF: JSON does not parse: ") + e.what());
+    }
+  }
+  bool ours = false;
+  if (gltf.is_object() && gltf.contains("asset") && gltf["asset"].is_object()) {
+    const auto& a = gltf["asset"];
+    ours = a.contains("extras") && a["extras"].is_object() && a["extras"].value("feudalnav_up", "") == "y";
+  }
+  if (up == MeshUp::Auto) up = (ext == ".glb" || ext == ".gltf") && !ours ? MeshUp::ZUp : MeshUp::YUp;
+
+  Assimp::Importer imp;
+  const aiScene* as = imp.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                             aiProcess_PreTransformVertices | aiProcess_FlipUVs |
+                                             aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  if (!as || (as->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !as->mRootNode)
+    fail(path, std::string("cannot load mesh: ") + (imp.GetErrorString()[0] ? imp.GetErrorString() : "unknown assimp error"));
+
+  Scene s;
+  s.name = std::filesystem::path(path).stem().string();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  std::map<std::string, int> tex_by_path;
+  auto load_tex = [&](const std::string& tp) -> int {
+    if (auto it = tex_by_path.find(tp); it != tex_by_path.end()) return it->second;
+    cv::Mat img;
+    if (const aiTexture* et = as->GetEmbeddedTexture(tp.c_str())) {
+      if (et->mHeight == 0) {
+        cv::Mat raw(1, static_cast<int>(et->mWidth), CV_8UC1, const_cast<aiTexel*>(et->pcData));
+        img = cv::imdecode(raw, cv::IMREAD_COLOR);
+      } else {
+        img.create(static_cast<int>(et->mHeight), static_cast<int>(et->mWidth), CV_8UC3);
+        for (unsigned y = 0; y < et->mHeight; ++y)
+          for (unsigned x = 0; x < et->mWidth; ++x) {
+            const aiTexel& t = et->pcData[y * et->mWidth + x];
+            img.at<cv::Vec3b>(static_cast<int>(y), static_cast<int>(x)) = cv::Vec3b(t.b, t.g, t.r);
+          }
+      }
+    } else {
+      const std::filesystem::path p = std::filesystem::path(tp).is_absolute() ? std::filesystem::path(tp)
+                                                                                : std::filesystem::path(dir) / tp;
+      img = cv::imread(p.string(), cv::IMREAD_COLOR);
+    }
+    // A missing or unreadable texture falls back to the material colour, as viewers do.
+    const int id = img.empty() ? -1 : static_cast<int>(s.textures.size());
+    if (!img.empty()) s.textures.push_back(decode_texture(img, tp));
+    tex_by_path[tp] = id;
+    return id;
+  };
+  for (unsigned i = 0; i < as->mNumMaterials; ++i) {
+    const aiMaterial* am = as->mMaterials[i];
+    Material m;
+    aiString name;
+    m.name = am->Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? name.C_Str() : "material" + std::to_string(i);
+    aiColor4D c;
+    if (am->Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+      m.albedo = {c.r, c.g, c.b};
+    aiString tp;
+    if (am->GetTexture(aiTextureType_BASE_COLOR, 0, &tp) == AI_SUCCESS ||
+        am->GetTexture(aiTextureType_DIFFUSE, 0, &tp) == AI_SUCCESS)
+      m.texture = load_tex(tp.C_Str());
+    s.materials.push_back(m);
+  }
+  if (s.materials.empty()) s.materials.emplace_back();
+  // Our own exports carry kind/room per mesh and the room list.
+  std::map<std::string, std::pair<SurfaceKind, int>> extras;
+  if (ours && gltf.contains("meshes"))
+    for (const auto& gm : gltf["meshes"])
+      if (gm.contains("name") && gm.contains("extras") && gm["extras"].is_object())
+        extras[gm["name"].get<std::string>()] = {kind_from(gm["extras"].value("kind", "")), gm["extras"].value("room", -1)};
+  if (ours && gltf["asset"]["extras"].contains("rooms"))
+    for (const auto& r : gltf["asset"]["extras"]["rooms"])
+      s.rooms.push_back(Room{r.value("type", ""), {r.value("x0", 0.0f), r.value("z0", 0.0f)}, {r.value("x1", 0.0f), r.value("z1", 0.0f)}});
+
+  for (unsigned i = 0; i < as->mNumMeshes; ++i) {
+    const aiMesh* am = as->mMeshes[i];
+    if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || am->mNumFaces == 0) continue;
+    Mesh m;
+    m.name = am->mName.C_Str();
+    m.material = am->mMaterialIndex < s.materials.size() ? static_cast<int>(am->mMaterialIndex) : 0;
+    if (auto it = extras.find(m.name); it != extras.end()) std::tie(m.kind, m.room) = it->second;
+    m.positions.reserve(am->mNumVertices);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const aiVector3D& p = am->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail(path, "mesh '" + m.name + "' has a non-finite vertex");
+      m.positions.push_back(up == MeshUp::ZUp ? Eigen::Vector3f(p.x, p.z, -p.y) : Eigen::Vector3f(p.x, p.y, p.z));
+    }
+    if (am->HasTextureCoords(0)) {
+      m.uvs.reserve(am->mNumVertices);
+      for (unsigned v = 0; v < am->mNumVertices; ++v) m.uvs.emplace_back(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
+    }
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= am->mNumVertices) fail(path, "mesh '" + m.name + "' has an index out of range");
+        m.indices.push_back(face.mIndices[k]);
+      }
+    }
+    s.meshes.push_back(std::move(m));
+  }
+  if (s.triangle_count() == 0) fail(path, "contains no triangles");
+  return s;
+}
+
+}  // namespace fn::sim

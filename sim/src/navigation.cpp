@@ -1,0 +1,325 @@
+// NavGrid construction from rays, islands, snapping and sampling.
+#include "feudalnav/sim/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "feudalnav/sim/raycast.hpp"
+
+namespace fn::sim {
+
+namespace {
+
+struct ColumnHit {
+  float y;
+  bool walkable;
+};
+
+constexpr int kMaxHitsPerRay = 64;
+
+}  // namespace
+
+Eigen::Vector2i NavGrid::cell_of(float x, float z) const {
+  return {static_cast<int>(std::floor((x - origin_.x()) / cell_)), static_cast<int>(std::floor((z - origin_.y()) / cell_))};
+}
+
+Eigen::Vector3f NavGrid::cell_center(int i, int j) const {
+  return {origin_.x() + (static_cast<float>(i) + 0.5f) * cell_, floor_y(i, j),
+          origin_.y() + (static_cast<float>(j) + 0.5f) * cell_};
+}
+
+bool NavGrid::is_navigable(float x, float z) const {
+  if (!std::isfinite(x) || !std::isfinite(z)) return false;
+  const Eigen::Vector2i c = cell_of(x, z);
+  return navigable_cell(c.x(), c.y());
+}
+
+float NavGrid::floor_height(float x, float z) const {
+  const Eigen::Vector2i c = cell_of(x, z);
+  return floor_y(c.x(), c.y());
+}
+
+int NavGrid::island_of(float x, float z) const {
+  if (!std::isfinite(x) || !std::isfinite(z)) return -1;
+  const Eigen::Vector2i c = cell_of(x, z);
+  return island_of_cell(c.x(), c.y());
+}
+
+float NavGrid::island_radius(int island) const {
+  return island >= 0 && island < island_count() ? island_radius_[static_cast<std::size_t>(island)] : 0.0f;
+}
+
+std::size_t NavGrid::island_cell_count(int island) const {
+  return island >= 0 && island < island_count() ? island_cells_[static_cast<std::size_t>(island)] : 0;
+}
+
+std::size_t NavGrid::navigable_cell_count() const {
+  std::size_t n = 0;
+  for (std::size_t c : island_cells_) n += c;
+  return n;
+}
+
+std::optional<Eigen::Vector3f> NavGrid::snap(const Eigen::Vector3f& p, float max_distance) const {
+  if (!p.allFinite()) return std::nullopt;
+  if (is_navigable(p.x(), p.z())) return Eigen::Vector3f(p.x(), floor_height(p.x(), p.z()), p.z());
+  const Eigen::Vector2i c = cell_of(p.x(), p.z());
+  const int r = static_cast<int>(std::ceil(max_distance / cell_)) + 1;
+  float best = std::numeric_limits<float>::infinity();
+  std::optional<Eigen::Vector3f> out;
+  for (int dj = -r; dj <= r; ++dj)
+    for (int di = -r; di <= r; ++di) {
+      const int i = c.x() + di, j = c.y() + dj;
+      if (!navigable_cell(i, j)) continue;
+      const Eigen::Vector3f q = cell_center(i, j);
+      const float d = std::hypot(q.x() - p.x(), q.z() - p.z());
+      if (d <= max_distance && d < best) {
+        best = d;
+        out = q;
+      }
+    }
+  return out;
+}
+
+std::optional<Eigen::Vector3f> NavGrid::sample_navigable(std::mt19937_64& rng, float min_island_radius) const {
+  // Rejection sampling over the grid first (cheap when most area qualifies), then an exact fallback.
+  std::uniform_int_distribution<int> pick_i(0, std::max(0, width_ - 1)), pick_j(0, std::max(0, height_ - 1));
+  std::uniform_real_distribution<float> jitter(0.0f, 1.0f);
+  auto point_in = [&](int i, int j) {
+    const float x = origin_.x() + (static_cast<float>(i) + jitter(rng)) * cell_;
+    const float z = origin_.y() + (static_cast<float>(j) + jitter(rng)) * cell_;
+    return Eigen::Vector3f(x, floor_y(i, j), z);
+  };
+  if (width_ <= 0 || height_ <= 0) return std::nullopt;
+  for (int attempt = 0; attempt < 4000; ++attempt) {
+    const int i = pick_i(rng), j = pick_j(rng);
+    const int isl = island_of_cell(i, j);
+    if (isl >= 0 && island_radius(isl) >= min_island_radius) return point_in(i, j);
+  }
+  std::vector<int> candidates;
+  for (int k = 0; k < width_ * height_; ++k)
+    if (island_[static_cast<std::size_t>(k)] >= 0 && island_radius(island_[static_cast<std::size_t>(k)]) >= min_island_radius)
+      candidates.push_back(k);
+  if (candidates.empty()) return std::nullopt;
+  const int k = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
+  return point_in(k % width_, k / width_);
+}
+
+void NavGrid::compute_islands() {
+  const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  island_.assign(n, -1);
+  island_radius_.clear();
+  island_cells_.clear();
+  std::vector<int> stack, members;
+  for (int start = 0; start < static_cast<int>(n); ++start) {
+    if (states_[static_cast<std::size_t>(start)] != CellState::Navigable || island_[static_cast<std::size_t>(start)] >= 0)
+      continue;
+    const int id = static_cast<int>(island_radius_.size());
+    members.clear();
+    stack.assign(1, start);
+    island_[static_cast<std::size_t>(start)] = id;
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      members.push_back(k);
+      const int i = k % width_, j = k / width_;
+      const int ni[4] = {i - 1, i + 1, i, i}, nj[4] = {j, j, j - 1, j + 1};
+      for (int q = 0; q < 4; ++q) {
+        if (!navigable_cell(ni[q], nj[q])) continue;
+        const int m = index(ni[q], nj[q]);
+        if (island_[static_cast<std::size_t>(m)] >= 0) continue;
+        island_[static_cast<std::size_t>(m)] = id;
+        stack.push_back(m);
+      }
+    }
+    // Habitat: centre = mean of the island's points, radius = max distance to them.
+    Eigen::Vector3d centre(0, 0, 0);
+    for (int k : members) centre += cell_center(k % width_, k / width_).cast<double>();
+    centre /= static_cast<double>(members.size());
+    double r = 0.0;
+    for (int k : members) r = std::max(r, (cell_center(k % width_, k / width_).cast<double>() - centre).norm());
+    island_radius_.push_back(static_cast<float>(r));
+    island_cells_.push_back(members.size());
+  }
+}
+
+NavGrid NavGrid::from_cells(int width, int height, float cell_size, Eigen::Vector2f origin_xz,
+                            std::vector<CellState> states, std::vector<float> floor_y, const NavGridConfig& config) {
+  if (width <= 0 || height <= 0 || !(cell_size > 0.0f))
+    throw std::runtime_error("NavGrid::from_cells: bad dimensions or cell size");
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (states.size() != n) throw std::runtime_error("NavGrid::from_cells: states has the wrong size");
+  if (floor_y.empty()) floor_y.assign(n, 0.0f);
+  if (floor_y.size() != n) throw std::runtime_error("NavGrid::from_cells: floor_y has the wrong size");
+  NavGrid g;
+  g.config_ = config;
+  g.config_.cell_size = cell_size;
+  g.width_ = width;
+  g.height_ = height;
+  g.cell_ = cell_size;
+  g.origin_ = origin_xz;
+  g.states_ = std::move(states);
+  g.floor_y_ = std::move(floor_y);
+  g.compute_islands();
+  return g;
+}
+
+NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
+  if (!(cfg.cell_size > 0.0f) || !(cfg.agent_radius >= 0.0f) || !(cfg.agent_height > cfg.max_climb) ||
+      !(cfg.max_climb >= 0.0f))
+    throw std::runtime_error("NavGrid::build: bad configuration (cell_size > 0, radius >= 0, height > max_climb >= 0)");
+  const Scene& scene = rays.scene();
+  Eigen::Vector3f lo, hi;
+  scene.bounds(lo, hi);
+  if (!(lo.x() <= hi.x())) throw std::runtime_error("NavGrid::build: scene '" + scene.name + "' is empty");
+  const float cs = cfg.cell_size;
+  const float margin = 2.0f * cs;
+  NavGrid g;
+  g.config_ = cfg;
+  g.cell_ = cs;
+  g.origin_ = Eigen::Vector2f(lo.x() - margin, lo.z() - margin);
+  g.width_ = static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * margin) / cs));
+  g.height_ = static_cast<int>(std::ceil((hi.z() - lo.z() + 2 * margin) / cs));
+  if (static_cast<double>(g.width_) * g.height_ > 64e6)
+    throw std::runtime_error("NavGrid::build: scene '" + scene.name + "' needs more than 64M cells; use a larger cell size");
+  const std::size_t n = static_cast<std::size_t>(g.width_) * static_cast<std::size_t>(g.height_);
+  g.states_.assign(n, CellState::Void);
+  g.floor_y_.assign(n, 0.0f);
+
+  bool has_floor_meshes = false;
+  for (const Mesh& m : scene.meshes) has_floor_meshes |= (m.kind == SurfaceKind::Floor && !m.indices.empty());
+  const float min_ny = std::cos(cfg.max_slope_deg * 3.14159265f / 180.0f);
+  const float top = hi.y() + 1.0f;
+  const Eigen::Vector3f down(0, -1, 0);
+
+  // 1. Vertical rays: floor height and head room per cell.
+  std::vector<ColumnHit> hits;
+  std::vector<int> order;
+  for (int j = 0; j < g.height_; ++j)
+    for (int i = 0; i < g.width_; ++i) {
+      const Eigen::Vector3f c = g.cell_center(i, j);
+      const Eigen::Vector3f origin(c.x(), top, c.z());
+      hits.clear();
+      float t = 0.0f;
+      for (int k = 0; k < kMaxHitsPerRay; ++k) {
+        const RayHit h = rays.intersect(origin, down, t);
+        if (!h.hit) break;
+        const Mesh& m = scene.meshes[static_cast<std::size_t>(h.mesh)];
+        const bool walkable = has_floor_meshes ? m.kind == SurfaceKind::Floor : std::abs(h.normal.y()) >= min_ny;
+        hits.push_back({top - h.t, walkable});
+        t = h.t + 1e-4f;
+      }
+      // Choose the walking surface: among walkable hits (lowest first, or nearest to
+      // floor_level first), the first with head room; a floor covered by a solid
+      // block (e.g. the ground under a raised platform) is skipped.
+      order.clear();
+      for (int k = 0; k < static_cast<int>(hits.size()); ++k)
+        if (hits[static_cast<std::size_t>(k)].walkable) order.push_back(k);
+      if (order.empty()) continue;
+      std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const float ya = hits[static_cast<std::size_t>(a)].y, yb = hits[static_cast<std::size_t>(b)].y;
+        return cfg.floor_level ? std::abs(ya - *cfg.floor_level) < std::abs(yb - *cfg.floor_level) : ya < yb;
+      });
+      auto head_blocked = [&](float fy) {
+        for (const ColumnHit& h : hits) {
+          const float dy = h.y - fy;
+          if (dy > cfg.max_climb + 1e-4f && dy < cfg.agent_height) return true;
+        }
+        return false;
+      };
+      int best = order.front();
+      for (int k : order)
+        if (!head_blocked(hits[static_cast<std::size_t>(k)].y)) {
+          best = k;
+          break;
+        }
+      const float fy = hits[static_cast<std::size_t>(best)].y;
+      const bool blocked = head_blocked(fy);
+      // Thin things lying on the floor (rugs, thresholds) within max_climb are walked over.
+      float stand = fy;
+      for (const ColumnHit& h : hits)
+        if (h.y > stand && h.y - fy <= cfg.max_climb + 1e-4f && h.walkable) stand = h.y;
+      const std::size_t idx = static_cast<std::size_t>(g.index(i, j));
+      g.floor_y_[idx] = stand;
+      g.states_[idx] = blocked ? CellState::Blocked : CellState::NearObstacle;
+    }
+
+  // 2. Horizontal rays along every row and column of cell centres, at several
+  //    body heights: they catch thin vertical geometry the vertical rays miss.
+  float fmin = std::numeric_limits<float>::infinity(), fmax = -fmin;
+  for (std::size_t k = 0; k < n; ++k)
+    if (g.states_[k] != CellState::Void) {
+      fmin = std::min(fmin, g.floor_y_[k]);
+      fmax = std::max(fmax, g.floor_y_[k]);
+    }
+  if (std::isfinite(fmin)) {
+    std::vector<float> levels;
+    const float y0 = fmin + cfg.max_climb + 0.03f, y1 = fmax + cfg.agent_height - 0.03f;
+    const int nl = std::clamp(static_cast<int>(std::ceil((y1 - y0) / 0.25f)) + 1, 2, 16);
+    for (int l = 0; l < nl; ++l) levels.push_back(y0 + (y1 - y0) * static_cast<float>(l) / static_cast<float>(nl - 1));
+    auto mark = [&](const Eigen::Vector3f& p) {
+      const Eigen::Vector2i c = g.cell_of(p.x(), p.z());
+      if (!g.in_bounds(c.x(), c.y())) return;
+      const std::size_t idx = static_cast<std::size_t>(g.index(c.x(), c.y()));
+      if (g.states_[idx] == CellState::Void) return;
+      const float dy = p.y() - g.floor_y_[idx];
+      if (dy > cfg.max_climb && dy < cfg.agent_height) g.states_[idx] = CellState::Blocked;
+    };
+    auto trace = [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float len) {
+      float t = 0.0f;
+      for (int k = 0; k < 4096; ++k) {
+        const RayHit h = rays.intersect(origin, dir, t, len);
+        if (!h.hit) break;
+        mark(origin + h.t * dir);
+        t = h.t + 1e-4f;
+      }
+    };
+    const float len_x = static_cast<float>(g.width_) * cs, len_z = static_cast<float>(g.height_) * cs;
+    for (float y : levels) {
+      for (int j = 0; j < g.height_; ++j)
+        trace(Eigen::Vector3f(g.origin_.x(), y, g.origin_.y() + (static_cast<float>(j) + 0.5f) * cs),
+              Eigen::Vector3f(1, 0, 0), len_x);
+      for (int i = 0; i < g.width_; ++i)
+        trace(Eigen::Vector3f(g.origin_.x() + (static_cast<float>(i) + 0.5f) * cs, y, g.origin_.y()),
+              Eigen::Vector3f(0, 0, 1), len_z);
+    }
+  }
+
+  // 3. Ledges: neighbours whose floors differ by more than max_climb block each other.
+  std::vector<char> ledge(n, 0);
+  for (int j = 0; j < g.height_; ++j)
+    for (int i = 0; i < g.width_; ++i) {
+      const std::size_t a = static_cast<std::size_t>(g.index(i, j));
+      if (g.states_[a] == CellState::Void) continue;
+      const int ni[2] = {i + 1, i}, nj[2] = {j, j + 1};
+      for (int q = 0; q < 2; ++q) {
+        if (!g.in_bounds(ni[q], nj[q])) continue;
+        const std::size_t b = static_cast<std::size_t>(g.index(ni[q], nj[q]));
+        if (g.states_[b] == CellState::Void) continue;
+        if (std::abs(g.floor_y_[a] - g.floor_y_[b]) > cfg.max_climb) ledge[a] = ledge[b] = 1;
+      }
+    }
+  for (std::size_t k = 0; k < n; ++k)
+    if (ledge[k]) g.states_[k] = CellState::Blocked;
+
+  // 4. Clearance: exact Euclidean distance from each free cell to the nearest blocked or void cell.
+  cv::Mat free_mask(g.height_, g.width_, CV_8UC1);
+  for (int j = 0; j < g.height_; ++j)
+    for (int i = 0; i < g.width_; ++i)
+      free_mask.at<unsigned char>(j, i) = g.states_[static_cast<std::size_t>(g.index(i, j))] == CellState::NearObstacle ? 1 : 0;
+  cv::Mat dist;
+  cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const float need = (cfg.agent_radius + 0.5f * cs) / cs - 1e-3f;
+  for (int j = 0; j < g.height_; ++j)
+    for (int i = 0; i < g.width_; ++i) {
+      const std::size_t idx = static_cast<std::size_t>(g.index(i, j));
+      if (g.states_[idx] == CellState::NearObstacle && dist.at<float>(j, i) >= need) g.states_[idx] = CellState::Navigable;
+    }
+  g.compute_islands();
+  return g;
+}
+
+}  // namespace fn::sim

@@ -1,0 +1,3 @@
+image: does_not_exist.pgm
+resolution: 0.05
+origin: [0, 0, 0]

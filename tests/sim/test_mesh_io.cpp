@@ -1,0 +1,120 @@
+// glTF/GLB and OBJ: export and load back through assimp; Habitat's frame for
+// Z-up files; corrupt files give errors that name the file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "feudalnav/sim/house_generator.hpp"
+#include "feudalnav/sim/mesh_builder.hpp"
+#include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/renderer.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+
+using namespace fn::sim;
+
+namespace {
+std::string tmp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "feudalnav_mesh_io_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+std::string data(const std::string& name) { return std::string(FEUDALNAV_TEST_DATA) + "/" + name; }
+
+void expect_same_bounds(const Scene& a, const Scene& b, float tol) {
+  Eigen::Vector3f alo, ahi, blo, bhi;
+  a.bounds(alo, ahi);
+  b.bounds(blo, bhi);
+  EXPECT_TRUE(alo.isApprox(blo, tol) || (alo - blo).norm() < tol) << alo.transpose() << " vs " << blo.transpose();
+  EXPECT_TRUE((ahi - bhi).norm() < tol) << ahi.transpose() << " vs " << bhi.transpose();
+}
+
+void expect_error_naming(const std::string& path, const std::string& what) {
+  try {
+    load_scene(path);
+    FAIL() << path << " loaded without error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  }
+}
+}  // namespace
+
+TEST(MeshIo, GlbRoundTripOfAHouse) {
+  const Scene house = generate_house(split_seed("test", 1));
+  const std::string path = tmp_path("house.glb");
+  export_glb(house, path);
+  const Scene back = load_mesh_file(path);  // ours: Y-up, no rotation
+  EXPECT_EQ(back.triangle_count(), house.triangle_count());
+  expect_same_bounds(house, back, 1e-4f);
+  EXPECT_EQ(back.rooms.size(), house.rooms.size());
+  int floors = 0, textured = 0;
+  for (const Mesh& m : back.meshes) floors += m.kind == SurfaceKind::Floor;
+  for (const Material& m : back.materials) textured += m.texture >= 0;
+  EXPECT_EQ(floors, static_cast<int>(house.rooms.size()));
+  EXPECT_GT(textured, 10);  // posters and baked procedural materials came back as images
+}
+
+TEST(MeshIo, GlbRoundTripRendersTheSameDepth) {
+  Mesh m;
+  add_box(m, {-1, 0, -4}, {1, 2, -3});
+  const Scene s = single_mesh_scene(m);
+  const std::string path = tmp_path("box.glb");
+  export_glb(s, path);
+  auto back = load_scene(path);
+  CameraConfig cfg{64, 48};
+  const auto d0 = Renderer(std::make_shared<RayScene>(std::make_shared<Scene>(s)), cfg).render(Pose{}).depth;
+  const auto d1 = Renderer(std::make_shared<RayScene>(back), cfg).render(Pose{}).depth;
+  for (std::size_t i = 0; i < d0.size(); ++i) ASSERT_NEAR(d0[i], d1[i], 1e-4f);
+}
+
+TEST(MeshIo, ObjRoundTrip) {
+  const Scene house = generate_house(split_seed("test", 2));
+  const std::string path = tmp_path("house.obj");
+  export_obj(house, path);
+  EXPECT_TRUE(std::filesystem::exists(tmp_path("house.mtl")));
+  const Scene back = load_mesh_file(path);
+  EXPECT_EQ(back.triangle_count(), house.triangle_count());
+  expect_same_bounds(house, back, 1e-3f);
+}
+
+TEST(MeshIo, ZUpGltfLoadsInHabitatFrame) {
+  // The file's apex is 2 m along +Z ("up" in Gibson files): in Habitat's frame it is 2 m along +Y.
+  const Scene s = load_mesh_file(data("zup_triangle.gltf"));
+  Eigen::Vector3f lo, hi;
+  s.bounds(lo, hi);
+  EXPECT_NEAR(hi.y(), 2.0f, 1e-6f);
+  EXPECT_NEAR(lo.z(), 0.0f, 1e-6f);
+  EXPECT_NEAR(hi.z(), 0.0f, 1e-6f);
+  const Scene raw = load_mesh_file(data("zup_triangle.gltf"), MeshUp::YUp);
+  raw.bounds(lo, hi);
+  EXPECT_NEAR(hi.z(), 2.0f, 1e-6f);
+}
+
+TEST(MeshIo, CorruptFilesGiveClearErrors) {
+  expect_error_naming(data("truncated.glb"), "truncated GLB");
+  expect_error_naming(data("not_a_glb.glb"), "not a GLB");
+  expect_error_naming(data("missing.glb"), "no such file");
+  // A real export cut in half.
+  Mesh m;
+  add_box(m, {0, 0, 0}, {1, 1, 1});
+  const std::string full = tmp_path("cut.glb");
+  export_glb(single_mesh_scene(m), full);
+  std::string bytes;
+  {
+    std::ifstream in(full, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  {
+    std::ofstream out(full, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  }
+  expect_error_naming(full, "truncated GLB");
+  const std::string junk = tmp_path("junk.obj");
+  {
+    std::ofstream out(junk);
+    out << "this is not\nan obj file at all\n";
+  }
+  expect_error_naming(junk, junk);
+}

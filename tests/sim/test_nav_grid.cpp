@@ -1,0 +1,100 @@
+// NavGrid: floors, walls, clearance, islands, snapping, sampling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "nav_test_scenes.hpp"
+
+using namespace fn::sim;
+using namespace fn::sim::test;
+
+TEST(NavGrid, OpenRoomInteriorIsNavigableAndWallsKeepClearance) {
+  auto s = std::make_shared<Scene>();
+  add_room(*s, 0, 0, 4, 4);
+  Built b = build(s);
+  const NavGrid& g = b.grid;
+  EXPECT_TRUE(g.is_navigable(2.0f, 2.0f));
+  EXPECT_TRUE(g.is_navigable(0.3f, 0.3f));
+  // Wall inner faces are at 0.05 and 3.95; radius 0.1 and cell 0.05: no navigable point is closer
+  // than radius - cell / 2 to a wall, and every point at radius + cell is navigable.
+  for (float d : {0.0f, 0.03f, 0.06f, 0.074f}) {
+    EXPECT_FALSE(g.is_navigable(0.05f + d, 2.0f)) << d;
+    EXPECT_FALSE(g.is_navigable(2.0f, 3.95f - d)) << d;
+  }
+  EXPECT_TRUE(g.is_navigable(0.05f + 0.151f, 2.0f));
+  EXPECT_TRUE(g.is_navigable(2.0f, 3.95f - 0.151f));
+  EXPECT_FALSE(g.is_navigable(-1.0f, 2.0f));
+  EXPECT_FALSE(g.is_navigable(NAN, 2.0f));
+  EXPECT_EQ(g.island_count(), 1);
+  // A square island of side ~3.6 m: Habitat's radius = centroid to farthest cell ~ half the diagonal.
+  const float r = g.island_radius(g.island_of(2, 2));
+  EXPECT_NEAR(r, 3.65f * std::sqrt(2.0f) / 2, 0.1f);
+  EXPECT_NEAR(g.floor_height(2, 2), 0.0f, 1e-5f);
+}
+
+TEST(NavGrid, FurnitureBlocksAndLowObjectsAreWalkedOver) {
+  auto s = std::make_shared<Scene>();
+  add_room(*s, 0, 0, 6, 6);
+  add_box(*s, {1, 0, 1}, {2, 0.75f, 2}, SurfaceKind::Furniture);   // a table-height block
+  add_box(*s, {4, 0, 4}, {5, 0.1f, 5}, SurfaceKind::Decoration);  // a 10 cm platform (below max_climb)
+  add_box(*s, {3, 1.0f, 1}, {4, 1.2f, 2}, SurfaceKind::Furniture); // a floating shelf at head height
+  Built b = build(s);
+  EXPECT_FALSE(b.grid.is_navigable(1.5f, 1.5f));
+  EXPECT_FALSE(b.grid.is_navigable(2.05f, 1.5f));  // within the radius of the table
+  EXPECT_TRUE(b.grid.is_navigable(2.3f, 1.5f));
+  EXPECT_TRUE(b.grid.is_navigable(4.5f, 4.5f));
+  EXPECT_FALSE(b.grid.is_navigable(3.5f, 1.5f));  // no head room
+}
+
+TEST(NavGrid, ThinWallWithoutThicknessStillBlocks) {
+  auto s = std::make_shared<Scene>();
+  add_room(*s, 0, 0, 6, 4);
+  add_quad(*s, SurfaceKind::Wall, {3.02f, 0, 0}, {3.02f, 2.5f, 0}, {3.02f, 2.5f, 4}, {3.02f, 0, 4});
+  Built b = build(s);
+  EXPECT_EQ(b.grid.island_count(), 2);
+  EXPECT_NE(b.grid.island_of(1, 2), b.grid.island_of(5, 2));
+  EXPECT_FALSE(b.grid.is_navigable(3.02f, 2.0f));
+}
+
+TEST(NavGrid, RaisedFloorBeyondMaxClimbIsSeparated) {
+  auto s = std::make_shared<Scene>();
+  add_room(*s, 0, 0, 8, 4);
+  add_box(*s, {4, 0, 0}, {8, 0.4f, 4}, SurfaceKind::Floor);  // a raised floor slab: a 40 cm step
+  Built b = build(s);
+  ASSERT_TRUE(b.grid.is_navigable(6, 2));
+  EXPECT_NEAR(b.grid.floor_height(6, 2), 0.4f, 1e-4f);
+  EXPECT_NE(b.grid.island_of(2, 2), b.grid.island_of(6, 2));
+  // With a 0.5 m climb it is one island.
+  NavGridConfig cfg;
+  cfg.max_climb = 0.5f;
+  Built c = build(s, cfg);
+  EXPECT_EQ(c.grid.island_of(2, 2), c.grid.island_of(6, 2));
+}
+
+TEST(NavGrid, SnapAndSeededSampling) {
+  Built b = build(split_room(false));
+  const NavGrid& g = b.grid;
+  auto p = g.snap({3.0f, 5.0f, 2.0f}, 0.5f);
+  ASSERT_TRUE(p);
+  EXPECT_TRUE(g.is_navigable(*p));
+  EXPECT_FALSE(g.snap({3.0f, 0.0f, 2.0f}, 0.05f));
+  std::mt19937_64 r1(7), r2(7);
+  for (int k = 0; k < 200; ++k) {
+    auto a = g.sample_navigable(r1, 1.0f), c = g.sample_navigable(r2, 1.0f);
+    ASSERT_TRUE(a && c);
+    EXPECT_EQ(*a, *c);
+    EXPECT_TRUE(g.is_navigable(*a));
+    EXPECT_GE(g.island_radius(g.island_of(a->x(), a->z())), 1.0f);
+  }
+  std::mt19937_64 r3(1);
+  EXPECT_FALSE(g.sample_navigable(r3, 50.0f));
+}
+
+TEST(NavGrid, FromCells) {
+  std::vector<CellState> cells(10 * 5, CellState::Navigable);
+  for (int j = 0; j < 5; ++j) cells[static_cast<std::size_t>(j * 10 + 5)] = CellState::Blocked;
+  NavGrid g = NavGrid::from_cells(10, 5, 0.1f, {0, 0}, cells);
+  EXPECT_EQ(g.island_count(), 2);
+  EXPECT_THROW(NavGrid::from_cells(10, 5, 0.1f, {0, 0}, std::vector<CellState>(3)), std::runtime_error);
+}

@@ -1,0 +1,76 @@
+// ROS map_server maps: frames, extrusion, round trip and corrupt inputs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "feudalnav/sim/occupancy_map.hpp"
+#include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+
+using namespace fn::sim;
+
+namespace {
+std::string data(const std::string& name) { return std::string(FEUDALNAV_TEST_DATA) + "/" + name; }
+}  // namespace
+
+TEST(OccupancyMap, ReadsMapServerSemantics) {
+  const OccupancyMap m = read_occupancy_map(data("small_map.yaml"));
+  EXPECT_EQ(m.width, 20);
+  EXPECT_EQ(m.height, 12);
+  EXPECT_FLOAT_EQ(m.resolution, 0.25f);
+  EXPECT_EQ(m.cells[0], 100);                // black border: occupied
+  EXPECT_EQ(m.cells[5 * 20 + 5], 0);         // near-white: free
+  EXPECT_EQ(m.cells[3 * 20 + 15], -1);       // 205 grey: unknown
+}
+
+TEST(OccupancyMap, ExtrudedWallsSitWhereTheMapSays) {
+  auto scene = load_scene(data("small_map.yaml"));
+  RayScene rs(scene);
+  // Map centre (1.5, 3.5) in map x/y is Habitat (1.5, -3.5) in x/z.
+  const Eigen::Vector3f c(1.5f, 1.0f, -3.5f);
+  EXPECT_NEAR(rs.intersect(c, {1, 0, 0}).t, 2.25f, 1e-4f);   // wall at map x = 3.75
+  EXPECT_NEAR(rs.intersect(c, {0, 0, -1}).t, 1.25f, 1e-4f);  // wall at map y = 4.75 -> z = -4.75
+  EXPECT_NEAR(rs.intersect(c, {0, -1, 0}).t, 1.0f, 1e-5f);   // floor at y = 0
+  EXPECT_NEAR(rs.intersect(c, {0, 1, 0}).t, 1.4f, 1e-5f);    // ceiling at the YAML's wall_height 2.4
+  EXPECT_FALSE(rs.intersect({3.0f, 1.0f, -4.1f}, {0, -1, 0}).hit);  // unknown cells: no floor
+}
+
+TEST(OccupancyMap, WriteReadRoundTrip) {
+  OccupancyMap m;
+  m.width = 7;
+  m.height = 5;
+  m.resolution = 0.1f;
+  m.origin_x = -0.3f;
+  m.origin_y = 1.2f;
+  m.cells.assign(35, 0);
+  m.cells[3] = 100;
+  m.cells[20] = -1;
+  const auto dir = std::filesystem::temp_directory_path() / "feudalnav_map_test";
+  std::filesystem::create_directories(dir);
+  write_occupancy_map(m, (dir / "m.yaml").string());
+  const OccupancyMap back = read_occupancy_map((dir / "m.yaml").string());
+  EXPECT_EQ(back.cells, m.cells);
+  EXPECT_FLOAT_EQ(back.resolution, 0.1f);
+  EXPECT_FLOAT_EQ(back.origin_x, -0.3f);
+  EXPECT_FLOAT_EQ(back.origin_y, 1.2f);
+}
+
+TEST(OccupancyMap, CorruptInputsNameTheFileAndTheProblem) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"map_no_resolution.yaml", "missing required key 'resolution'"},
+      {"map_bad_header.yaml", "bad PGM header"},
+      {"map_truncated.yaml", "truncated PGM"},
+      {"map_missing_image.yaml", "does_not_exist.pgm"},
+      {"no_such_map.yaml", "no such file"},
+  };
+  for (const auto& [file, what] : cases) {
+    try {
+      load_scene(data(file));
+      FAIL() << file << " loaded";
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(what), std::string::npos) << msg;
+      EXPECT_TRUE(msg.find(file) != std::string::npos || msg.find(".pgm") != std::string::npos) << msg;
+    }
+  }
+}

@@ -1,0 +1,124 @@
+// `feudalnav gen-episodes`: the NRNS-protocol image-goal test episodes of a split,
+// one NRNS/Habitat file per category: OUT/{path_type}_{difficulty}.json.gz.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/navigation.hpp"
+#include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int run_gen_episodes(const std::vector<std::string>& argv) {
+  return fn::tools::guarded("gen-episodes", [&] {
+    fn::tools::Args args(
+        "feudalnav gen-episodes [options]",
+        "Generates image-goal test episodes with the NRNS protocol (REFERENCE.md) on every house of a\n"
+        "split and writes OUT/{straight,curved}_{easy,medium,hard}.json.gz in the NRNS/Habitat format.\n"
+        "--per-category is the total per category over all houses, shared evenly; what a house cannot\n"
+        "give (a small house has few long straight paths) is carried over to the next houses.\n"
+        "--protocol paper (default): straight if geodesic/euclid < 1.2 and heading change < 45 deg,\n"
+        "difficulty by euclidean distance [1.5,3), [3,5), [5,10) m. --protocol code: the NRNS code's\n"
+        "<= 35 deg and difficulty by geodesic distance < 3, [3,5), >= 5 m. Progress goes to stderr.");
+    args.option("split", "train, val or test (or a single scene spec with --scene)", "test")
+        .option("scene", "one scene spec or file instead of a split (e.g. gen:test/3, house.glb)")
+        .option("out", "output directory (default data/episodes/<split>)")
+        .option("per-category", "episodes per category over all houses", "1000")
+        .option("seed", "random seed", "0")
+        .option("protocol", "paper or code", "paper")
+        .option("houses", "use only the first N houses of the split")
+        .option("max-paths", "start/goal paths tried per house at most", "20000")
+        .option("cell", "navigation grid cell size, metres", "0.05");
+    if (!args.parse(argv)) return 0;
+    fn::sim::EpisodeProtocol protocol;
+    try {
+      protocol = fn::sim::EpisodeProtocol::from_name(args.get("protocol"));
+    } catch (const std::exception& e) {
+      throw fn::tools::UsageError(e.what());
+    }
+    std::vector<std::string> specs;
+    const std::string split = args.get("split");
+    if (args.has("scene")) {
+      specs.push_back(args.get("scene"));
+    } else {
+      try {
+        specs = fn::sim::list_scene_specs(split);
+      } catch (const std::exception& e) {
+        throw fn::tools::UsageError(std::string("--split: ") + e.what());
+      }
+    }
+    if (args.has("houses")) {
+      const int n = args.get_int("houses");
+      if (n <= 0) throw fn::tools::UsageError("--houses must be positive");
+      if (static_cast<std::size_t>(n) < specs.size()) specs.resize(static_cast<std::size_t>(n));
+    }
+    const int per_category = args.get_int("per-category");
+    if (per_category <= 0) throw fn::tools::UsageError("--per-category must be positive");
+    const long long seed = std::stoll(args.get("seed"));
+    const int max_paths = args.get_int("max-paths");
+    fn::sim::NavGridConfig grid_cfg;
+    grid_cfg.cell_size = static_cast<float>(args.get_double("cell"));
+    const std::filesystem::path out = args.has("out") ? std::filesystem::path(args.get("out"))
+                                                      : std::filesystem::path("data/episodes") / split;
+    std::filesystem::create_directories(out);
+
+    std::array<std::vector<fn::sim::Episode>, 6> by_cat;
+    std::array<int, 6> remaining;
+    remaining.fill(per_category);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t h = 0; h < specs.size(); ++h) {
+      const auto th = std::chrono::steady_clock::now();
+      const std::string& spec = specs[h];
+      auto scene = fn::sim::load_scene(spec);
+      const fn::sim::RayScene rays(scene);
+      const fn::sim::NavGrid grid = fn::sim::NavGrid::build(rays, grid_cfg);
+      const double grid_s = seconds_since(th);
+      const int houses_left = static_cast<int>(specs.size() - h);
+      std::array<int, 6> quota;
+      for (int c = 0; c < 6; ++c)
+        quota[static_cast<std::size_t>(c)] = (remaining[static_cast<std::size_t>(c)] + houses_left - 1) / houses_left;
+      fn::sim::EpisodeGenerator gen(grid, protocol, fn::sim::scene_id_for(spec),
+                                    static_cast<std::uint64_t>(seed) * 1000003ULL + h);
+      const auto episodes = gen.generate(quota, static_cast<std::size_t>(max_paths));
+      for (const auto& e : episodes) by_cat[static_cast<std::size_t>(e.category->index())].push_back(e);
+      const auto& st = gen.stats();
+      for (int c = 0; c < 6; ++c)
+        remaining[static_cast<std::size_t>(c)] -= static_cast<int>(st.per_category[static_cast<std::size_t>(c)]);
+      std::fprintf(stderr, "[%zu/%zu] %s: %zu navigable cells, %d islands, load+grid %.2f s; %zu episodes (", h + 1,
+                   specs.size(), spec.c_str(), grid.navigable_cell_count(), grid.island_count(), grid_s,
+                   episodes.size());
+      for (int c = 0; c < 6; ++c) std::fprintf(stderr, "%s%zu", c ? " " : "", st.per_category[static_cast<std::size_t>(c)]);
+      std::fprintf(stderr, "), %zu paths tried, %zu followed, %zu dropped (>= %d actions); %.1f s (total %.1f s)\n",
+                   st.paths_tried, st.paths_followed, st.paths_dropped_long, protocol.max_follower_actions,
+                   seconds_since(th), seconds_since(t0));
+    }
+    std::cout << "category        episodes  file\n";
+    std::size_t total = 0;
+    for (const auto& c : fn::sim::all_categories()) {
+      auto& v = by_cat[static_cast<std::size_t>(c.index())];
+      for (std::size_t k = 0; k < v.size(); ++k) v[k].episode_id = std::to_string(k);
+      const std::string path = (out / (c.name() + ".json.gz")).string();
+      fn::sim::write_episodes(path, v);
+      total += v.size();
+      std::printf("%-15s %8zu  %s\n", c.name().c_str(), v.size(), path.c_str());
+    }
+    std::printf("total           %8zu  (%s protocol, %zu houses, %.1f s)\n", total, args.get("protocol").c_str(),
+                specs.size(), seconds_since(t0));
+    return 0;
+  });
+}
+
+}  // namespace
+
+FEUDALNAV_COMMAND("gen-episodes", "generate NRNS-protocol image-goal test episodes (JSON.gz)", run_gen_episodes);
