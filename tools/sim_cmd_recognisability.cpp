@@ -10,13 +10,13 @@ namespace {
 
 int run(const std::vector<std::string>& argv) {
   return fn::tools::guarded("sim-recognisability", [&] {
-    fn::tools::Args args("feudalnav sim-recognisability [options] [SCENE...]",
+    fn::tools::Args args("feudalnav sim-recognisability [options] [SCENE]",
                          "Renders pairs of views 0.5-1.5 m apart in the same room (headings within 30 deg)\n"
                          "and views from other rooms of the same house, and counts ORB matches that pass\n"
                          "Lowe's ratio test and fundamental-matrix RANSAC. Prints the same-room median,\n"
                          "the different-room median, their ratio (goal >= 5) and how often an anchor view\n"
                          "matches another room at least as well as its own. Default scenes: the test split.");
-    args.positional("SCENE", "scene specs (default: every house of --split)", true)
+    args.positional("SCENE", "one scene spec (default: every house of --split)", true)
         .option("split", "split to measure when no SCENE is given", "test")
         .option("anchors", "anchor views per room", "2")
         .option("width", "image width", "640")

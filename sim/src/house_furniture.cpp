@@ -317,6 +317,13 @@ void emit(SceneBuilder& b, RoomState& st, Item& it, int side, float a, float c, 
     if (p.slot >= 0) {
       const int mat = b.material(catalogue(static_cast<Slot>(p.slot), variant + p.slot));
       b.box(st.room, mat, SurfaceKind::Furniture, point(p.u0, p.d0, p.y0), point(p.u1, p.d1, p.y1), p.y0 > 0.01f);
+      if (p.y0 < 0.3f && p.y1 - p.y0 > 1.2f) {
+        // Tall boxes (fridge, wardrobe) are hollow shells; an inner shelf makes them solid to
+        // rays cast up from the floor, so a navigation grid cannot find free floor inside them.
+        const V3 a = point(p.u0, p.d0, p.y0 + 0.5f), c = point(p.u1, p.d1, p.y0 + 0.5f);
+        add_quad(b.mesh(st.room, mat, SurfaceKind::Furniture), V3(a.x(), a.y(), c.z()), V3(c.x(), a.y(), c.z()),
+                 V3(c.x(), a.y(), a.z()), a);
+      }
     } else {
       const int mat = tex_mats[-1 - p.slot];
       add_quad_uv(b.mesh(st.room, mat, SurfaceKind::Decoration), point(p.u0, p.d1, p.y0), point(p.u1, p.d1, p.y0),

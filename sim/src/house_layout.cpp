@@ -148,9 +148,13 @@ Layout make_layout(Rng& rng, const HouseConfig& cfg) {
   auto add_door = [&](int a, int b, Door d) {
     const bool open_plan = rooms[a].type == "corridor" || rooms[b].type == "corridor" ||
                            (rooms[a].type == "living" && rooms[b].type != "bathroom" && rooms[b].type != "bedroom");
+    // Open-plan pairs sometimes lose most of the wall between them: the two
+    // rectangles then read as one L-, T- or U-shaped space.
+    const bool merged = open_plan && rooms[a].type != "corridor" && rooms[b].type != "corridor" && rng.chance(0.35);
     float w = open_plan && rng.chance(0.5) ? rng.uniform(1.2f, 1.7f) : rng.uniform(0.85f, 1.0f);
-    w = std::min(w, d.hi - d.lo - 0.5f);
-    const float start = rng.uniform(d.lo + 0.25f, d.hi - 0.25f - w);
+    if (merged) w = d.hi - d.lo - 0.3f;
+    w = std::min(w, d.hi - d.lo - 0.3f);
+    const float start = merged ? d.lo + 0.15f : rng.uniform(d.lo + 0.25f, std::max(d.lo + 0.25f, d.hi - 0.25f - w));
     d.a = a;
     d.b = b;
     d.lo = start;

@@ -53,8 +53,21 @@ cv::Mat read_pgm(const std::string& path) {
   const int w = number("width"), h = number("height"), maxval = number("maxval");
   if (w <= 0 || h <= 0 || w > 100000 || h > 100000) fail(path, "bad PGM header: size " + std::to_string(w) + "x" + std::to_string(h));
   if (maxval <= 0 || maxval > 65535) fail(path, "bad PGM header: maxval " + std::to_string(maxval));
-  cv::Mat img(h, w, CV_8UC1);
   const bool wide = maxval > 255;
+  if (magic == "P5") {
+    // Check the pixel data is there before allocating for it (a bad header must not cost gigabytes).
+    const auto here = in.tellg();
+    in.seekg(0, std::ios::end);
+    const auto remaining = static_cast<long long>(in.tellg() - here);
+    in.seekg(here);
+    const long long need = static_cast<long long>(w) * h * (wide ? 2 : 1);
+    if (remaining < need)
+      fail(path, "truncated PGM: header says " + std::to_string(w) + "x" + std::to_string(h) + " (" +
+                     std::to_string(need) + " bytes of pixels) but only " + std::to_string(remaining) + " follow");
+  } else if (static_cast<long long>(w) * h > 100000000LL) {
+    fail(path, "bad PGM header: " + std::to_string(w) + "x" + std::to_string(h) + " is too large for an ASCII PGM");
+  }
+  cv::Mat img(h, w, CV_8UC1);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       int v = 0;

@@ -43,6 +43,20 @@ TEST(HouseGenerator, MeetsRoomAndAreaRangesOverManySeeds) {
   EXPECT_GE(room_counts.size(), 5u) << "room counts should vary";
 }
 
+TEST(HouseGenerator, SplitHousesMeetTheRangesToo) {
+  std::vector<std::uint64_t> seeds;
+  for (int i = 0; i < split_size("test"); ++i) seeds.push_back(split_seed("test", i));
+  for (int i = 0; i < split_size("val"); ++i) seeds.push_back(split_seed("val", i));
+  for (int i = 0; i < split_size("train"); i += 10) seeds.push_back(split_seed("train", i));
+  for (auto seed : seeds) {
+    const Scene s = generate_house(seed);
+    EXPECT_GE(s.rooms.size(), 3u) << seed;
+    EXPECT_LE(s.rooms.size(), 10u) << seed;
+    EXPECT_GE(floor_area(s), 40.0f) << seed;
+    EXPECT_LE(floor_area(s), 200.0f) << seed;
+  }
+}
+
 TEST(HouseGenerator, DeterministicPerSeed) {
   const Scene a = generate_house(42), b = generate_house(42), c = generate_house(43);
   ASSERT_EQ(a.meshes.size(), b.meshes.size());

@@ -60,6 +60,7 @@ TEST(OccupancyMap, CorruptInputsNameTheFileAndTheProblem) {
       {"map_no_resolution.yaml", "missing required key 'resolution'"},
       {"map_bad_header.yaml", "bad PGM header"},
       {"map_truncated.yaml", "truncated PGM"},
+      {"map_huge_header.yaml", "truncated PGM: header says 99999x99999"},  // must not allocate 10 GB
       {"map_missing_image.yaml", "does_not_exist.pgm"},
       {"no_such_map.yaml", "no such file"},
   };
