@@ -8,7 +8,12 @@ if(FRAMEWORK_TEST_SOURCES)
   target_compile_definitions(framework_tests PRIVATE
     FEUDALNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/framework/data"
     FEUDALNAV_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(framework_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS framework)
+  set(FRAMEWORK_TEST_ENV "")
+  if(FEUDALNAV_TSAN)
+    # Child processes (multi-process tests) inherit this too.
+    set(FRAMEWORK_TEST_ENV "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp halt_on_error=1 second_deadlock_stack=1")
+  endif()
+  gtest_discover_tests(framework_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS framework ENVIRONMENT "${FRAMEWORK_TEST_ENV}")
 endif()
 
 if(FEUDALNAV_BUILD_SIM)
