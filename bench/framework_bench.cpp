@@ -114,14 +114,14 @@ connect:
   o.threads = int(state.range(0));
   o.pipelines = int(state.range(0));
   fn::Executor ex(g, o);
-  for (auto _ : state) benchmark::DoNotOptimize(ex.run(fn::make_episodes(8, 3)));
-  state.SetLabel(std::to_string(state.range(0)) + " threads / pipelines, 8 CPU-bound episodes");
+  for (auto _ : state) benchmark::DoNotOptimize(ex.run(fn::make_episodes(16, 3)));
+  state.SetLabel(std::to_string(state.range(0)) + " threads / pipelines, 16 CPU-bound episodes");
 }
 BENCHMARK(BM_ExecutorScaling)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // DDS: this process writes 640x480 RGB-D frames, a child process (this
 // binary, re-executed: forking a process with DDS threads is unsafe) reads them.
-constexpr int kFrames = 200;
+constexpr int kFrames = 500;
 
 int dds_reader_child(const char* topic, int frames) {
   fn::DdsContext dds;
@@ -129,10 +129,20 @@ int dds_reader_child(const char* topic, int frames) {
   const auto r = dds.reader(dds.topic(type, topic), fn::QosSpec{});
   std::printf("ready\n");
   std::fflush(stdout);
+  // Woken by a waitset on data, like ddsperf's subscriber, not by polling.
+  const dds_entity_t ws = dds_create_waitset(dds.participant());
+  const dds_entity_t rc = dds_create_readcondition(r, DDS_ANY_STATE);
+  dds_waitset_attach(ws, rc, 0);
   int got = 0;
   while (got < frames) {
-    for (auto& s : fn::take_all(r, type)) got += s.valid ? 1 : 0;
-    if (got < frames) std::this_thread::sleep_for(std::chrono::microseconds(100));
+    for (auto& s : fn::take_all(r, type)) {
+      if (!s.valid) {
+        std::fprintf(stderr, "reader: rejected sample: %s\n", s.why.c_str());
+        return 1;
+      }
+      ++got;
+    }
+    if (got < frames) dds_waitset_wait(ws, nullptr, 0, DDS_MSECS(100));
   }
   std::printf("done\n");
   std::fflush(stdout);
@@ -146,7 +156,9 @@ std::string self_exe() {
 }
 
 void BM_DdsFrameTwoProcesses(benchmark::State& state) {
-  const std::size_t bytes = std::size_t(state.range(0));
+  // A 640x480 image of state.range(0) bytes per pixel (7 = RGB8 + float depth).
+  const std::uint32_t channels = std::uint32_t(state.range(0));
+  const std::size_t bytes = std::size_t(640) * 480 * channels;
   fn::DdsContext dds;
   int round = 0;
   for (auto _ : state) {
@@ -161,7 +173,7 @@ void BM_DdsFrameTwoProcesses(benchmark::State& state) {
       if (dds_get_publication_matched_status(w, &st) == DDS_RETCODE_OK && st.current_count > 0) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    auto frame = fn::make_image(std::uint32_t(bytes), 1, 1, 0);
+    auto frame = fn::make_image(640, 480, channels, 0);
     state.ResumeTiming();
     for (int i = 0; i < kFrames; ++i) {
       frame->stamp.tick = std::uint32_t(i);
@@ -176,9 +188,9 @@ void BM_DdsFrameTwoProcesses(benchmark::State& state) {
   }
   state.counters["frames_per_s"] = benchmark::Counter(double(kFrames) * double(state.iterations()), benchmark::Counter::kIsRate);
   state.SetBytesProcessed(std::int64_t(kFrames) * std::int64_t(bytes) * state.iterations());
-  state.SetLabel("reliable keep-all, fn::Image of " + std::to_string(bytes) + " bytes");
+  state.SetLabel("reliable keep-all, 640x480x" + std::to_string(channels) + " fn::Image (" + std::to_string(bytes) + " B)");
 }
-BENCHMARK(BM_DdsFrameTwoProcesses)->Arg(4096)->Arg(65536)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_DdsFrameTwoProcesses)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 

@@ -6,12 +6,16 @@
 #include <embree3/rtcore.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <map>
 #include <mutex>
 #include <memory>
 #include <vector>
 
 #include "feudalnav/sim/house_generator.hpp"
+#include "feudalnav/sim/image_io.hpp"
 #include "feudalnav/sim/raycast.hpp"
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
@@ -189,6 +193,31 @@ std::vector<Renderer>& renderers(int w, int h) {
   return v;
 }
 
+/// FEUDALNAV_RENDER_DUMP=DIR: before benchmarking, write the first pose of every
+/// test house at 640 x 480 as DIR/house_<i>.png and DIR/house_<i>.rgb (raw bytes),
+/// to look at and to compare renderer versions bit for bit.
+void dump_frames(const std::string& dir) {
+  auto& rend = renderers(640, 480);
+  const auto& hs = houses();
+  for (std::size_t hi = 0; hi < hs.size(); ++hi) {
+    const RgbdFrame f = rend[hi].render(hs[hi].poses[0]);
+    const std::string base = dir + "/house_" + std::to_string(hi);
+    write_png(base + ".png", frame_rgb(f));
+    if (std::FILE* fp = std::fopen((base + ".rgb").c_str(), "wb")) {
+      std::fwrite(f.rgb.data(), 1, f.rgb.size(), fp);
+      std::fwrite(f.depth.data(), sizeof(float), f.depth.size(), fp);
+      std::fclose(fp);
+    }
+  }
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (const char* dir = std::getenv("FEUDALNAV_RENDER_DUMP")) dump_frames(dir);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
