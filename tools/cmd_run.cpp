@@ -43,6 +43,8 @@ int run_run(const std::vector<std::string>& argv) {
         .option("run-id", "shared by the processes of one run (default: graph name)")
         .option("out", "results file (JSON lines)", "results.jsonl")
         .option("record", "record every channel of the run to this file")
+        .option("replay", "replay this recording in place of the --replace actors")
+        .option("replace", "comma-separated actors to stand in for with --replay")
         .option("peer-timeout", "seconds to wait for peer processes", "30")
         .option("duration", "free-running: seconds to run", "5")
         .option("domain", "DDS domain id", "0")
@@ -76,6 +78,13 @@ int run_run(const std::vector<std::string>& argv) {
     o.digest = args.flag_set("digest");
     o.taps = args.flag_set("tap");
     o.record_path = args.get("record");
+    o.replay_path = args.get("replay");
+    if (args.has("replace")) {
+      std::stringstream names(args.get("replace"));
+      for (std::string a; std::getline(names, a, ',');)
+        if (!a.empty()) o.replay_actors.push_back(a);
+    }
+    if (o.replay_actors.empty() != o.replay_path.empty()) throw UsageError("--replay and --replace go together");
     o.dds_domain = args.get_int("domain");
     o.peer_timeout = std::chrono::milliseconds(int(args.get_double("peer-timeout") * 1000));
     const std::vector<EpisodeInfo> episodes = episodes_from(args);

@@ -66,6 +66,14 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   po.taps = options_.taps;
   po.peer_timeout = options_.peer_timeout;
   po.recorder = shared_->recorder.get();
+  if (!options_.replay_actors.empty()) {
+    if (options_.replay_path.empty()) throw std::runtime_error("replacing actors needs a recording to replay");
+    for (const auto& a : options_.replay_actors)
+      if (!graph_.find_actor(a))
+        throw GraphError({{{graph_.file, 0, 0}, "cannot replay unknown actor '" + a + "'", "name actors of the graph"}});
+    po.replay.recording = ReplayIndex::load(options_.replay_path);
+    po.replay.actors.insert(options_.replay_actors.begin(), options_.replay_actors.end());
+  }
   for (int i = 0; i < k; ++i)
     pipelines_.push_back(std::make_unique<Pipeline>(graph_, std::uint32_t(i), resources_, shared_->dds.get(),
                                                     shared_->liveness.get(), po));

@@ -96,6 +96,7 @@ struct Pipeline::Impl {
     const ActorSpec* spec = nullptr;
     std::unique_ptr<Actor> actor;  // null for actors of other groups
     bool local = false;
+    bool replayed = false;  // stands in for the actor with a recording
     std::mt19937_64 rng;
   };
   std::vector<Node> nodes;  // graph order
@@ -165,7 +166,12 @@ struct Pipeline::Impl {
         if (!cls) throw std::runtime_error("unknown actor type " + a.type);
         n.actor = cls->make();
         n.actor->set_name(a.name);
+        if (options.replay.actors.count(a.name)) {
+          n.actor = make_replay_actor(*n.actor, a.name, options.replay.recording);
+          n.replayed = true;
+        }
         for (const auto& [k, v] : a.params) {
+          if (n.replayed) break;
           ParamBase* p = n.actor->find_param(k);
           if (!p) throw GraphError({{v.where, "unknown parameter " + k, ""}});
           if (std::string e = p->assign(v); !e.empty()) throw GraphError({{v.where, e, ""}});
@@ -183,6 +189,7 @@ struct Pipeline::Impl {
       Node& cons = nodes[node_index.at(c.to.actor)];
       const bool over_dds = c.transport == "dds" || prod.local != cons.local;
       if (!prod.local && !cons.local) continue;
+      if (cons.replayed) continue;  // a stand-in reads nothing
       const std::string channel = c.from.str() + "->" + c.to.str();
       const std::string topic_name = topic_prefix() + "_" + topic_safe(c.from.actor + "_" + c.from.port + "_to_" +
                                                                          c.to.actor + "_" + c.to.port);
@@ -384,6 +391,7 @@ struct Pipeline::Impl {
   }
 
   bool scheduled(const Node& n, std::uint32_t k) const {
+    if (n.replayed) return true;  // writes whatever was recorded at each tick
     const ClockSpec& c = n.spec->clock;
     if (!c.on.empty()) {
       const InputBase* in = n.actor->find_input(c.on);

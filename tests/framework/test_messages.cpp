@@ -121,3 +121,58 @@ TEST(Recording, RoundTripAndTruncation) {
 }
 
 }  // namespace
+
+#include "feudalnav/framework/executor.hpp"
+
+namespace {
+
+TEST(Replay, ARecordedActorReplaysIntoTheGraphWithTheSameResults) {
+  const std::string path = ::testing::TempDir() + "/replay_" + std::to_string(::getpid()) + ".fnrec";
+  auto g = fn::parse_graph(R"(
+name: rec
+max_ticks: 30
+actors:
+  src: {type: Counter, params: {jitter: 3}}
+  acc: {type: Accumulator, clock: {every: 2}, params: {end_at: 20}}
+connect:
+  - src.count -> acc.value
+)", "rec.yaml");
+  fn::ExecutorOptions o;
+  o.threads = 2;
+  o.digest = true;
+  o.record_path = path;
+  std::vector<fn::EpisodeResult> original;
+  {
+    fn::Executor ex(g, o);
+    original = ex.run(fn::make_episodes(3, 11));
+  }
+  // Replay the source with a *different* seed: only the recording can make
+  // the accumulator see the same values.
+  o.record_path.clear();
+  o.replay_path = path;
+  o.replay_actors = {"src"};
+  fn::Executor replay(g, o);
+  const auto replayed = replay.run(fn::make_episodes(3, 12));
+  ASSERT_EQ(replayed.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(replayed[i].status, "ok") << replayed[i].error;
+    EXPECT_EQ(replayed[i].numbers.at("acc.sum"), original[i].numbers.at("acc.sum"));
+    EXPECT_EQ(replayed[i].digests.at("acc.sum"), original[i].digests.at("acc.sum"));
+    EXPECT_EQ(replayed[i].digests.at("src.count"), original[i].digests.at("src.count"));
+  }
+  // A recording without the actor is refused with a clear message.
+  o.replay_actors = {"acc"};
+  std::remove(path.c_str());
+  {
+    fn::Recorder empty(path);
+  }
+  try {
+    fn::Executor bad(g, o);
+    FAIL() << "replay of an unrecorded actor accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no channel of actor 'acc'"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace

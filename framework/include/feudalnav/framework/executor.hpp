@@ -30,6 +30,8 @@ struct ExecutorOptions {
   int dds_domain = 0;
   std::chrono::milliseconds peer_timeout{30000};
   std::string record_path;  ///< record every channel to this file when set
+  std::string replay_path;  ///< recording to replay ...
+  std::vector<std::string> replay_actors;  ///< ... in place of these actors
 };
 
 /// Called before pipelines start with the number of threads each library may

@@ -21,6 +21,7 @@
 
 #include "feudalnav/framework/actor.hpp"
 #include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/replay.hpp"
 #include "feudalnav/framework/resources.hpp"
 
 namespace fn {
@@ -55,6 +56,7 @@ struct PipelineOptions {
   bool taps = false;                 ///< publish outputs on tap topics when a tap listens
   std::chrono::milliseconds peer_timeout{30000};
   Recorder* recorder = nullptr;      ///< records every local output when set
+  ReplaySpec replay;                 ///< actors replaced by a recording (none by default)
 };
 
 class Pipeline {
