@@ -27,6 +27,16 @@ if(FEUDALNAV_BUILD_SIM)
   endif()
 endif()
 
+# Actor tests: the framework and the simulator together.
+if(FEUDALNAV_BUILD_SIM)
+  file(GLOB ACTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/actors/*.cpp)
+  if(ACTOR_TEST_SOURCES)
+    add_executable(actors_tests ${ACTOR_TEST_SOURCES})
+    target_link_libraries(actors_tests PRIVATE feudalnav_actors GTest::gtest_main)
+    gtest_discover_tests(actors_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS actors)
+  endif()
+endif()
+
 # CLI tests (scripts run against the built binary) are registered in cli/.
 if(FEUDALNAV_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

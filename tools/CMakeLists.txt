@@ -7,7 +7,7 @@ target_link_libraries(feudalnav PRIVATE feudalnav_framework feudalnav_example_ac
 target_include_directories(feudalnav PRIVATE ${OpenCV_INCLUDE_DIRS})
 if(FEUDALNAV_BUILD_SIM)
   target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES})
-  target_link_libraries(feudalnav PRIVATE feudalnav_sim)
+  target_link_libraries(feudalnav PRIVATE feudalnav_sim feudalnav_actors)
 endif()
 target_include_directories(feudalnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS feudalnav RUNTIME DESTINATION bin)

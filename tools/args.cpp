@@ -14,6 +14,16 @@ Args& Args::option(const std::string& name, const std::string& help, const std::
   return *this;
 }
 
+Args& Args::repeated(const std::string& name, const std::string& help) {
+  options_.push_back({name, help, "", false, true});
+  return *this;
+}
+
+std::vector<std::string> Args::get_all(const std::string& name) const {
+  auto it = lists_.find(name);
+  return it == lists_.end() ? std::vector<std::string>() : it->second;
+}
+
 Args& Args::flag(const std::string& name, const std::string& help) {
   options_.push_back({name, help, "", true});
   return *this;
@@ -56,6 +66,7 @@ bool Args::parse(const std::vector<std::string>& argv) {
           value = argv[++i];
         }
         values_[name] = value;
+        if (spec->repeated) lists_[name].push_back(value);
       }
       continue;
     }
@@ -101,7 +112,7 @@ std::string Args::help() const {
   }
   out << "\noptions:\n";
   for (const auto& o : options_) {
-    out << "  --" << o.name << (o.is_flag ? "" : " VALUE") << "\n      " << o.help;
+    out << "  --" << o.name << (o.is_flag ? "" : " VALUE") << (o.repeated ? " (repeatable)" : "") << "\n      " << o.help;
     if (!o.default_value.empty()) out << " (default: " << o.default_value << ")";
     out << "\n";
   }

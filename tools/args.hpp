@@ -24,6 +24,10 @@ class Args {
 
   /// Declares an option that takes a value, with its default ("" = none).
   Args& option(const std::string& name, const std::string& help, const std::string& default_value = "");
+  /// Declares an option that may be given several times.
+  Args& repeated(const std::string& name, const std::string& help);
+  /// Every value of a repeated option, in order.
+  std::vector<std::string> get_all(const std::string& name) const;
   /// Declares a boolean flag.
   Args& flag(const std::string& name, const std::string& help);
   /// Declares a positional argument (required unless `optional`).
@@ -44,7 +48,9 @@ class Args {
   struct Spec {
     std::string name, help, default_value;
     bool is_flag = false;
+    bool repeated = false;
   };
+  std::map<std::string, std::vector<std::string>> lists_;
   std::string usage_, description_;
   std::vector<Spec> options_;
   std::vector<std::pair<std::string, std::string>> positionals_;

@@ -1,6 +1,9 @@
 // `feudalnav run GRAPH`: run episodes of a graph, in one process or as one
 // deploy group of a multi-process run; results stream to a JSON-lines file.
+#include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <set>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -26,6 +29,75 @@ std::vector<EpisodeInfo> episodes_from(const Args& args) {
   return eps;
 }
 
+/// Applies `--set actor.param=value` to the graph before validation, so that
+/// the validator checks the value like any other.
+void apply_override(GraphSpec& g, const std::string& setting) {
+  const auto eq = setting.find('='), dot = setting.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw UsageError("--set expects ACTOR.PARAM=VALUE, got '" + setting + "'");
+  const std::string actor = setting.substr(0, dot), key = setting.substr(dot + 1, eq - dot - 1);
+  std::string value = setting.substr(eq + 1);
+  for (auto& a : g.actors) {
+    if (a.name != actor) continue;
+    ParamValue v;
+    v.where = SourceLocation("--set " + setting, 0, 0);
+    if (!value.empty() && value.front() == '[' && value.back() == ']') {
+      v.is_list = true;
+      std::stringstream items(value.substr(1, value.size() - 2));
+      for (std::string item; std::getline(items, item, ',');) {
+        item.erase(0, item.find_first_not_of(' '));
+        item.erase(item.find_last_not_of(' ') + 1);
+        if (!item.empty()) v.list.push_back(item);
+      }
+    } else {
+      v.scalar = value;
+    }
+    a.params[key] = v;
+    return;
+  }
+  throw UsageError("--set " + setting + ": the graph has no actor '" + actor + "'");
+}
+
+/// Means of every number the actors reported, per "category" text when the
+/// episodes have one (the judge's), and over all episodes.
+void print_summary(const std::vector<EpisodeResult>& results) {
+  std::map<std::string, std::map<std::string, std::pair<double, int>>> by_group;  // group -> key -> (sum, n)
+  for (const auto& r : results) {
+    if (r.status != "ok") continue;
+    auto c = r.texts.find("category");
+    for (const auto& group : {std::string("all"), c == r.texts.end() ? std::string() : c->second}) {
+      if (group.empty()) continue;
+      for (const auto& [k, v] : r.numbers) {
+        auto& cell = by_group[group][k];
+        cell.first += v;
+        ++cell.second;
+      }
+    }
+  }
+  if (by_group.empty()) return;
+  std::set<std::string> keys;
+  for (const auto& [g, m] : by_group)
+    for (const auto& [k, v] : m) keys.insert(k);
+  std::cout << "\n| episodes |";
+  for (const auto& k : keys) std::cout << " " << k << " |";
+  std::cout << "\n|---|";
+  for (std::size_t i = 0; i < keys.size(); ++i) std::cout << "---|";
+  std::cout << "\n";
+  for (const auto& [g, m] : by_group) {
+    int n = 0;
+    for (const auto& [k, v] : m) n = std::max(n, v.second);
+    std::cout << "| " << g << " (" << n << ") |";
+    for (const auto& k : keys) {
+      auto it = m.find(k);
+      char buf[32];
+      if (it == m.end()) std::snprintf(buf, sizeof buf, " ");
+      else std::snprintf(buf, sizeof buf, "%.3f", it->second.first / it->second.second);
+      std::cout << " " << buf << " |";
+    }
+    std::cout << "\n";
+  }
+}
+
 int run_run(const std::vector<std::string>& argv) {
   return guarded("run", [&] {
     Args args("feudalnav run GRAPH [options]",
@@ -48,6 +120,7 @@ int run_run(const std::vector<std::string>& argv) {
         .option("peer-timeout", "seconds to wait for peer processes", "30")
         .option("duration", "free-running: seconds to run", "5")
         .option("domain", "DDS domain id", "0")
+        .repeated("set", "override a parameter: ACTOR.PARAM=VALUE (lists as [a, b])")
         .flag("digest", "add per-channel digests of all messages (bit-identity checks)")
         .flag("tap", "publish every channel for `feudalnav tap` (written only while a tap listens)")
         .flag("quiet", "no per-episode progress lines");
@@ -55,6 +128,7 @@ int run_run(const std::vector<std::string>& argv) {
     GraphSpec g;
     try {
       g = load_graph_file(args.get("GRAPH"));
+      for (const auto& s : args.get_all("set")) apply_override(g, s);
       validate_graph(g);
     } catch (const GraphError& e) {
       std::cerr << e.what() << "\n";
@@ -96,7 +170,9 @@ int run_run(const std::vector<std::string>& argv) {
     std::cerr << "running " << episodes.size() << " episodes of " << g.name << " on " << ex.pipelines()
               << " pipelines, " << ex.threads() << " threads" << (o.group.empty() ? "" : ", group " + o.group) << "\n";
     const auto t0 = std::chrono::steady_clock::now();
+    std::vector<EpisodeResult> all;
     ex.run(episodes, [&](const EpisodeResult& r) {
+      all.push_back(r);
       out << r.to_json() << "\n";
       out.flush();  // finished results are never lost
       ++done;
@@ -106,6 +182,7 @@ int run_run(const std::vector<std::string>& argv) {
                   << r.ticks << " ticks (" << r.end_reason << ")" << (r.error.empty() ? "" : ": " + r.error) << "\n";
     });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    print_summary(all);
     std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << args.get("out") << "\n";
     if (!ex.aborted().empty()) {
       std::cerr << "run aborted: " << ex.aborted() << std::endl;

@@ -1,0 +1,141 @@
+// The simulator, judge and baselines as actors of a graph: episodes run end to
+// end, the oracle succeeds, an agent cannot read ground truth, and a seed fixes
+// the run whatever the thread count.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "feudalnav/framework/executor.hpp"
+#include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/navigation.hpp"
+#include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+
+namespace {
+
+// A few episodes on one generated test house, made once for the suite.
+const std::string& episode_file() {
+  static const std::string path = [] {
+    const std::string p = ::testing::TempDir() + "/actors_eps_" + std::to_string(getpid()) + ".json.gz";
+    auto scene = std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene("gen:test/0"));
+    const auto grid = fn::sim::NavGrid::build(*scene);
+    fn::sim::EpisodeGenerator gen(grid, fn::sim::EpisodeProtocol::paper(), fn::sim::scene_id_for("gen:test/0"), 5);
+    auto eps = gen.generate({1, 1, 0, 1, 1, 0}, 4000);
+    fn::sim::write_episodes(p, eps);
+    return p;
+  }();
+  return path;
+}
+
+fn::GraphSpec graph(const std::string& yaml) {
+  auto g = fn::parse_graph(yaml, "baseline.yaml");
+  for (auto& a : g.actors)
+    if (a.type == "ImageGoalSim") {
+      fn::ParamValue v;
+      v.scalar = episode_file();
+      a.params["episodes"] = v;
+      fn::ParamValue w, h;
+      w.scalar = "160", h.scalar = "120";  // small frames: fast tests
+      a.params["width"] = w, a.params["height"] = h;
+    }
+  fn::validate_graph(g);
+  return g;
+}
+
+const char* kOracle = R"(
+name: oracle_test
+max_ticks: 510
+actors:
+  sim:    {type: ImageGoalSim}
+  oracle: {type: ShortestPathOracle}
+  judge:  {type: ImageGoalJudge}
+connect:
+  - sim.ground_truth -> [oracle.ground_truth, judge.ground_truth]
+  - {from: oracle.action, to: sim.action, delay: 1}
+)";
+
+const char* kExplorer = R"(
+name: explorer_test
+max_ticks: 510
+actors:
+  sim:      {type: ImageGoalSim}
+  explorer: {type: DepthExplorer, params: {stop_after: 60}}
+  judge:    {type: ImageGoalJudge}
+connect:
+  - sim.depth -> explorer.depth
+  - sim.ground_truth -> judge.ground_truth
+  - {from: explorer.action, to: sim.action, delay: 1}
+)";
+
+std::vector<fn::EpisodeResult> run(const fn::GraphSpec& g, int threads, int n = 4) {
+  fn::ExecutorOptions o;
+  o.threads = threads;
+  o.digest = true;
+  fn::Executor ex(g, o);
+  return ex.run(fn::make_episodes(n, 3));
+}
+
+TEST(BaselineGraphs, TheOracleReachesEveryGoalWithFullSpl) {
+  const auto results = run(graph(kOracle), 2);
+  ASSERT_EQ(results.size(), 4u);
+  for (const auto& r : results) {
+    ASSERT_EQ(r.status, "ok") << r.error;
+    EXPECT_EQ(r.end_reason, "stop");
+    EXPECT_EQ(r.numbers.at("success"), 1.0) << r.to_json();
+    EXPECT_GT(r.numbers.at("spl"), 0.9);
+    EXPECT_LE(r.numbers.at("distance_to_goal"), 1.0);
+    EXPECT_NE(r.texts.at("category"), "unknown");
+  }
+}
+
+TEST(BaselineGraphs, TheExplorerIsScoredAndASeedFixesItsRun) {
+  const auto g = graph(kExplorer);
+  const auto one = run(g, 1), two = run(g, 2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one[i].status, "ok") << one[i].error;
+    EXPECT_EQ(one[i].ticks, 62u);  // 60 moves, a stop, and the tick that scores it
+    EXPECT_EQ(one[i].digests, two[i].digests);
+    EXPECT_EQ(one[i].numbers, two[i].numbers);
+    EXPECT_GE(one[i].numbers.at("path_length"), 0.0);
+  }
+}
+
+TEST(BaselineGraphs, AnAgentMayNotReadGroundTruth) {
+  auto g = fn::parse_graph(R"(
+name: cheat
+actors:
+  sim:   {type: ImageGoalSim}
+  agent: {type: ShortestPathOracle, agent: true}
+connect:
+  - sim.ground_truth -> agent.ground_truth
+  - {from: agent.action, to: sim.action, delay: 1}
+)", "cheat.yaml");
+  try {
+    fn::validate_graph(g);
+    FAIL() << "an agent reading ground truth was accepted";
+  } catch (const fn::GraphError& e) {
+    EXPECT_NE(std::string(e.what()).find("agent actor 'agent' reads privileged channel sim.ground_truth"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(BaselineGraphs, StaleEpisodesFailTheirEpisodeWithAClearError) {
+  auto g = graph(kOracle);
+  // An episode whose start is outside the house: as from another scene version.
+  auto eps = fn::sim::read_episodes(episode_file());
+  eps.resize(1);
+  eps[0].start_position = Eigen::Vector3f(500, 0, 500);
+  const std::string bad = ::testing::TempDir() + "/stale_" + std::to_string(getpid()) + ".json.gz";
+  fn::sim::write_episodes(bad, eps);
+  for (auto& a : g.actors)
+    if (a.type == "ImageGoalSim") a.params["episodes"].scalar = bad;
+  const auto r = run(g, 1, 1);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].status, "failed");
+  EXPECT_NE(r[0].error.find("cannot be reached from the start"), std::string::npos) << r[0].error;
+  std::filesystem::remove(bad);
+}
+
+}  // namespace
