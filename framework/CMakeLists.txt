@@ -11,6 +11,7 @@ get_target_property(FEUDALNAV_IDL_SOURCES feudalnav_framework_idl INTERFACE_SOUR
 file(GLOB FEUDALNAV_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(feudalnav_framework ${FEUDALNAV_FRAMEWORK_SOURCES} ${FEUDALNAV_IDL_SOURCES})
 add_library(feudalnav::framework ALIAS feudalnav_framework)
+set_target_properties(feudalnav_framework PROPERTIES EXPORT_NAME framework)
 target_include_directories(feudalnav_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>

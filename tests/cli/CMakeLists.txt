@@ -3,3 +3,6 @@ foreach(script validate_and_run tap_and_replay)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+add_test(NAME cli.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.find_package PROPERTIES LABELS cli TIMEOUT 300)
