@@ -9,4 +9,5 @@ file(GLOB FEUDALNAV_ACTOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 # OBJECT library: actor registrations are static initialisers and must all be linked.
 add_library(feudalnav_actors OBJECT ${FEUDALNAV_ACTOR_SOURCES} ${FEUDALNAV_NAV_IDL_SOURCES})
 target_include_directories(feudalnav_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(feudalnav_actors PUBLIC feudalnav_framework feudalnav_sim)
+target_link_libraries(feudalnav_actors PUBLIC feudalnav_framework feudalnav_sim PRIVATE ${OpenCV_LIBS})
+target_include_directories(feudalnav_actors PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -286,11 +286,13 @@ class Loader {
       } else {
         for (auto it = d.begin(); it != d.end(); ++it) {
           const std::string group = it->first.Scalar();
-          if (!it->second.IsSequence()) {
-            error(it->second, "deploy group '" + group + "' must list actors", "write " + group + ": [a, b]");
+          // A named copy: `it->second` lives in a temporary that a range-for would outlive.
+          const YAML::Node members = it->second;
+          if (!members.IsSequence()) {
+            error(members, "deploy group '" + group + "' must list actors", "write " + group + ": [a, b]");
             continue;
           }
-          for (const auto& a : it->second) g.deploy[group].push_back(a.Scalar());
+          for (const auto& a : members) g.deploy[group].push_back(a.Scalar());
         }
       }
     }
