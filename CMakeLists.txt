@@ -28,7 +28,7 @@ if(FEUDALNAV_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 if(FEUDALNAV_ASAN)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g -O1)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
