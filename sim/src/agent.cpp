@@ -1,4 +1,4 @@
-// Agent motion with sliding collisions on the navigation grid.
+// Agent motion with collisions on the navigation grid (slide, stop at contact, or cancel).
 #include "feudalnav/sim/agent.hpp"
 
 #include <algorithm>
@@ -74,8 +74,20 @@ StepResult step(const NavGrid& grid, const AgentState& state, Action action, con
         continue;
       }
       r.collided = true;
-      if (cfg.collision == CollisionMode::Stop) {
+      if (cfg.collision == CollisionMode::Cancel) {
         p = start;
+        break;
+      }
+      if (cfg.collision == CollisionMode::Stop) {
+        // habitat-sim without sliding: the straight move ends where it meets the navmesh boundary.
+        // Bisect the blocked sub-step for the last free point (to ~1/64 of a sub-step).
+        float lo = 0.0f, hi = 1.0f;
+        for (int it = 0; it < 6; ++it) {
+          const float mid = 0.5f * (lo + hi);
+          const Eigen::Vector2f q = p + mid * delta;
+          (grid.is_navigable(q.x(), q.y()) ? lo : hi) = mid;
+        }
+        p += lo * delta;
         break;
       }
       // Slide: keep the component of the sub-step along the obstacle.

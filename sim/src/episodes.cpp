@@ -44,6 +44,11 @@ EpisodeProtocol EpisodeProtocol::code() {
   EpisodeProtocol p;
   p.variant = ProtocolVariant::Code;
   p.straight_heading_deg = 35.0f;
+  // generate_test_instances.py records the pose *before* stepping, so "after 10 steps" is the
+  // pose after 9, and the last recorded pose (the goal) is the one before the final move.
+  p.second_episode_offset = 9;
+  p.second_episode_straight_only = true;
+  p.goal_pose_before_last_action = true;
   return p;
 }
 
@@ -132,7 +137,7 @@ std::vector<Episode> EpisodeGenerator::generate(const std::array<int, 6>& quota,
       if (!(d >= P.min_geodesic && d <= P.max_geodesic)) continue;
       const Eigen::Vector3f c = g.cell_center(i, j);
       if (std::abs(c.y() - start->y()) > P.max_height_difference) continue;
-      const float e = std::hypot(c.x() - start->x(), c.z() - start->z());
+      const float e = (c - *start).norm();  // NRNS: 3-D euclidean distance
       if (could_fill(d, e)) candidates.push_back(k);
     }
     if (candidates.empty()) continue;
@@ -144,26 +149,35 @@ std::vector<Episode> EpisodeGenerator::generate(const std::array<int, 6>& quota,
 
     const GeodesicField to_goal(g, goal);
     FollowerConfig fc = P.follower;
-    fc.max_actions = P.max_follower_actions;
+    fc.max_actions = P.max_follower_actions + 1;  // the moves NRNS allows, plus the stop
     const FollowerResult path = follow_shortest_path(to_goal, AgentState{*start, start_yaw}, fc);
     ++stats_.paths_followed;
-    if (!path.reached || static_cast<int>(path.actions.size()) >= P.max_follower_actions) {
+    if (!path.reached) {
+      ++stats_.paths_not_reached;
+      continue;
+    }
+    const std::size_t moves = path.actions.size() - 1;  // poses[moves] is the final pose
+    if (static_cast<int>(moves) >= P.max_follower_actions) {
       ++stats_.paths_dropped_long;
       continue;
     }
-    const AgentState goal_pose = path.poses.back();
+    if (moves == 0 || (P.goal_pose_before_last_action && moves < 2)) continue;
+    const std::size_t goal_index = P.goal_pose_before_last_action ? moves - 1 : moves;
+    const AgentState goal_pose = path.poses[goal_index];
     const GeodesicField to_final(g, goal_pose.position);
     bool kept = false;
     for (int which = 0; which < 2; ++which) {
-      const std::size_t offset = which == 0 ? 0 : static_cast<std::size_t>(P.second_episode_offset);
-      if (offset + 1 >= path.poses.size()) continue;
+      const std::size_t offset = which == 0 ? 0 : static_cast<std::size_t>(std::max(0, P.second_episode_offset));
+      if (which == 1 && offset == 0) continue;
+      if (offset >= goal_index) continue;
       const AgentState s = path.poses[offset];
       if (std::abs(goal_pose.position.y() - s.position.y()) > P.max_height_difference) continue;
       const float geo = to_final.distance(s.position);
-      const float euc = std::hypot(goal_pose.position.x() - s.position.x(), goal_pose.position.z() - s.position.z());
+      const float euc = (goal_pose.position - s.position).norm();
       const float dh = wrap_angle(goal_pose.yaw - s.yaw);
       const auto cat = P.classify(geo, euc, dh);
       if (!cat || !open(cat->index())) continue;
+      if (which == 1 && P.second_episode_straight_only && cat->path_type != PathType::Straight) continue;
       Episode e;
       e.episode_id = std::to_string(out.size());
       e.scene_id = scene_id_;
@@ -174,7 +188,7 @@ std::vector<Episode> EpisodeGenerator::generate(const std::array<int, 6>& quota,
       e.length_shortest = geo;
       e.euclidean_distance = euc;
       e.heading_difference_deg = std::abs(dh) * 180.0f / kPi;
-      e.follower_actions = static_cast<int>(path.actions.size() - offset);
+      e.follower_actions = static_cast<int>(goal_index - offset) + 1;
       e.category = cat;
       ++stats_.per_category[static_cast<std::size_t>(cat->index())];
       out.push_back(std::move(e));

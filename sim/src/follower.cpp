@@ -1,7 +1,9 @@
 // Greedy shortest-path follower over a geodesic field.
 #include "feudalnav/sim/follower.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fn::sim {
 
@@ -47,7 +49,8 @@ Eigen::Vector2f aim_point(const GeodesicField& f, const Eigen::Vector3f& p, floa
 /// k and side that end closest to the goal.
 std::vector<Action> plan_actions(const GeodesicField& f, const AgentState& s, const FollowerConfig& cfg) {
   const float d = f.distance(s.position);
-  if (!std::isfinite(d) || d <= cfg.goal_radius) return {Action::stop};
+  // habitat-sim's GreedyGeodesicFollower stops when the geodesic distance is below the goal radius.
+  if (!std::isfinite(d) || d < cfg.goal_radius) return {Action::stop};
   const Eigen::Vector2f here(s.position.x(), s.position.z());
   Eigen::Vector2f target = aim_point(f, s.position, cfg.lookahead);
   if ((target - here).norm() < 1e-4f) target = here + f.descent_direction(s.position);
@@ -90,18 +93,27 @@ FollowerResult follow_shortest_path(const GeodesicField& f, const AgentState& st
   AgentConfig quiet = cfg.agent;
   quiet.noise_forward_std = quiet.noise_lateral_std = quiet.noise_turn_std_deg = 0.0f;
   AgentState s = start;
+  // The follower is memoryless: once it has turned through more than a full circle twice without
+  // moving it can only repeat itself (e.g. a goal radius smaller than a forward step can reach).
+  // Give up then instead of spinning to max_actions; the result (not reached) is the same.
+  const float turn = std::max(1e-3f, std::abs(cfg.agent.turn_angle_deg));
+  const int max_stationary = 2 * static_cast<int>(std::ceil(360.0f / turn)) + 2;
+  int stationary = 0;
   while (static_cast<int>(out.actions.size()) < cfg.max_actions) {
     const std::vector<Action> plan = plan_actions(f, s, cfg);
     for (Action a : plan) {
       if (static_cast<int>(out.actions.size()) >= cfg.max_actions) break;
       out.actions.push_back(a);
       if (a == Action::stop) {
-        out.reached = f.distance(s.position) <= cfg.goal_radius;
+        out.reached = f.distance(s.position) < cfg.goal_radius;
         out.poses.push_back(s);
         return out;
       }
+      const AgentState before = s;
       s = step(f.grid(), s, a, quiet).state;
       out.poses.push_back(s);
+      stationary = s.position == before.position ? stationary + 1 : 0;
+      if (stationary > max_stationary) return out;
     }
   }
   return out;

@@ -103,7 +103,9 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
     const auto& a = gltf["asset"];
     ours = a.contains("extras") && a["extras"].is_object() && a["extras"].value("feudalnav_up", "") == "y";
   }
-  if (up == MeshUp::Auto) up = (ext == ".glb" || ext == ".gltf") && !ours ? MeshUp::ZUp : MeshUp::YUp;
+  // habitat-sim gives a stage whose file name ends in ".glb" the frame up = +Z, front = +Y (it assumes
+  // an MP3D/Gibson scan); any other extension, .gltf included, keeps the identity frame (Y up, -Z front).
+  if (up == MeshUp::Auto) up = ext == ".glb" && !ours ? MeshUp::ZUp : MeshUp::YUp;
 
   Assimp::Importer imp;
   const aiScene* as = imp.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |

@@ -135,12 +135,22 @@ void NavGrid::compute_islands() {
         stack.push_back(m);
       }
     }
-    // Habitat: centre = mean of the island's points, radius = max distance to them.
+    // habitat-sim's PathFinder: radius = the largest 3-D distance from the island's centroid to any
+    // vertex of its navmesh polygons, i.e. to the island's outermost point. Our island is the union
+    // of its cells, so the farthest point is a cell corner (not a cell centre). Habitat's centroid is
+    // the mean of its polygon vertices, which depends on Recast's polygonisation; we use the area
+    // centroid (the mean of the cell centres), which equals it for convex polygon islands.
     Eigen::Vector3d centre(0, 0, 0);
     for (int k : members) centre += cell_center(k % width_, k / width_).cast<double>();
     centre /= static_cast<double>(members.size());
-    double r = 0.0;
-    for (int k : members) r = std::max(r, (cell_center(k % width_, k / width_).cast<double>() - centre).norm());
+    const double h = 0.5 * static_cast<double>(cell_);
+    double r2 = 0.0;
+    for (int k : members) {
+      const Eigen::Vector3d c = cell_center(k % width_, k / width_).cast<double>() - centre;
+      const double dx = std::abs(c.x()) + h, dz = std::abs(c.z()) + h;
+      r2 = std::max(r2, dx * dx + c.y() * c.y() + dz * dz);
+    }
+    const double r = std::sqrt(r2);
     island_radius_.push_back(static_cast<float>(r));
     island_cells_.push_back(members.size());
   }

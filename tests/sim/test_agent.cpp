@@ -52,7 +52,7 @@ TEST(Agent, ActionsHaveReferenceMagnitudes) {
   EXPECT_LT(t.position.x(), 3.0f);
 }
 
-TEST(Agent, SlidesAlongWallOrStops) {
+TEST(Agent, SlidesAlongWallOrCancels) {
   auto s = std::make_shared<Scene>();
   add_room(*s, 0, 0, 6, 6);
   Built b = build(s);
@@ -67,9 +67,9 @@ TEST(Agent, SlidesAlongWallOrStops) {
   // Slid along the wall: moved ~0.25 * cos 45 in -X and (almost) not in Z.
   EXPECT_NEAR(r.state.position.x(), 3.0f - 0.25f * std::cos(kPi / 4), 0.03f);
   EXPECT_NEAR(r.state.position.z(), z, 0.03f);
-  AgentConfig stop;
-  stop.collision = CollisionMode::Stop;
-  const StepResult q = step(b.grid, st, Action::move_forward, stop);
+  AgentConfig cancel;
+  cancel.collision = CollisionMode::Cancel;
+  const StepResult q = step(b.grid, st, Action::move_forward, cancel);
   EXPECT_TRUE(q.collided);
   EXPECT_EQ(q.state.position, st.position);
   // Head-on into the wall: no motion in either mode.
@@ -102,4 +102,37 @@ TEST(Agent, NoisyRandomWalkNeverLeavesNavigableSpace) {
     a2.act(Action::move_forward);
   }
   EXPECT_EQ(a1.state().position, a2.state().position);
+}
+
+TEST(Agent, NoSlidingStopsAtTheWallLikeHabitat) {
+  // habitat-sim with allow_sliding = false (try_step_no_sliding): the agent moves straight until it
+  // meets the navigable boundary and stops there; it neither slides nor stays put.
+  auto s = std::make_shared<Scene>();
+  add_room(*s, 0, 0, 6, 6);
+  Built b = build(s);
+  float edge = 3.0f;  // last navigable z going north (-Z) from the centre along x = 3
+  while (b.grid.is_navigable(3.0f, edge - 0.001f)) edge -= 0.001f;
+  AgentConfig stop;
+  stop.collision = CollisionMode::Stop;
+  // 0.1 m from the boundary, heading straight at it: moves ~0.1 m, not 0.25 m and not 0.
+  const AgentState head_on{{3.0f, 0, edge + 0.1f}, 0.0f};
+  const StepResult h = step(b.grid, head_on, Action::move_forward, stop);
+  EXPECT_TRUE(h.collided);
+  EXPECT_TRUE(b.grid.is_navigable(h.state.position));
+  EXPECT_NEAR(h.state.position.x(), 3.0f, 1e-5f);
+  EXPECT_NEAR(h.state.position.z(), edge, 0.01f);
+  EXPECT_NEAR(h.distance_moved, 0.1f, 0.01f);
+  // At 45 deg toward -X: the move follows the heading until contact (no sideways slide).
+  const AgentState oblique{{3.0f, 0, edge + 0.1f}, kPi / 4};
+  const StepResult o = step(b.grid, oblique, Action::move_forward, stop);
+  EXPECT_TRUE(o.collided);
+  EXPECT_NEAR(o.state.position.z(), edge, 0.01f);
+  EXPECT_NEAR(3.0f - o.state.position.x(), 0.1f, 0.01f);  // tan 45 = 1: as far in -X as in -Z
+  AgentConfig slide;
+  const StepResult sl = step(b.grid, oblique, Action::move_forward, slide);
+  EXPECT_GT(3.0f - sl.state.position.x(), 0.15f);  // sliding goes on along the wall
+  // Free space: identical to sliding.
+  const AgentState open{{3.0f, 0, 3.0f}, 0.3f};
+  EXPECT_EQ(step(b.grid, open, Action::move_forward, stop).state.position,
+            step(b.grid, open, Action::move_forward, slide).state.position);
 }

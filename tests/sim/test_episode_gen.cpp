@@ -34,7 +34,7 @@ void check_protocol(const EpisodeProtocol& P) {
     EXPECT_GE(e.length_shortest, 1.5f);
     EXPECT_LE(e.length_shortest, 10.0f);
     EXPECT_LT(e.follower_actions, 500);
-    const float euc = std::hypot(e.goal_position.x() - e.start_position.x(), e.goal_position.z() - e.start_position.z());
+    const float euc = (e.goal_position - e.start_position).norm();  // 3-D, as NRNS measures it
     EXPECT_NEAR(euc, e.euclidean_distance, 1e-4f);
     const float dh = std::abs(wrap_angle(quaternion_to_yaw(e.goal_rotation) - quaternion_to_yaw(e.start_rotation))) * 180 / kPi;
     EXPECT_NEAR(dh, e.heading_difference_deg, 1e-2f);
@@ -86,4 +86,39 @@ TEST(EpisodeGen, ClassifyBoundaries) {
   EXPECT_THROW(EpisodeProtocol::from_name("nrns"), std::invalid_argument);
   EXPECT_EQ(scene_spec_for(scene_id_for("gen:val/12")), "gen:val/12");
   EXPECT_EQ(scene_spec_for("data/scene_datasets/gibson/Cantwell.glb"), "data/scene_datasets/gibson/Cantwell.glb");
+}
+
+TEST(EpisodeGen, VariantsFollowNrnsGenerationCode) {
+  // NRNS generate_test_instances.py: ShortestPathFollower(success_distance = 0.05), 500-move drop,
+  // second source = the pose recorded before the 10th step (after 9), kept only when straight,
+  // goal = the pose recorded before the last move. The paper variant keeps REFERENCE.md's wording.
+  const auto paper = EpisodeProtocol::paper(), code = EpisodeProtocol::code();
+  EXPECT_FLOAT_EQ(paper.follower.goal_radius, 0.05f);
+  EXPECT_FLOAT_EQ(code.follower.goal_radius, 0.05f);
+  EXPECT_EQ(paper.max_follower_actions, 500);
+  EXPECT_EQ(code.max_follower_actions, 500);
+  EXPECT_EQ(paper.second_episode_offset, 10);
+  EXPECT_EQ(code.second_episode_offset, 9);
+  EXPECT_FALSE(paper.second_episode_straight_only);
+  EXPECT_TRUE(code.second_episode_straight_only);
+  EXPECT_FALSE(paper.goal_pose_before_last_action);
+  EXPECT_TRUE(code.goal_pose_before_last_action);
+  EXPECT_FLOAT_EQ(paper.min_island_radius, 1.5f);
+  EXPECT_FLOAT_EQ(paper.max_height_difference, 0.35f);
+}
+
+TEST(EpisodeGen, CodeVariantGeneratesWithTheSmallGoalRadius) {
+  // The 0.05 m follower radius drops paths the follower cannot finish; enough must remain.
+  Built b = build(small_house());
+  std::array<int, 6> quota;
+  quota.fill(3);
+  EpisodeGenerator gen(b.grid, EpisodeProtocol::code(), "x", 5);
+  const auto eps = gen.generate(quota, 2000);
+  ASSERT_FALSE(eps.empty());
+  const auto& st = gen.stats();
+  EXPECT_GE(st.paths_followed, st.paths_dropped_long + st.paths_not_reached);
+  for (const Episode& e : eps) {
+    EXPECT_GE(e.follower_actions, 2) << e.episode_id;
+    EXPECT_LE(e.follower_actions, 500) << e.episode_id;
+  }
 }

@@ -2,6 +2,8 @@
 // Z-up files; corrupt files give errors that name the file.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -79,17 +81,64 @@ TEST(MeshIo, ObjRoundTrip) {
   expect_same_bounds(house, back, 1e-3f);
 }
 
-TEST(MeshIo, ZUpGltfLoadsInHabitatFrame) {
-  // The file's apex is 2 m along +Z ("up" in Gibson files): in Habitat's frame it is 2 m along +Y.
+// A minimal binary glTF: one triangle with the given vertices (file frame).
+static void write_triangle_glb(const std::string& path, const std::array<float, 9>& v) {
+  std::string bin(reinterpret_cast<const char*>(v.data()), 36);
+  const std::uint32_t idx[3] = {0, 1, 2};
+  bin.append(reinterpret_cast<const char*>(idx), 12);
+  std::string js =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+      R"("meshes":[{"name":"tri","primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+      R"("min":[-10,-10,-10],"max":[10,10,10]},{"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"}],)"
+      R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":12}],)"
+      R"("buffers":[{"byteLength":48}]})";
+  while (js.size() % 4) js.push_back(' ');
+  auto u32 = [](std::string& out, std::uint32_t x) {
+    for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((x >> (8 * k)) & 0xff));
+  };
+  std::string out = "glTF";
+  u32(out, 2);
+  u32(out, static_cast<std::uint32_t>(12 + 8 + js.size() + 8 + bin.size()));
+  u32(out, static_cast<std::uint32_t>(js.size()));
+  out += "JSON" + js;
+  u32(out, static_cast<std::uint32_t>(bin.size()));
+  out += std::string("BIN\0", 4) + bin;
+  std::ofstream(path, std::ios::binary) << out;
+}
+
+TEST(MeshIo, GlbLoadsInHabitatFrame) {
+  // habitat-sim's frame for a ".glb" stage: up = file +Z, front = file +Y, i.e. (x, y, z) -> (x, z, -y).
+  // File vertices: origin, (1, 3, 0) (3 m "forward"), (0, 0, 2) (2 m "up").
+  const std::string path = tmp_path("zup_triangle.glb");
+  write_triangle_glb(path, {0, 0, 0, 1, 3, 0, 0, 0, 2});
+  const Scene s = load_mesh_file(path);
+  Eigen::Vector3f lo, hi;
+  s.bounds(lo, hi);
+  EXPECT_NEAR(hi.y(), 2.0f, 1e-6f);  // file +Z is up
+  EXPECT_NEAR(lo.y(), 0.0f, 1e-6f);
+  EXPECT_NEAR(lo.z(), -3.0f, 1e-6f);  // file +Y is Habitat's front, -Z
+  EXPECT_NEAR(hi.z(), 0.0f, 1e-6f);
+  EXPECT_NEAR(hi.x(), 1.0f, 1e-6f);  // x unchanged: no extra turn about Y
+  const Scene raw = load_mesh_file(path, MeshUp::YUp);
+  raw.bounds(lo, hi);
+  EXPECT_NEAR(hi.z(), 2.0f, 1e-6f);
+  EXPECT_NEAR(hi.y(), 3.0f, 1e-6f);
+}
+
+TEST(MeshIo, GltfKeepsItsFrameLikeHabitat) {
+  // habitat-sim rotates only names ending in ".glb"; a .gltf keeps the identity frame.
   const Scene s = load_mesh_file(data("zup_triangle.gltf"));
   Eigen::Vector3f lo, hi;
   s.bounds(lo, hi);
+  EXPECT_NEAR(hi.z(), 2.0f, 1e-6f);
+  EXPECT_NEAR(hi.y(), 0.0f, 1e-6f);
+  // Forcing Z-up gives the .glb rotation: the apex 2 m along file +Z is 2 m up.
+  const Scene rot = load_mesh_file(data("zup_triangle.gltf"), MeshUp::ZUp);
+  rot.bounds(lo, hi);
   EXPECT_NEAR(hi.y(), 2.0f, 1e-6f);
   EXPECT_NEAR(lo.z(), 0.0f, 1e-6f);
   EXPECT_NEAR(hi.z(), 0.0f, 1e-6f);
-  const Scene raw = load_mesh_file(data("zup_triangle.gltf"), MeshUp::YUp);
-  raw.bounds(lo, hi);
-  EXPECT_NEAR(hi.z(), 2.0f, 1e-6f);
 }
 
 TEST(MeshIo, CorruptFilesGiveClearErrors) {

@@ -98,3 +98,15 @@ TEST(NavGrid, FromCells) {
   EXPECT_EQ(g.island_count(), 2);
   EXPECT_THROW(NavGrid::from_cells(10, 5, 0.1f, {0, 0}, std::vector<CellState>(3)), std::runtime_error);
 }
+
+TEST(NavGrid, IslandRadiusReachesTheOutermostPoint) {
+  // habitat-sim: radius = largest distance from the island centroid to a navmesh vertex, i.e. to
+  // the island's outermost point. A 2 m x 1 m rectangle of cells: half its diagonal, exactly.
+  const int w = 40, h = 20;
+  std::vector<CellState> st(static_cast<std::size_t>(w + 4) * (h + 4), CellState::Blocked);
+  for (int j = 2; j < h + 2; ++j)
+    for (int i = 2; i < w + 2; ++i) st[static_cast<std::size_t>(j) * (w + 4) + i] = CellState::Navigable;
+  const NavGrid g = NavGrid::from_cells(w + 4, h + 4, 0.05f, {0, 0}, st);
+  ASSERT_EQ(g.island_count(), 1);
+  EXPECT_NEAR(g.island_radius(0), std::sqrt(1.0f + 0.25f), 1e-4f);
+}

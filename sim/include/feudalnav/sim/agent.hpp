@@ -34,8 +34,11 @@ float wrap_angle(float radians);
 
 /// What happens when a forward step would leave the navigable area.
 enum class CollisionMode : std::uint8_t {
-  Slide,  ///< move along the obstacle like Habitat's default (allow_sliding = true)
-  Stop,   ///< do not move at all for a step that would collide (allow_sliding = false)
+  Slide,   ///< move along the obstacle like Habitat's default (allow_sliding = true)
+  Stop,    ///< move straight until the obstacle and stop there, like Habitat with allow_sliding = false
+           ///< (habitat-sim's try_step_no_sliding: Detour's moveAlongSurface without the slide)
+  Cancel,  ///< do not move at all for a step that would collide (not a Habitat mode: habitat-lab
+           ///< issue 556, "not something we currently support")
 };
 
 struct AgentConfig {

@@ -3,10 +3,11 @@
 //
 // Protocol, per path: a start on an island of radius >= 1.5 m with a random
 // yaw; a goal point on the same floor (|dy| <= 0.35 m) at geodesic distance in
-// [1.5, 10] m; the greedy follower walks start -> goal and paths of 500 actions
-// or more are dropped; the goal pose is the follower's final pose. Each path
-// gives two episodes: from the start, and from the pose after the follower's
-// first 10 actions. Each episode is then classified on its own:
+// [1.5, 10] m; the greedy follower walks start -> goal until it is within 0.05 m
+// (geodesic) and paths of 500 moves or more are dropped; the goal pose is the
+// follower's final pose. Each path gives two episodes: from the start, and from
+// the pose after the follower's first 10 actions. Each episode is then
+// classified on its own, with 3-D euclidean distances as NRNS computes them:
 //   straight if geodesic / euclidean < 1.2 and the start-goal heading
 //   difference is within the heading threshold, else curved;
 //   difficulty easy / medium / hard by distance.
@@ -15,7 +16,10 @@
 //   Paper: heading difference < 45 deg; difficulty by euclidean distance,
 //          [1.5, 3), [3, 5), [5, 10) m (episodes outside are dropped).
 //   Code:  heading difference <= 35 deg; difficulty by geodesic distance,
-//          < 3, [3, 5), >= 5 m.
+//          < 3, [3, 5), >= 5 m; and, as NRNS's generate_test_instances.py
+//          does: the second episode starts at the pose before the follower's
+//          10th action (after 9), is kept only when straight, and the goal
+//          pose is the pose before the follower's last move.
 #pragma once
 
 #include <Eigen/Core>
@@ -57,12 +61,22 @@ struct EpisodeProtocol {
   float min_island_radius = 1.5f;
   float max_height_difference = 0.35f;
   float min_geodesic = 1.5f, max_geodesic = 10.0f;
-  int max_follower_actions = 500;     ///< paths needing this many actions or more are dropped
-  int second_episode_offset = 10;     ///< the second episode starts after this many follower actions
+  int max_follower_actions = 500;     ///< paths whose follower needs this many moves (stop not counted) or more are dropped
+  int second_episode_offset = 10;     ///< the second episode starts after this many follower actions (code: 9)
+  /// Keep the second episode only when it is straight (NRNS code: yes; REFERENCE.md / paper: no).
+  bool second_episode_straight_only = false;
+  /// Goal pose = the follower's pose before its last move (NRNS code) instead of its final pose.
+  bool goal_pose_before_last_action = false;
   float straight_ratio = 1.2f;        ///< geodesic / euclidean below this may be straight
   float straight_heading_deg = 45.0f; ///< paper: < 45; code: <= 35
   float easy_below = 3.0f, medium_below = 5.0f;
-  FollowerConfig follower;            ///< the follower that makes the goal pose
+  /// The follower that makes the goal pose. NRNS runs habitat-lab's ShortestPathFollower with
+  /// success_distance 0.05 m (geodesic, strict); the paper gives no value, so both variants use it.
+  FollowerConfig follower = [] {
+    FollowerConfig f;
+    f.goal_radius = 0.05f;
+    return f;
+  }();
 
   static EpisodeProtocol paper();
   static EpisodeProtocol code();
@@ -83,7 +97,7 @@ struct Episode {
   // Extras written under "info" (absent in NRNS files; then NaN / nullopt).
   float euclidean_distance = std::numeric_limits<float>::quiet_NaN();
   float heading_difference_deg = std::numeric_limits<float>::quiet_NaN();
-  int follower_actions = -1;
+  int follower_actions = -1;  ///< follower moves from this start to the goal pose, plus its stop
   std::optional<Category> category;
 };
 
@@ -100,6 +114,7 @@ std::string scene_spec_for(const std::string& scene_id);
 
 struct GenerationStats {
   std::size_t paths_tried = 0, paths_followed = 0, paths_dropped_long = 0;
+  std::size_t paths_not_reached = 0;  ///< the follower gave up before the goal radius (dropped too)
   std::array<std::size_t, 6> per_category{};
 };
 

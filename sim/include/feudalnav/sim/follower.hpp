@@ -3,7 +3,9 @@
 // it aims at a look-ahead point on the steepest-descent path (the farthest
 // point up to `lookahead` metres along it that is in straight-line sight),
 // turns toward it while the heading error exceeds half a turn, else moves
-// forward; it calls stop once the geodesic distance is within `goal_radius`.
+// forward; it calls stop once the geodesic distance is below `goal_radius`
+// (habitat-sim's GreedyGeodesicFollower: geodesic < goal radius). A follower that
+// turns on the spot for more than two full circles gives up (not reached).
 #pragma once
 
 #include <vector>
@@ -14,14 +16,14 @@
 namespace fn::sim {
 
 struct FollowerConfig {
-  float goal_radius = 0.25f;  ///< stop when the geodesic distance to the goal is within this
+  float goal_radius = 0.25f;  ///< stop when the geodesic distance to the goal is below this
   int max_actions = 500;      ///< give up after this many actions (stop included)
   float lookahead = 1.0f;     ///< metres along the descent path to aim at
   AgentConfig agent;          ///< action magnitudes and collision mode (noise is ignored)
 };
 
 struct FollowerResult {
-  bool reached = false;             ///< ended with stop within goal_radius
+  bool reached = false;             ///< ended with stop closer than goal_radius
   std::vector<Action> actions;      ///< including the final stop when reached
   std::vector<AgentState> poses;    ///< poses[0] = start, poses[k] = after actions[k-1]
 };

@@ -33,7 +33,7 @@ struct NavGridConfig {
   float agent_radius = 0.1f;   ///< Habitat's default agent radius
   float agent_height = 1.5f;   ///< head room required above the floor
   float max_climb = 0.2f;      ///< largest step between neighbouring cells
-  float max_slope_deg = 30.0f; ///< walkable-surface test for scenes without Floor meshes
+  float max_slope_deg = 45.0f; ///< walkable-surface test for scenes without Floor meshes (habitat-sim agentMaxSlope)
   std::optional<float> floor_level;  ///< pick the floor nearest this height (default: lowest)
 };
 
@@ -88,7 +88,7 @@ class NavGrid {
   int island_of(float x, float z) const;
   int island_of_cell(int i, int j) const { return in_bounds(i, j) ? island_[index(i, j)] : -1; }
   int island_count() const { return static_cast<int>(island_radius_.size()); }
-  /// Habitat's island radius: max distance from the island centroid to its cells.
+  /// Habitat's island radius: max 3-D distance from the island centroid to its outermost point (cell corners).
   float island_radius(int island) const;
   std::size_t island_cell_count(int island) const;
   std::size_t navigable_cell_count() const;

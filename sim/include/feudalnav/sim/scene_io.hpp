@@ -6,18 +6,21 @@
 //   <path>.glb|.gltf|.obj a mesh file, loaded with assimp and converted to Habitat's convention
 //   <path>.yaml           a ROS map_server occupancy map, extruded to walls (occupancy_map.hpp)
 //
-// Mesh files and Habitat: Gibson and Matterport .glb files store their vertices
-// with gravity along -Z (a habitat-lab maintainer: "gibson (and mp3d) are -Z
-// gravity meshes. Habitat rotates these to -Y", facebookresearch/habitat-lab
-// issue 337). The rotation used here is -90 deg about X,
-// (x, y, z)_file -> (x, z, -y)_habitat: file +Z becomes up and file +Y becomes
-// Habitat's forward (-Z). Episode positions in the NRNS/Habitat JSON files are
-// in that rotated frame. `MeshUp::ZUp` (the default for .glb/.gltf) applies it.
-// glTF files made to the glTF spec (Y-up, e.g. our own exports) are marked by
-// our exporter ("asset.extras.feudalnav_up": "y") and load unrotated.
-// Unverified here: that habitat-sim's stage frame for these files is exactly
-// this rotation and not one that also turns 180 deg about Y. Check it against
-// one NRNS episode on a real Gibson scene (start points must land on the floor).
+// Mesh files and Habitat (checked against habitat-sim, see docs/sim-navigation.md,
+// "Checked against Habitat/NRNS"): habitat-sim decides a stage's frame from its
+// file name. A name ending in ".glb" is taken to be an MP3D/Gibson scan with
+// gravity along -Z: its frame is up = +Z, front = +Y
+// (StageAttributesManager::setDefaultAssetNameBasedAttributes, and
+// AssetInfo::fromPath in older releases), and the mesh is rotated from that
+// frame into Habitat's (up +Y, front -Z). That rotation is exactly -90 deg about
+// X, (x, y, z)_file -> (x, z, -y)_habitat, with no extra turn about Y. Every
+// other extension (.gltf, .obj, .ply) keeps the identity frame. Episode
+// positions in NRNS/Habitat JSON files are in the rotated frame.
+// `MeshUp::Auto` therefore rotates .glb files and nothing else, except our own
+// exports, which are Y-up and marked ("asset.extras.feudalnav_up": "y").
+// Note: a scene-dataset config can override the frame per stage ("up" /
+// "front"); Gibson in NRNS is loaded without one, so the .glb default applies.
+// Force either frame with MeshUp::YUp / MeshUp::ZUp.
 #pragma once
 
 #include <memory>
@@ -29,7 +32,7 @@
 namespace fn::sim {
 
 enum class MeshUp {
-  Auto,  ///< .glb/.gltf: Z-up (Gibson) unless the file says it is ours and Y-up; .obj: Y-up
+  Auto,  ///< as habitat-sim: .glb is Z-up (Gibson/MP3D) unless it is our own Y-up export; others Y-up
   YUp,   ///< file already in Habitat's frame
   ZUp,   ///< rotate (x, y, z) -> (x, z, -y), as Habitat does for Gibson scans
 };
