@@ -6,6 +6,7 @@
 #include <embree3/rtcore.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -86,21 +87,33 @@ void BM_RendererVsRawEmbree(benchmark::State& state) {
   auto& rend = renderers(cam.width, cam.height);
   RgbdFrame frame;
   std::vector<float> t;
-  double render_s = 0, raw_s = 0;
+  double render_s = 0, raw_s = 0, render_cpu = 0, raw_cpu = 0;
   std::size_t round = 0;
   using clock = std::chrono::steady_clock;
+  // This thread's CPU time as well: on a shared machine, wall blocks also count
+  // the time the thread was preempted, which lands on either side at random.
+  auto cpu_now = [] {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
   for (auto _ : state) {
+    const double c0 = cpu_now();
     auto t0 = clock::now();
     for (std::size_t hi = 0; hi < hs.size(); ++hi) {
       rend[hi].trace_primary(hs[hi].poses[round % hs[hi].poses.size()], t);
       benchmark::DoNotOptimize(t.data());
     }
     auto t1 = clock::now();
+    const double c1 = cpu_now();
     for (std::size_t hi = 0; hi < hs.size(); ++hi) {
       rend[hi].render(hs[hi].poses[round % hs[hi].poses.size()], frame);
       benchmark::DoNotOptimize(frame.rgb.data());
     }
     auto t2 = clock::now();
+    const double c2 = cpu_now();
+    raw_cpu += c1 - c0;
+    render_cpu += c2 - c1;
     raw_s += std::chrono::duration<double>(t1 - t0).count();
     render_s += std::chrono::duration<double>(t2 - t1).count();
     ++round;
@@ -109,6 +122,7 @@ void BM_RendererVsRawEmbree(benchmark::State& state) {
   state.counters["renderer_Mrays_s"] = rays / render_s / 1e6;
   state.counters["raw_embree_Mrays_s"] = rays / raw_s / 1e6;
   state.counters["ratio"] = raw_s / render_s;
+  state.counters["ratio_cpu"] = raw_cpu / render_cpu;
 }
 BENCHMARK(BM_RendererVsRawEmbree)->Args({640, 480})->Args({128, 96})->Unit(benchmark::kMillisecond);
 
@@ -195,7 +209,17 @@ std::vector<Renderer>& renderers(int w, int h) {
 
 /// FEUDALNAV_RENDER_DUMP=DIR: before benchmarking, write the first pose of every
 /// test house at 640 x 480 as DIR/house_<i>.png and DIR/house_<i>.rgb (raw bytes),
-/// to look at and to compare renderer versions bit for bit.
+/// to look at and to compare renderer versions bit for bit (also near_zero.rgb:
+/// 3 m range with zero_out_of_range; outside.png/.rgb: a camera outside house 0,
+/// so many rays miss). FEUDALNAV_RENDER_SCALAR=1 forces the renderer's scalar paths.
+void write_raw(const std::string& path, const RgbdFrame& f) {
+  if (std::FILE* fp = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(f.rgb.data(), 1, f.rgb.size(), fp);
+    std::fwrite(f.depth.data(), sizeof(float), f.depth.size(), fp);
+    std::fclose(fp);
+  }
+}
+
 void dump_frames(const std::string& dir) {
   auto& rend = renderers(640, 480);
   const auto& hs = houses();
@@ -203,12 +227,20 @@ void dump_frames(const std::string& dir) {
     const RgbdFrame f = rend[hi].render(hs[hi].poses[0]);
     const std::string base = dir + "/house_" + std::to_string(hi);
     write_png(base + ".png", frame_rgb(f));
-    if (std::FILE* fp = std::fopen((base + ".rgb").c_str(), "wb")) {
-      std::fwrite(f.rgb.data(), 1, f.rgb.size(), fp);
-      std::fwrite(f.depth.data(), sizeof(float), f.depth.size(), fp);
-      std::fclose(fp);
-    }
+    write_raw(base + ".rgb", f);
   }
+  // The depth range rules and misses: near range with "no return" zeros, and a camera outside house 0.
+  CameraConfig cam;
+  cam.max_depth = 3.0f;
+  cam.zero_out_of_range = true;
+  Renderer near(hs[0].rs, cam);
+  write_raw(dir + "/near_zero.rgb", near.render(hs[0].poses[0]));
+  Eigen::Vector3f lo, hi;
+  hs[0].rs->scene().bounds(lo, hi);
+  const Pose outside{Eigen::Vector3f(0.5f * (lo.x() + hi.x()), 0.0f, hi.z() + 4.0f), 0.0f};
+  const RgbdFrame f = rend[0].render(outside);
+  write_png(dir + "/outside.png", frame_rgb(f));
+  write_raw(dir + "/outside.rgb", f);
 }
 
 }  // namespace

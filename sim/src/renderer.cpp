@@ -1,6 +1,10 @@
 // Renderer: primary rays in 8-wide Embree packets over 4x2 pixel tiles
 // (coherent rays share BVH traversal; measured ~1.4x single rays on this
-// machine), then per-pixel shading from per-mesh tables prepared once.
+// machine), traced in batches of 64 packets, then shaded from per-mesh tables
+// prepared once. On AVX2 machines a batch is shaded 8 lanes at a time in two
+// passes (addresses, then texel loads and colour); the scalar code is the
+// fallback and the reference: both give the same bytes (FEUDALNAV_RENDER_SCALAR=1
+// forces it; the benchmark's FEUDALNAV_RENDER_DUMP writes frames to compare).
 #include "feudalnav/sim/renderer.hpp"
 
 #include <embree3/rtcore.h>
@@ -9,9 +13,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 #include "shading.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #include <map>
 #include <mutex>
@@ -49,6 +60,13 @@ struct Renderer::Shading {
   std::vector<Tri> tris;
   std::vector<std::uint32_t> first_tri;  // per mesh: index of its first triangle in tris
   std::vector<detail::Tex8> texs;
+  /// The same mip chains as flat tables, for per-lane (gathered) lookups:
+  /// per texture its first entry in the level tables, level count and size0;
+  /// per level its size and texels.
+  std::vector<std::int32_t> tex_first_level, tex_levels;
+  std::vector<float> tex_size0;
+  std::vector<std::int32_t> level_w, level_h;
+  std::vector<const std::uint8_t*> level_rgb;
 };
 
 namespace {
@@ -134,6 +152,16 @@ std::shared_ptr<const Renderer::Shading> build_shading(const RayScene& rs) {
       sh->tris.push_back(r);
     }
   }
+  for (const detail::Tex8& t : sh->texs) {
+    sh->tex_first_level.push_back(static_cast<std::int32_t>(sh->level_w.size()));
+    sh->tex_levels.push_back(static_cast<std::int32_t>(t.levels.size()));
+    sh->tex_size0.push_back(t.size0);
+    for (const detail::Tex8::Level& l : t.levels) {
+      sh->level_w.push_back(l.w);
+      sh->level_h.push_back(l.h);
+      sh->level_rgb.push_back(l.rgb.data());
+    }
+  }
   return sh;
 }
 
@@ -186,20 +214,31 @@ Eigen::Matrix3f camera_rotation(float yaw, float pitch_deg) {
   return ry * rx;
 }
 
+constexpr int kTraceBatch = 64;  ///< packets traced before they are handed on (~45 KB of stack per render)
+
 /// Visits every 4x2 tile as one traced 8-ray packet. The rays' camera-space z
 /// is -1, so Embree's hit distance is the z-depth directly.
-template <class OnPacket>
+template <class OnBatch>
 void trace_tiles(RTCScene scene, const Eigen::Vector3f& origin, const Eigen::Matrix3f& rot, int width, int height,
-                 float focal, OnPacket&& on_packet) {
+                 float focal, OnBatch&& on_batch) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   const float cx = 0.5f * width, cy = 0.5f * height, inv_f = 1.0f / focal;
-  alignas(32) int valid[8];
-  alignas(32) RTCRayHit8 rh;
-  int px[8], py[8];
+  // Packets are traced in batches and handed on after the whole batch: the
+  // consumer then works through many independent packets back to back (their
+  // latency chains overlap), and never reads a hit right after Embree wrote it.
+  constexpr int kBatch = kTraceBatch;
+  alignas(32) int valid_buf[kBatch][8];
+  alignas(32) RTCRayHit8 rh_buf[kBatch];
+  int px_buf[kBatch][8], py_buf[kBatch][8];
+  int n = 0;
   for (int ty = 0; ty < height; ty += 2)
     for (int tx = 0; tx < width; tx += 4) {
+      int* valid = valid_buf[n];
+      RTCRayHit8& rh = rh_buf[n];
+      int* px = px_buf[n];
+      int* py = py_buf[n];
       for (int k = 0; k < 8; ++k) {
         px[k] = tx + (k & 3);
         py[k] = ty + (k >> 2);
@@ -221,9 +260,340 @@ void trace_tiles(RTCScene scene, const Eigen::Vector3f& origin, const Eigen::Mat
         rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
       }
       rtcIntersect8(valid, scene, &ctx, &rh);
-      on_packet(rh, valid, px, py);
+      if (++n == kBatch) {
+        on_batch(rh_buf, valid_buf, px_buf, py_buf, n);
+        n = 0;
+      }
     }
+  if (n > 0) on_batch(rh_buf, valid_buf, px_buf, py_buf, n);
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define FN_RENDER_AVX2 1
+/// What the AVX2 tile shader needs besides the packet.
+struct TileCtx {
+  const Renderer::Shading* sh;
+  const float* inv_len;  // 1 / camera-space ray length per pixel
+  std::uint8_t* rgb;     // frame, 3 bytes per pixel
+  float* depth;
+  int width;
+  float inv_f;
+  float dmin, dmax;
+  bool zero;
+  float amb, dif, head;
+  float lx, ly, lz;
+};
+
+/// A fast-path tile between its two passes: texel offsets, light, where to write.
+struct TilePrep {
+  alignas(32) int offs[8];
+  alignas(32) int light[8];
+  const std::uint8_t* texels;
+  std::size_t pix0;
+};
+
+/// A mixed tile between its two passes: per-lane texel addresses.
+struct MixedPrep {
+  alignas(32) int light[8];
+  const std::uint8_t* lane[8];
+  std::size_t pix0;
+};
+
+/// The fast path of render() for one packet, 8 lanes at once: a full 4x2 tile
+/// whose 8 rays all hit one mesh (most tiles: walls, floors and furniture faces
+/// are big quads). One mip level serves the tile, chosen from the larger
+/// footprint of two opposite corners. Per-triangle records are broadcast and
+/// blended when the tile lies on one or two triangles (a quad, or across its
+/// diagonal), gathered otherwise.
+/// Bit-identical to the scalar fast path: the same float operations in the same
+/// order (no FMA contraction: this is compiled for AVX2 without FMA), and the
+/// same integer light arithmetic. Returns false (nothing written) for any other
+/// tile, which the scalar code then shades.
+__attribute__((target("avx2"), always_inline)) inline bool shade_tile_avx2(const RTCRayHit8& rh, const int* valid, std::size_t pix0,
+                                                     const TileCtx& c, TilePrep& p) {
+  using Tri = Renderer::Shading::Tri;
+  const __m256i ones = _mm256_set1_epi32(-1);
+  const unsigned g0 = rh.hit.geomID[0];
+  const __m256i geom = _mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.geomID));
+  const __m256i ok = _mm256_and_si256(_mm256_cmpeq_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(valid)), ones),
+                                      _mm256_cmpeq_epi32(geom, _mm256_set1_epi32(static_cast<int>(g0))));
+  if (g0 == RTC_INVALID_GEOMETRY_ID || _mm256_movemask_ps(_mm256_castsi256_ps(ok)) != 0xFF) return false;
+  const Renderer::Shading& sh = *c.sh;
+  const Tri* tris = &sh.tris[sh.first_tri[g0]];
+  if (tris[0].planar) return false;
+
+  const __m256i prim = _mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.primID));
+  const unsigned pa = rh.hit.primID[0];
+  const __m256i eqa = _mm256_cmpeq_epi32(prim, _mm256_set1_epi32(static_cast<int>(pa)));
+  const unsigned ma = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(eqa)));
+  unsigned pb = pa;
+  bool two = true;
+  if (ma != 0xFFu) {
+    pb = rh.hit.primID[__builtin_ctz(~ma & 0xFFu)];
+    const __m256i eqb = _mm256_cmpeq_epi32(prim, _mm256_set1_epi32(static_cast<int>(pb)));
+    two = (ma | static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(eqb)))) == 0xFFu;
+  }
+  __m256 nx, ny, nz, foot, u0, v0, du1, dv1, du2, dv2, nl;
+  const __m256 lx = _mm256_set1_ps(c.lx), ly = _mm256_set1_ps(c.ly), lz = _mm256_set1_ps(c.lz);
+  if (ma == 0xFFu) {  // one triangle: broadcasts
+    const Tri& A = tris[pa];
+    nx = _mm256_set1_ps(A.nx); ny = _mm256_set1_ps(A.ny); nz = _mm256_set1_ps(A.nz); foot = _mm256_set1_ps(A.foot);
+    u0 = _mm256_set1_ps(A.u0); v0 = _mm256_set1_ps(A.v0); du1 = _mm256_set1_ps(A.du1); dv1 = _mm256_set1_ps(A.dv1);
+    du2 = _mm256_set1_ps(A.du2); dv2 = _mm256_set1_ps(A.dv2);
+  } else if (two) {
+    const Tri& A = tris[pa];
+    const Tri& B = tris[pb];
+    const __m256 sel = _mm256_castsi256_ps(eqa);  // lanes on triangle A
+#define FN_PICK(f) _mm256_blendv_ps(_mm256_set1_ps(B.f), _mm256_set1_ps(A.f), sel)
+    nx = FN_PICK(nx); ny = FN_PICK(ny); nz = FN_PICK(nz); foot = FN_PICK(foot);
+    u0 = FN_PICK(u0); v0 = FN_PICK(v0); du1 = FN_PICK(du1); dv1 = FN_PICK(dv1); du2 = FN_PICK(du2); dv2 = FN_PICK(dv2);
+#undef FN_PICK
+  } else {
+    static_assert(sizeof(Tri) == 12 * sizeof(float), "Tri is 12 floats");
+    const float* base = reinterpret_cast<const float*>(tris);
+    const __m256i rec = _mm256_mullo_epi32(prim, _mm256_set1_epi32(12));
+#define FN_GATHER(f) _mm256_i32gather_ps(base + offsetof(Tri, f) / sizeof(float), rec, 4)
+    nx = FN_GATHER(nx); ny = FN_GATHER(ny); nz = FN_GATHER(nz); foot = FN_GATHER(foot);
+    u0 = FN_GATHER(u0); v0 = FN_GATHER(v0); du1 = FN_GATHER(du1); dv1 = FN_GATHER(dv1); du2 = FN_GATHER(du2);
+    dv2 = FN_GATHER(dv2);
+#undef FN_GATHER
+  }
+  nl = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(nx, lx), _mm256_mul_ps(ny, ly)), _mm256_mul_ps(nz, lz));
+
+  // Depth: the same range rule as the scalar path.
+  const __m256 t = _mm256_load_ps(rh.ray.tfar);
+  const __m256 vmin = _mm256_set1_ps(c.dmin), vmax = _mm256_set1_ps(c.dmax);
+  __m256 d;
+  if (c.zero) {
+    const __m256 in = _mm256_and_ps(_mm256_cmp_ps(t, vmin, _CMP_GE_OQ), _mm256_cmp_ps(t, vmax, _CMP_LE_OQ));
+    d = _mm256_and_ps(t, in);
+  } else {
+    d = _mm256_min_ps(_mm256_max_ps(t, vmin), vmax);
+  }
+  float* dp = c.depth + pix0;
+  _mm_storeu_ps(dp, _mm256_castps256_ps128(d));
+  _mm_storeu_ps(dp + c.width, _mm256_extractf128_ps(d, 1));
+
+  // Lighting, and the pixel footprint in texture UV units for the mip level.
+  const __m256 dx = _mm256_load_ps(rh.ray.dir_x), dy = _mm256_load_ps(rh.ray.dir_y), dz = _mm256_load_ps(rh.ray.dir_z);
+  const __m256 dn = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(nx, dx), _mm256_mul_ps(ny, dy)), _mm256_mul_ps(nz, dz));
+  const __m256 il = _mm256_set_m128(_mm_loadu_ps(c.inv_len + pix0 + c.width), _mm_loadu_ps(c.inv_len + pix0));
+  const __m256 sign = _mm256_set1_ps(-0.0f);
+  const __m256 cosv = _mm256_mul_ps(_mm256_andnot_ps(sign, dn), il);
+  const __m256 fp = _mm256_div_ps(
+      _mm256_mul_ps(_mm256_mul_ps(_mm256_div_ps(t, il), _mm256_set1_ps(c.inv_f)), foot),
+      _mm256_max_ps(cosv, _mm256_set1_ps(0.25f)));
+  alignas(32) float fps[8];
+  _mm256_store_ps(fps, fp);
+  const detail::Tex8::Level& lev = sh.texs[tris[pa].tex].level(std::max(fps[0], fps[7]));
+
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 ndl = _mm256_xor_ps(nl, _mm256_and_ps(_mm256_cmp_ps(dn, zero, _CMP_GT_OQ), sign));
+  const __m256 lit = _mm256_add_ps(
+      _mm256_add_ps(_mm256_set1_ps(c.amb), _mm256_mul_ps(_mm256_set1_ps(c.dif), _mm256_max_ps(ndl, zero))),
+      _mm256_mul_ps(_mm256_set1_ps(c.head), cosv));
+  __m256i light = _mm256_cvttps_epi32(_mm256_mul_ps(lit, _mm256_set1_ps(256.0f)));
+  light = _mm256_min_epi32(_mm256_max_epi32(light, _mm256_setzero_si256()), _mm256_set1_epi32(16383));
+
+  // Texture coordinates, nearest texel of the tile's level.
+  const __m256 bu = _mm256_load_ps(rh.hit.u), bv = _mm256_load_ps(rh.hit.v);
+  const __m256 u = _mm256_add_ps(_mm256_add_ps(u0, _mm256_mul_ps(bu, du1)), _mm256_mul_ps(bv, du2));
+  const __m256 v = _mm256_add_ps(_mm256_add_ps(v0, _mm256_mul_ps(bu, dv1)), _mm256_mul_ps(bv, dv2));
+  const __m256i x = _mm256_and_si256(
+      _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(u, _mm256_set1_ps(static_cast<float>(lev.w))))),
+      _mm256_set1_epi32(lev.w - 1));
+  const __m256i y = _mm256_and_si256(
+      _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(v, _mm256_set1_ps(static_cast<float>(lev.h))))),
+      _mm256_set1_epi32(lev.h - 1));
+  const __m256i idx = _mm256_add_epi32(_mm256_mullo_epi32(y, _mm256_set1_epi32(lev.w)), x);
+  const __m256i off = _mm256_add_epi32(idx, _mm256_add_epi32(idx, idx));  // 3 bytes per texel
+  // 4-byte loads at 3-byte texels: every level has one byte of padding at its end.
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p.offs), off);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p.light), light);
+  p.texels = lev.rgb.data();
+  p.pix0 = pix0;
+  return true;
+}
+
+/// Colour of 8 lanes: (texel * light) >> 8 per channel, saturated to 255, as
+/// mulhi((c << 7), (light << 1)); written as two rows of 4 RGB pixels.
+__attribute__((target("avx2"), always_inline)) inline void store_tile_rgb(__m256i texel, __m256i light, std::uint8_t* o0,
+                                                           std::size_t row_bytes) {
+  const __m256i lw = _mm256_slli_epi32(light, 1);
+  const __m256i lw2 = _mm256_or_si256(lw, _mm256_slli_epi32(lw, 16));  // light in both words of each dword
+  const __m256i l0 = _mm256_permutevar8x32_epi32(lw2, _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3));
+  const __m256i l1 = _mm256_permutevar8x32_epi32(lw2, _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7));
+  const __m256i c0 = _mm256_slli_epi16(_mm256_cvtepu8_epi16(_mm256_castsi256_si128(texel)), 7);
+  const __m256i c1 = _mm256_slli_epi16(_mm256_cvtepu8_epi16(_mm256_extracti128_si256(texel, 1)), 7);
+  const __m256i r0 = _mm256_mulhi_epu16(c0, l0), r1 = _mm256_mulhi_epu16(c1, l1);
+  // packus interleaves 128-bit lanes: [row0 px01, row1 px01 | row0 px23, row1 px23].
+  const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi16(r0, r1), _MM_SHUFFLE(3, 1, 2, 0));
+  const __m256i rgb = _mm256_shuffle_epi8(
+      packed, _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0, 1, 2, 4, 5, 6, 8, 9, 10, 12,
+                               13, 14, -1, -1, -1, -1));
+  const __m128i row0 = _mm256_castsi256_si128(rgb), row1 = _mm256_extracti128_si256(rgb, 1);
+  std::uint8_t* o1 = o0 + row_bytes;
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(o0), row0);
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(o1), row1);
+  const int w0 = _mm_extract_epi32(row0, 2), w1 = _mm_extract_epi32(row1, 2);
+  std::memcpy(o0 + 8, &w0, 4);
+  std::memcpy(o1 + 8, &w1, 4);
+}
+
+/// Second pass of a fast-path tile: the texel loads and the colour. Run over a
+/// whole batch after its first passes, so the loads of many tiles are in flight.
+__attribute__((target("avx2"), always_inline)) inline void shade_tile_finish(const TilePrep& p, const TileCtx& c) {
+  const std::uint8_t* tb = p.texels;
+  auto ld = [tb](int o) {
+    int vv;
+    std::memcpy(&vv, tb + o, 4);
+    return vv;
+  };
+  // Eight scalar loads, not vpgatherdd: measured as fast or faster on this Zen core.
+  const __m128i t_lo = _mm_setr_epi32(ld(p.offs[0]), ld(p.offs[1]), ld(p.offs[2]), ld(p.offs[3]));
+  const __m128i t_hi = _mm_setr_epi32(ld(p.offs[4]), ld(p.offs[5]), ld(p.offs[6]), ld(p.offs[7]));
+  store_tile_rgb(_mm256_set_m128i(t_hi, t_lo), _mm256_load_si256(reinterpret_cast<const __m256i*>(p.light)),
+                 c.rgb + 3 * p.pix0, 3 * static_cast<std::size_t>(c.width));
+}
+
+/// The scalar general path of render() for a full tile whose lanes hit several
+/// meshes (object edges) or nothing, 8 lanes at once: per-lane triangle records,
+/// mip level (from each pixel's own footprint) and texture, all gathered.
+/// Bit-identical to the scalar general path (same operations in the same order).
+/// Returns false (nothing written) for a partial tile or a mesh without UVs.
+__attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, const int* valid, std::size_t pix0,
+                                                      const TileCtx& c, MixedPrep& p) {
+  using Tri = Renderer::Shading::Tri;
+  const Renderer::Shading& sh = *c.sh;
+  const __m256i ones = _mm256_set1_epi32(-1);
+  if (_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(
+          _mm256_load_si256(reinterpret_cast<const __m256i*>(valid)), ones))) != 0xFF)
+    return false;
+  const __m256i geom = _mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.geomID));
+  const __m256i hit = _mm256_xor_si256(_mm256_cmpeq_epi32(geom, _mm256_set1_epi32(-1)), ones);  // RTC_INVALID = ~0
+  const __m256i gsafe = _mm256_and_si256(geom, hit);
+  const __m256i first = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(sh.first_tri.data()),
+                                                    gsafe, hit, 4);
+  const __m256i prim = _mm256_and_si256(_mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.primID)), hit);
+  const __m256i rec = _mm256_mullo_epi32(_mm256_add_epi32(first, prim), _mm256_set1_epi32(12));
+  static_assert(sizeof(Tri) == 12 * sizeof(float), "Tri is 12 floats");
+  const float* base = reinterpret_cast<const float*>(sh.tris.data());
+  const __m256 hitf = _mm256_castsi256_ps(hit);
+#define FN_GATHER(f) _mm256_mask_i32gather_ps(_mm256_setzero_ps(), base + offsetof(Tri, f) / sizeof(float), rec, hitf, 4)
+#define FN_GATHERI(f) \
+  _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(base + offsetof(Tri, f) / sizeof(float)), rec, hit, 4)
+  const __m256i planar = FN_GATHERI(planar);
+  if (!_mm256_testz_si256(planar, planar)) return false;
+  const __m256 nx = FN_GATHER(nx), ny = FN_GATHER(ny), nz = FN_GATHER(nz), foot = FN_GATHER(foot);
+  const __m256 u0 = FN_GATHER(u0), v0 = FN_GATHER(v0), du1 = FN_GATHER(du1), dv1 = FN_GATHER(dv1);
+  const __m256 du2 = FN_GATHER(du2), dv2 = FN_GATHER(dv2);
+  const __m256i tex = FN_GATHERI(tex);
+#undef FN_GATHER
+#undef FN_GATHERI
+
+  // Depth: misses read max_depth (or 0).
+  const __m256 t = _mm256_load_ps(rh.ray.tfar);
+  const __m256 vmin = _mm256_set1_ps(c.dmin), vmax = _mm256_set1_ps(c.dmax);
+  __m256 d;
+  if (c.zero) {
+    const __m256 in = _mm256_and_ps(_mm256_cmp_ps(t, vmin, _CMP_GE_OQ), _mm256_cmp_ps(t, vmax, _CMP_LE_OQ));
+    d = _mm256_and_ps(_mm256_and_ps(t, in), hitf);
+  } else {
+    d = _mm256_blendv_ps(vmax, _mm256_min_ps(_mm256_max_ps(t, vmin), vmax), hitf);
+  }
+  float* dp = c.depth + pix0;
+  _mm_storeu_ps(dp, _mm256_castps256_ps128(d));
+  _mm_storeu_ps(dp + c.width, _mm256_extractf128_ps(d, 1));
+
+  const __m256 dx = _mm256_load_ps(rh.ray.dir_x), dy = _mm256_load_ps(rh.ray.dir_y), dz = _mm256_load_ps(rh.ray.dir_z);
+  const __m256 il = _mm256_set_m128(_mm_loadu_ps(c.inv_len + pix0 + c.width), _mm_loadu_ps(c.inv_len + pix0));
+  const __m256 len = _mm256_div_ps(_mm256_set1_ps(1.0f), il);
+  const __m256 dn = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(nx, dx), _mm256_mul_ps(ny, dy)), _mm256_mul_ps(nz, dz));
+  const __m256 sign = _mm256_set1_ps(-0.0f);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 cosv = _mm256_mul_ps(_mm256_andnot_ps(sign, dn), il);
+  const __m256 nl = _mm256_add_ps(
+      _mm256_add_ps(_mm256_mul_ps(nx, _mm256_set1_ps(c.lx)), _mm256_mul_ps(ny, _mm256_set1_ps(c.ly))),
+      _mm256_mul_ps(nz, _mm256_set1_ps(c.lz)));
+  const __m256 ndl = _mm256_xor_ps(nl, _mm256_and_ps(_mm256_cmp_ps(dn, zero, _CMP_GT_OQ), sign));
+  const __m256 lit = _mm256_add_ps(
+      _mm256_add_ps(_mm256_set1_ps(c.amb), _mm256_mul_ps(_mm256_set1_ps(c.dif), _mm256_max_ps(ndl, zero))),
+      _mm256_mul_ps(_mm256_set1_ps(c.head), cosv));
+  __m256i light = _mm256_cvttps_epi32(_mm256_mul_ps(lit, _mm256_set1_ps(256.0f)));
+  light = _mm256_and_si256(_mm256_min_epi32(_mm256_max_epi32(light, _mm256_setzero_si256()), _mm256_set1_epi32(16383)), hit);
+
+  // Per-lane mip level: floor(log2(footprint * size0)), as Tex8::level.
+  const __m256 fp = _mm256_div_ps(
+      _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(t, len), _mm256_set1_ps(c.inv_f)), foot),
+      _mm256_max_ps(cosv, _mm256_set1_ps(0.25f)));
+  const __m256 texels = _mm256_mul_ps(fp, _mm256_i32gather_ps(sh.tex_size0.data(), tex, 4));
+  const __m256i nlev = _mm256_i32gather_epi32(sh.tex_levels.data(), tex, 4);
+  const __m256i e = _mm256_sub_epi32(
+      _mm256_and_si256(_mm256_srli_epi32(_mm256_castps_si256(texels), 23), _mm256_set1_epi32(255)), _mm256_set1_epi32(127));
+  const __m256i li = _mm256_and_si256(_mm256_min_epi32(e, _mm256_sub_epi32(nlev, _mm256_set1_epi32(1))),
+                                      _mm256_castps_si256(_mm256_cmp_ps(texels, _mm256_set1_ps(1.0f), _CMP_GT_OQ)));
+  const __m256i lvl = _mm256_add_epi32(_mm256_i32gather_epi32(sh.tex_first_level.data(), tex, 4), li);
+  const __m256i lw = _mm256_i32gather_epi32(sh.level_w.data(), lvl, 4), lh = _mm256_i32gather_epi32(sh.level_h.data(), lvl, 4);
+
+  const __m256 bu = _mm256_load_ps(rh.hit.u), bv = _mm256_load_ps(rh.hit.v);
+  const __m256 u = _mm256_add_ps(_mm256_add_ps(u0, _mm256_mul_ps(bu, du1)), _mm256_mul_ps(bv, du2));
+  const __m256 v = _mm256_add_ps(_mm256_add_ps(v0, _mm256_mul_ps(bu, dv1)), _mm256_mul_ps(bv, dv2));
+  const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(u, _mm256_cvtepi32_ps(lw)))),
+                                     _mm256_sub_epi32(lw, _mm256_set1_epi32(1)));
+  const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(v, _mm256_cvtepi32_ps(lh)))),
+                                     _mm256_sub_epi32(lh, _mm256_set1_epi32(1)));
+  const __m256i idx = _mm256_add_epi32(_mm256_mullo_epi32(y, lw), x);
+  const __m256i off = _mm256_add_epi32(idx, _mm256_add_epi32(idx, idx));
+  alignas(32) int offs[8], lvls[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(offs), off);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lvls), lvl);
+  for (int k = 0; k < 8; ++k) p.lane[k] = sh.level_rgb[lvls[k]] + offs[k];  // misses: any texel, light 0
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p.light), light);
+  p.pix0 = pix0;
+  return true;
+}
+
+/// Second pass of a mixed tile, as shade_tile_finish.
+__attribute__((target("avx2"))) inline void shade_mixed_finish(const MixedPrep& p, const TileCtx& c) {
+  auto ld = [&p](int k) {
+    int vv;
+    std::memcpy(&vv, p.lane[k], 4);
+    return vv;
+  };
+  const __m128i t_lo = _mm_setr_epi32(ld(0), ld(1), ld(2), ld(3));
+  const __m128i t_hi = _mm_setr_epi32(ld(4), ld(5), ld(6), ld(7));
+  store_tile_rgb(_mm256_set_m128i(t_hi, t_lo), _mm256_load_si256(reinterpret_cast<const __m256i*>(p.light)),
+                 c.rgb + 3 * p.pix0, 3 * static_cast<std::size_t>(c.width));
+}
+
+/// Shades one traced batch in two passes: everything up to the texel addresses
+/// (and the depth), then the texel loads and colour, so the loads of many tiles
+/// are in flight at once. Tiles neither AVX2 path takes go to `scalar`.
+template <class Scalar>
+__attribute__((target("avx2"))) void shade_batch_avx2(const RTCRayHit8* rh, const int (*valid)[8], const int (*px)[8],
+                                                      const int (*py)[8], int n, const TileCtx& c, Scalar& scalar) {
+  TilePrep prep[kTraceBatch];
+  MixedPrep mprep[kTraceBatch];
+  int np = 0, nm = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::size_t pix0 = static_cast<std::size_t>(py[i][0]) * c.width + px[i][0];
+    if (shade_tile_avx2(rh[i], valid[i], pix0, c, prep[np]))
+      ++np;
+    else if (shade_mixed_avx2(rh[i], valid[i], pix0, c, mprep[nm]))
+      ++nm;
+    else
+      scalar(rh[i], valid[i], px[i], py[i]);
+  }
+  for (int j = 0; j < np; ++j) shade_tile_finish(prep[j], c);
+  for (int j = 0; j < nm; ++j) shade_mixed_finish(mprep[j], c);
+}
+
+/// FEUDALNAV_RENDER_SCALAR=1 forces the scalar paths (to check that the AVX2 ones give the same bytes).
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2") && !std::getenv("FEUDALNAV_RENDER_SCALAR");
+  return has;
+}
+#endif
 }  // namespace
 
 RgbdFrame Renderer::render(const Pose& pose) const {
@@ -247,9 +617,15 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
   const bool zero = config_.zero_out_of_range;
   const Eigen::Vector3f L = config_.light_dir;
   const float amb = config_.ambient, dif = config_.diffuse, head = config_.headlight;
+#ifdef FN_RENDER_AVX2
+  const bool avx2 = cpu_has_avx2();
+  const TileCtx tctx{&sh, inv_len, out.rgb.data(), out.depth.data(), w, inv_f, dmin, dmax, zero,
+                     amb, dif, head, L.x(), L.y(), L.z()};
+#endif
 
-  trace_tiles(static_cast<RTCScene>(scene_->embree_scene()), org, rot, w, h, focal_,
-              [&](const RTCRayHit8& rh, const int* valid, const int* px, const int* py) {
+  // The scalar shader (tiles the AVX2 paths do not take, or every tile without
+  // AVX2), out of line so the dispatch below stays small enough to inline.
+  auto scalar = [&](const RTCRayHit8& rh, const int* valid, const int* px, const int* py) __attribute__((noinline)) {
                 // Fast path: the whole tile on one mesh (most tiles: walls, floors and furniture
                 // faces are big quads). Mesh-level work is hoisted and one mip level serves the
                 // tile, chosen from the larger footprint of two opposite corners.
@@ -339,6 +715,16 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
                   rgb[1] = static_cast<std::uint8_t>(g > 255 ? 255 : g);
                   rgb[2] = static_cast<std::uint8_t>(b > 255 ? 255 : b);
                 }
+  };
+  trace_tiles(static_cast<RTCScene>(scene_->embree_scene()), org, rot, w, h, focal_,
+              [&](const RTCRayHit8* rh, const int (*valid)[8], const int (*px)[8], const int (*py)[8], int n) {
+#ifdef FN_RENDER_AVX2
+                if (avx2) {
+                  shade_batch_avx2(rh, valid, px, py, n, tctx, scalar);
+                  return;
+                }
+#endif
+                for (int i = 0; i < n; ++i) scalar(rh[i], valid[i], px[i], py[i]);
               });
 }
 
@@ -356,9 +742,22 @@ void Renderer::trace_primary(const Pose& pose, std::vector<float>& out) const {
   out.resize(static_cast<std::size_t>(w) * h);
   trace_tiles(static_cast<RTCScene>(scene_->embree_scene()), camera_position(pose),
               camera_rotation(pose.yaw, config_.pitch_deg), w, h, focal_,
-              [&](const RTCRayHit8& rh, const int* valid, const int* px, const int* py) {
+              [&](const RTCRayHit8* rhs, const int (*valids)[8], const int (*pxs)[8], const int (*pys)[8], int n) {
+               for (int i = 0; i < n; ++i) {
+                const RTCRayHit8& rh = rhs[i];
+                const int* valid = valids[i];
+                const int* px = pxs[i];
+                const int* py = pys[i];
+                // A full tile is two rows of 4 distances: two 16-byte copies.
+                if ((valid[0] & valid[1] & valid[2] & valid[3] & valid[4] & valid[5] & valid[6] & valid[7]) == -1) {
+                  float* o = &out[static_cast<std::size_t>(py[0]) * w + px[0]];
+                  std::memcpy(o, rh.ray.tfar, 4 * sizeof(float));
+                  std::memcpy(o + w, rh.ray.tfar + 4, 4 * sizeof(float));
+                  continue;
+                }
                 for (int k = 0; k < 8; ++k)
                   if (valid[k]) out[static_cast<std::size_t>(py[k]) * w + px[k]] = rh.ray.tfar[k];
+               }
               });
 }
 

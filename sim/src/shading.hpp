@@ -68,6 +68,8 @@ struct Tex8 {
           }
       levels.push_back(std::move(n));
     }
+    // One byte of padding per level: the renderer's SIMD path reads each 3-byte texel as 4 bytes.
+    for (Level& l : levels) l.rgb.push_back(0);
   }
 
   /// Mip level for a pixel footprint (in UV units), from the float's exponent bits.
