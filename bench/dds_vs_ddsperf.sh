@@ -13,10 +13,10 @@ for r in $(seq 1 "$ROUNDS"); do
   ours=$("$BUILD/bench/framework_bench" --benchmark_filter='BM_DdsFrameTwoProcesses/7/' --benchmark_format=json 2>/dev/null |
          python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["frames_per_s"])')
   log=$(mktemp)
-  ddsperf -D 6 -k all sub > "$log" 2>&1 &
+  ddsperf -D 8 -k all sub > "$log" 2>&1 &
   sub=$!
   sleep 0.5
-  ddsperf -D 6 -k all pub size $SIZE > /dev/null 2>&1 || true
+  ddsperf -D 8 -k all pub size $SIZE > /dev/null 2>&1 || true
   wait $sub || true
   # mean of the per-second rates after the first two seconds (start-up)
   theirs=$(grep "size $SIZE" "$log" | awk '{for(i=1;i<=NF;i++) if($i=="rate") print $(i+1)*1000}' | tail -n +3 |

@@ -121,7 +121,7 @@ BENCHMARK(BM_ExecutorScaling)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 
 // DDS: this process writes 640x480 RGB-D frames, a child process (this
 // binary, re-executed: forking a process with DDS threads is unsafe) reads them.
-constexpr int kFrames = 500;
+constexpr int kFrames = 1500;
 
 int dds_reader_child(const char* topic, int frames) {
   fn::DdsContext dds;
