@@ -5,6 +5,14 @@ file(GLOB FRAMEWORK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/f
 if(FRAMEWORK_TEST_SOURCES)
   add_executable(framework_tests ${FRAMEWORK_TEST_SOURCES})
   target_link_libraries(framework_tests PRIVATE feudalnav_framework feudalnav_example_actors GTest::gtest)
+  # An actor plugin, loaded by a graph's `plugins:` list in the tests. It
+  # resolves the framework's symbols from the test binary that loads it.
+  add_library(feudalnav_test_plugin MODULE ${CMAKE_CURRENT_SOURCE_DIR}/framework/plugin/plugin_actor.cpp)
+  target_include_directories(feudalnav_test_plugin PRIVATE $<TARGET_PROPERTY:feudalnav_framework,INTERFACE_INCLUDE_DIRECTORIES>)
+  set_target_properties(feudalnav_test_plugin PROPERTIES LINK_FLAGS "-Wl,--allow-shlib-undefined")
+  add_dependencies(framework_tests feudalnav_test_plugin)
+  set_target_properties(framework_tests PROPERTIES ENABLE_EXPORTS ON)  # plugins see the framework's symbols
+  target_compile_definitions(framework_tests PRIVATE FEUDALNAV_TEST_PLUGIN="$<TARGET_FILE:feudalnav_test_plugin>")
   target_compile_definitions(framework_tests PRIVATE
     FEUDALNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/framework/data"
     FEUDALNAV_BINARY_DIR="${CMAKE_BINARY_DIR}")
