@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "cv_texture.hpp"
 #include "feudalnav/sim/scene_io.hpp"
 
 namespace fn::sim {
@@ -59,19 +60,6 @@ nlohmann::json glb_json(const std::string& path) {
   }
 }
 
-Texture decode_texture(const cv::Mat& bgr, const std::string& name) {
-  Texture t;
-  t.name = name;
-  t.width = bgr.cols;
-  t.height = bgr.rows;
-  t.rgb.resize(static_cast<std::size_t>(t.width) * t.height * 3);
-  for (int y = 0; y < bgr.rows; ++y)
-    for (int x = 0; x < bgr.cols; ++x) {
-      const auto c = bgr.at<cv::Vec3b>(y, x);
-      for (int k = 0; k < 3; ++k) t.rgb[(static_cast<std::size_t>(y) * t.width + x) * 3 + k] = c[2 - k];
-    }
-  return t;
-}
 
 SurfaceKind kind_from(const std::string& s) {
   if (s == "floor") return SurfaceKind::Floor;
@@ -140,7 +128,7 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
     }
     // A missing or unreadable texture falls back to the material colour, as viewers do.
     const int id = img.empty() ? -1 : static_cast<int>(s.textures.size());
-    if (!img.empty()) s.textures.push_back(decode_texture(img, tp));
+    if (!img.empty()) s.textures.push_back(detail::texture_from_bgr(img, tp));
     tex_by_path[tp] = id;
     return id;
   };

@@ -1,4 +1,5 @@
 // Poster, window, rug and book textures drawn with OpenCV primitives.
+#include "cv_texture.hpp"
 #include "procedural_textures.hpp"
 
 #include <algorithm>
@@ -40,22 +41,6 @@ std::string random_word(Rng& r) {
   return w;
 }
 
-Texture to_texture(const cv::Mat& bgr, const std::string& name) {
-  Texture t;
-  t.name = name;
-  t.width = bgr.cols;
-  t.height = bgr.rows;
-  t.rgb.resize(static_cast<std::size_t>(t.width) * t.height * 3);
-  for (int y = 0; y < bgr.rows; ++y)
-    for (int x = 0; x < bgr.cols; ++x) {
-      const auto c = bgr.at<cv::Vec3b>(y, x);
-      std::uint8_t* p = &t.rgb[(static_cast<std::size_t>(y) * t.width + x) * 3];
-      p[0] = c[2];
-      p[1] = c[1];
-      p[2] = c[0];
-    }
-  return t;
-}
 
 cv::Size sized(float aspect, int long_side) {
   aspect = std::clamp(aspect, 0.25f, 4.0f);
@@ -123,7 +108,7 @@ Texture make_poster(std::uint64_t seed, float aspect) {
     cv::putText(img, random_word(r).substr(0, 6), org, cv::FONT_HERSHEY_DUPLEX, scale, ink, 2, cv::LINE_AA);
   }
   cv::rectangle(img, {0, 0}, {W - 1, H - 1}, cv::Scalar(245, 245, 245), std::max(4, W / 28));
-  return to_texture(img, "poster_" + std::to_string(seed));
+  return texture_from_bgr(img, "poster_" + std::to_string(seed));
 }
 
 Texture make_window(std::uint64_t seed, float aspect) {
@@ -153,7 +138,7 @@ Texture make_window(std::uint64_t seed, float aspect) {
   const int nx = r.integer(1, 3), ny = r.integer(1, 2);
   for (int i = 1; i < nx; ++i) cv::line(img, {W * i / nx, 0}, {W * i / nx, H}, frame, th);
   for (int j = 1; j < ny; ++j) cv::line(img, {0, H * j / ny}, {W, H * j / ny}, frame, th);
-  return to_texture(img, "window_" + std::to_string(seed));
+  return texture_from_bgr(img, "window_" + std::to_string(seed));
 }
 
 Texture make_rug(std::uint64_t seed, float aspect) {
@@ -172,7 +157,7 @@ Texture make_rug(std::uint64_t seed, float aspect) {
       std::vector<cv::Point> diamond{{x, y - s}, {x + s, y}, {x, y + s}, {x - s, y}};
       cv::fillConvexPoly(img, diamond, pal[2 + ((x / cell + y / cell) % 3)], cv::LINE_AA);
     }
-  return to_texture(img, "rug_" + std::to_string(seed));
+  return texture_from_bgr(img, "rug_" + std::to_string(seed));
 }
 
 Texture make_books(std::uint64_t seed) {
@@ -185,7 +170,7 @@ Texture make_books(std::uint64_t seed) {
     cv::line(img, {x, top + 20}, {x + w - 1, top + 20}, cv::Scalar(230, 220, 200), 2);
     x += w + r.integer(0, 2);
   }
-  return to_texture(img, "books_" + std::to_string(seed));
+  return texture_from_bgr(img, "books_" + std::to_string(seed));
 }
 
 }  // namespace fn::sim::detail
