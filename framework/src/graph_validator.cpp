@@ -87,13 +87,14 @@ void validate_graph(const GraphSpec& g) {
     instances[a.name] = std::move(actor);
   }
 
+  std::vector<std::string> actor_names;  // for "did you mean" suggestions
+  for (const auto& a : g.actors) actor_names.push_back(a.name);
+
   // Connections: endpoints exist, directions and types agree, one producer per input.
   std::map<std::string, const ConnectionSpec*> input_sources;
   for (const auto& c : g.connections) {
     const ActorSpec* from = g.find_actor(c.from.actor);
     const ActorSpec* to = g.find_actor(c.to.actor);
-    std::vector<std::string> actor_names;
-    for (const auto& a : g.actors) actor_names.push_back(a.name);
     if (!from) diags.push_back({c.where, "connection from unknown actor '" + c.from.actor + "'", suggest(c.from.actor, actor_names)});
     if (!to) diags.push_back({c.where, "connection to unknown actor '" + c.to.actor + "'", suggest(c.to.actor, actor_names)});
     if (!from || !to || !instances.count(from->name) || !instances.count(to->name)) continue;
@@ -148,8 +149,6 @@ void validate_graph(const GraphSpec& g) {
   for (const auto& [group, members] : g.deploy) {
     for (const auto& m : members) {
       if (!g.find_actor(m)) {
-        std::vector<std::string> actor_names;
-        for (const auto& a : g.actors) actor_names.push_back(a.name);
         diags.push_back({g.deploy_where, "deploy group '" + group + "' names unknown actor '" + m + "'", suggest(m, actor_names)});
       } else if (auto [it, fresh] = placed.emplace(m, group); !fresh) {
         diags.push_back({g.deploy_where, "actor '" + m + "' is in deploy groups '" + it->second + "' and '" + group + "'",

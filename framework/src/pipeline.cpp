@@ -97,6 +97,7 @@ struct Pipeline::Impl {
     std::unique_ptr<Actor> actor;  // null for actors of other groups
     bool local = false;
     bool replayed = false;  // stands in for the actor with a recording
+    std::shared_ptr<InputMailbox> trigger;  // the mailbox of its `on:` input, if any
     std::mt19937_64 rng;
   };
   std::vector<Node> nodes;  // graph order
@@ -199,6 +200,7 @@ struct Pipeline::Impl {
         box->depth = c.depth;
         box->policy = c.policy;
         cons.actor->find_input(c.to.port)->bind(box);
+        if (cons.spec->clock.on == c.to.port) cons.trigger = box;
         mailboxes.push_back(box);
         mailbox_by_channel[channel] = box;
       }
@@ -393,22 +395,8 @@ struct Pipeline::Impl {
   bool scheduled(const Node& n, std::uint32_t k) const {
     if (n.replayed) return true;  // writes whatever was recorded at each tick
     const ClockSpec& c = n.spec->clock;
-    if (!c.on.empty()) {
-      const InputBase* in = n.actor->find_input(c.on);
-      auto box = mailbox_by_channel_for(n, in);
-      return box && box->fresh;
-    }
+    if (!c.on.empty()) return n.trigger && n.trigger->fresh;
     return int(k) >= c.offset && (int(k) - c.offset) % c.every == 0;
-  }
-
-  std::shared_ptr<InputMailbox> mailbox_by_channel_for(const Node& n, const InputBase* in) const {
-    if (!in) return nullptr;
-    for (const auto& c : graph.connections)
-      if (c.to.actor == n.spec->name && c.to.port == in->name()) {
-        auto it = mailbox_by_channel.find(c.from.str() + "->" + c.to.str());
-        return it == mailbox_by_channel.end() ? nullptr : it->second;
-      }
-    return nullptr;
   }
 
   EpisodeResult run(const EpisodeInfo& ep) {
