@@ -1,4 +1,5 @@
 // Image files through OpenCV (kept out of the public headers).
+#include "cv_texture.hpp"
 #include "feudalnav/sim/image_io.hpp"
 
 #include <algorithm>
@@ -56,15 +57,7 @@ Image8 read_image(const std::string& path) {
   Image8 im;
   im.width = bgr.cols;
   im.height = bgr.rows;
-  im.rgb.resize(static_cast<std::size_t>(im.width) * im.height * 3);
-  for (int y = 0; y < bgr.rows; ++y)
-    for (int x = 0; x < bgr.cols; ++x) {
-      const auto c = bgr.at<cv::Vec3b>(y, x);
-      unsigned char* p = &im.rgb[(static_cast<std::size_t>(y) * im.width + x) * 3];
-      p[0] = c[2];
-      p[1] = c[1];
-      p[2] = c[0];
-    }
+  im.rgb = detail::rgb_bytes_from_bgr(bgr);
   return im;
 }
 
