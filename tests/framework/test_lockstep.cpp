@@ -5,8 +5,22 @@
 #include <set>
 
 #include "feudalnav/framework/executor.hpp"
+#include "feudalnav/framework/messages.hpp"
+#include "feudalnav/framework/registry.hpp"
 
 namespace {
+
+/// Reports the addresses of the message and the pixel buffer it received.
+class FrameAddress : public fn::Actor {
+ public:
+  fn::Input<fn_Image> frame{this, "frame"};
+  void fire(fn::FireContext& ctx) override {
+    const auto f = frame.latest();
+    ctx.report(name() + ".address", std::to_string(reinterpret_cast<std::uintptr_t>(f.get())));
+    ctx.report(name() + ".buffer", std::to_string(reinterpret_cast<std::uintptr_t>(f->data._buffer)));
+  }
+};
+FEUDALNAV_REGISTER_ACTOR(FrameAddress, "FrameAddress", "reports where its frame lives (tests)");
 
 fn::GraphSpec graph(const std::string& yaml) {
   auto g = fn::parse_graph(yaml, "test.yaml");
@@ -56,17 +70,20 @@ TEST(Lockstep, DelayedFeedbackArrivesOneTickLater) {
 name: loop
 max_ticks: 4
 actors:
-  a: {type: Counter, params: {step: 0}}
+  a: {type: Counter, params: {step: 1}}
   b: {type: Accumulator}
 connect:
   - a.count -> b.value
   - {from: b.sum, to: a.feedback, delay: 1}
 )");
   const auto r = run(g, 1, 1, 1);
-  // tick0: a=0, b.sum=0; tick1: a=1e-3*0, ... the feedback makes the sum grow by
-  // 1e-3 * previous sum each tick, starting from 0: stays 0 only if the delay
-  // is honoured (no use of this tick's sum).
-  EXPECT_DOUBLE_EQ(r[0].numbers.at("b.sum"), 0.0);
+  // a writes tick + 1e-3 * (b's sum as of the previous tick):
+  //   tick 0: a = 0,                 sum = 0
+  //   tick 1: a = 1 + 1e-3 * 0,      sum = 1
+  //   tick 2: a = 2 + 1e-3 * 1,      sum = 3.001
+  //   tick 3: a = 3 + 1e-3 * 3.001,  sum = 6.004001
+  // Any other delay (0 is a refused cycle, 2 would read sums one tick older) gives another sum.
+  EXPECT_NEAR(r[0].numbers.at("b.sum"), 6.004001, 1e-12);
   EXPECT_EQ(r[0].texts.at("b.fired"), "0,1,2,3");
 }
 
@@ -155,23 +172,21 @@ TEST(Lockstep, ResultsAreDeliveredAsEpisodesComplete) {
 }
 
 TEST(Lockstep, FramesAreSharedNotCopied) {
-  // Two consumers of one output see the very same object.
-  struct Seen {
-    const void* a = nullptr;
-  };
+  // Two consumers of one output receive the very same object: FrameAddress
+  // reports where its frame lives.
   const auto g = graph(R"(
 name: frames
 max_ticks: 3
 actors:
   cam: {type: FrameSource, params: {width: 64, height: 48}}
-  s1: {type: FrameSink}
-  s2: {type: FrameSink}
+  s1: {type: FrameAddress}
+  s2: {type: FrameAddress}
 connect:
   - cam.frame -> [s1.frame, s2.frame]
 )");
   const auto r = run(g, 1, 1, 1);
-  EXPECT_EQ(r[0].numbers.at("s1.frames"), 3);
-  EXPECT_EQ(r[0].numbers.at("s1.checksum"), r[0].numbers.at("s2.checksum"));
+  EXPECT_EQ(r[0].texts.at("s1.address"), r[0].texts.at("s2.address"));
+  EXPECT_EQ(r[0].texts.at("s1.buffer"), r[0].texts.at("s2.buffer"));
 }
 
 TEST(Lockstep, ResultJsonIsOneLine) {
