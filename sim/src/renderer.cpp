@@ -1,10 +1,12 @@
 // Renderer: primary rays in 8-wide Embree packets over 4x2 pixel tiles
 // (coherent rays share BVH traversal; measured ~1.4x single rays on this
 // machine), traced in batches of 64 packets, then shaded from per-mesh tables
-// prepared once. On AVX2 machines a batch is shaded 8 lanes at a time in two
-// passes (addresses, then texel loads and colour); the scalar code is the
-// fallback and the reference: both give the same bytes (FEUDALNAV_RENDER_SCALAR=1
-// forces it; the benchmark's FEUDALNAV_RENDER_DUMP writes frames to compare).
+// prepared once. On AVX2 machines a batch is shaded 8 lanes at a time in three
+// passes (light, depth and level-0 texels; mip level and texel addresses; texel
+// loads and colour), so each pass's dependent loads overlap across tiles. The
+// scalar code is the fallback and the reference: both give the same bytes
+// (FEUDALNAV_RENDER_SCALAR=1 forces it; test Render.SimdShadingMatchesScalar...
+// checks it; the benchmark's FEUDALNAV_RENDER_DUMP writes frames to compare).
 #include "feudalnav/sim/renderer.hpp"
 
 #include <embree3/rtcore.h>
@@ -53,7 +55,7 @@ struct Renderer::Shading {
   struct Tri {
     float nx, ny, nz;  // unit geometric normal
     float foot;        // baked-texture UV units per metre
-    float u0, v0, du1, dv1, du2, dv2;  // baked-texture UVs: uv = uv0 + b1 * d1 + b2 * d2
+    float u0, v0, du1, dv1, du2, dv2;  // baked-texture coordinates in level-0 texels: uv = uv0 + b1 * d1 + b2 * d2
     std::int32_t tex;  // index into texs
     std::int32_t planar;  // 1: no UVs; planar world UVs scaled by the material UV scale
   };
@@ -147,7 +149,9 @@ std::shared_ptr<const Renderer::Shading> build_shading(const RayScene& rs) {
         const Eigen::Vector2f t0 = m.uvs[i0] * sc, d1 = m.uvs[i1] * sc - t0, d2 = m.uvs[i2] * sc - t0;
         const float ua = std::abs(d1.x() * d2.y() - d1.y() * d2.x());
         if (wa > 1e-12f) r.foot = std::sqrt(ua / wa);
-        r.u0 = t0.x(); r.v0 = t0.y(); r.du1 = d1.x(); r.dv1 = d1.y(); r.du2 = d2.x(); r.dv2 = d2.y();
+        // In level-0 texels: power-of-two factors, so exactly the old UVs times the size.
+        const float w0 = static_cast<float>(sh->texs[tex].levels[0].w), h0 = static_cast<float>(sh->texs[tex].levels[0].h);
+        r.u0 = t0.x() * w0; r.v0 = t0.y() * h0; r.du1 = d1.x() * w0; r.dv1 = d1.y() * h0; r.du2 = d2.x() * w0; r.dv2 = d2.y() * h0;
       }
       sh->tris.push_back(r);
     }
@@ -284,11 +288,16 @@ struct TileCtx {
   float lx, ly, lz;
 };
 
-/// A fast-path tile between its two passes: texel offsets, light, where to write.
+/// A fast-path tile between its passes: texture coordinates, light and the
+/// mip footprint (pass 1), then texel offsets (pass 2), then colour (pass 3).
 struct TilePrep {
-  alignas(32) int offs[8];
+  alignas(32) int x0[8];  // level-0 texel column and row
+  alignas(32) int y0[8];
   alignas(32) int light[8];
+  alignas(32) int offs[8];
+  const detail::Tex8* tex;
   const std::uint8_t* texels;
+  float footprint;  ///< the larger footprint of lanes 0 and 7 (opposite corners)
   std::size_t pix0;
 };
 
@@ -385,7 +394,8 @@ __attribute__((target("avx2"), always_inline)) inline bool shade_tile_avx2(const
       _mm256_max_ps(cosv, _mm256_set1_ps(0.25f)));
   alignas(32) float fps[8];
   _mm256_store_ps(fps, fp);
-  const detail::Tex8::Level& lev = sh.texs[tris[pa].tex].level(std::max(fps[0], fps[7]));
+  p.footprint = std::max(fps[0], fps[7]);
+  p.tex = &sh.texs[tris[pa].tex];
 
   const __m256 zero = _mm256_setzero_ps();
   const __m256 ndl = _mm256_xor_ps(nl, _mm256_and_ps(_mm256_cmp_ps(dn, zero, _CMP_GT_OQ), sign));
@@ -395,24 +405,33 @@ __attribute__((target("avx2"), always_inline)) inline bool shade_tile_avx2(const
   __m256i light = _mm256_cvttps_epi32(_mm256_mul_ps(lit, _mm256_set1_ps(256.0f)));
   light = _mm256_min_epi32(_mm256_max_epi32(light, _mm256_setzero_si256()), _mm256_set1_epi32(16383));
 
-  // Texture coordinates, nearest texel of the tile's level.
+  // The level-0 texel; pass 2 shifts it to the tile's level once that is known.
   const __m256 bu = _mm256_load_ps(rh.hit.u), bv = _mm256_load_ps(rh.hit.v);
   const __m256 u = _mm256_add_ps(_mm256_add_ps(u0, _mm256_mul_ps(bu, du1)), _mm256_mul_ps(bv, du2));
   const __m256 v = _mm256_add_ps(_mm256_add_ps(v0, _mm256_mul_ps(bu, dv1)), _mm256_mul_ps(bv, dv2));
-  const __m256i x = _mm256_and_si256(
-      _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(u, _mm256_set1_ps(static_cast<float>(lev.w))))),
-      _mm256_set1_epi32(lev.w - 1));
-  const __m256i y = _mm256_and_si256(
-      _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(v, _mm256_set1_ps(static_cast<float>(lev.h))))),
-      _mm256_set1_epi32(lev.h - 1));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p.x0), _mm256_cvttps_epi32(_mm256_floor_ps(u)));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p.y0), _mm256_cvttps_epi32(_mm256_floor_ps(v)));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p.light), light);
+  p.pix0 = pix0;
+  return true;
+}
+
+/// Pass 2 of a fast-path tile: the tile's mip level and the nearest texel of
+/// each lane. A pass of its own because the level lookup is a chain of
+/// dependent loads: run over a whole batch, the chains of many tiles overlap.
+__attribute__((target("avx2"), always_inline)) inline void address_tile_avx2(TilePrep& p) {
+  const int li = p.tex->level_index(p.footprint);
+  const detail::Tex8::Level& lev = p.tex->levels[li];
+  const __m128i sh = _mm_cvtsi32_si128(li);
+  const __m256i x = _mm256_and_si256(_mm256_sra_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(p.x0)), sh),
+                                     _mm256_set1_epi32(lev.w - 1));
+  const __m256i y = _mm256_and_si256(_mm256_sra_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(p.y0)), sh),
+                                     _mm256_set1_epi32(lev.h - 1));
   const __m256i idx = _mm256_add_epi32(_mm256_mullo_epi32(y, _mm256_set1_epi32(lev.w)), x);
   const __m256i off = _mm256_add_epi32(idx, _mm256_add_epi32(idx, idx));  // 3 bytes per texel
   // 4-byte loads at 3-byte texels: every level has one byte of padding at its end.
   _mm256_store_si256(reinterpret_cast<__m256i*>(p.offs), off);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(p.light), light);
   p.texels = lev.rgb.data();
-  p.pix0 = pix0;
-  return true;
 }
 
 /// Colour of 8 lanes: (texel * light) >> 8 per channel, saturated to 255, as
@@ -471,25 +490,77 @@ __attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, cons
     return false;
   const __m256i geom = _mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.geomID));
   const __m256i hit = _mm256_xor_si256(_mm256_cmpeq_epi32(geom, _mm256_set1_epi32(-1)), ones);  // RTC_INVALID = ~0
-  const __m256i gsafe = _mm256_and_si256(geom, hit);
-  const __m256i first = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(sh.first_tri.data()),
-                                                    gsafe, hit, 4);
-  const __m256i prim = _mm256_and_si256(_mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.primID)), hit);
-  const __m256i rec = _mm256_mullo_epi32(_mm256_add_epi32(first, prim), _mm256_set1_epi32(12));
-  static_assert(sizeof(Tri) == 12 * sizeof(float), "Tri is 12 floats");
-  const float* base = reinterpret_cast<const float*>(sh.tris.data());
+  const __m256i prim = _mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.primID));
   const __m256 hitf = _mm256_castsi256_ps(hit);
-#define FN_GATHER(f) _mm256_mask_i32gather_ps(_mm256_setzero_ps(), base + offsetof(Tri, f) / sizeof(float), rec, hitf, 4)
-#define FN_GATHERI(f) \
-  _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(base + offsetof(Tri, f) / sizeof(float)), rec, hit, 4)
-  const __m256i planar = FN_GATHERI(planar);
-  if (!_mm256_testz_si256(planar, planar)) return false;
-  const __m256 nx = FN_GATHER(nx), ny = FN_GATHER(ny), nz = FN_GATHER(nz), foot = FN_GATHER(foot);
-  const __m256 u0 = FN_GATHER(u0), v0 = FN_GATHER(v0), du1 = FN_GATHER(du1), dv1 = FN_GATHER(dv1);
-  const __m256 du2 = FN_GATHER(du2), dv2 = FN_GATHER(dv2);
-  const __m256i tex = FN_GATHERI(tex);
-#undef FN_GATHER
-#undef FN_GATHERI
+  __m256 nx, ny, nz, foot, u0, v0, du1, dv1, du2, dv2, size0;
+  __m256i nlev, first_level;
+  // Most such tiles (3 in 4) lie on exactly two triangles (an object's edge
+  // over what is behind it): their records are two broadcasts and a blend.
+  // Three or more triangles, or misses, load each lane's record.
+  const __m256i eqa = _mm256_and_si256(_mm256_cmpeq_epi32(geom, _mm256_set1_epi32(static_cast<int>(rh.hit.geomID[0]))),
+                                       _mm256_cmpeq_epi32(prim, _mm256_set1_epi32(static_cast<int>(rh.hit.primID[0]))));
+  const unsigned ma = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(eqa)));
+  const int kb = ma == 0xFFu ? 0 : __builtin_ctz(~ma & 0xFFu);
+  const __m256i eqb = _mm256_and_si256(_mm256_cmpeq_epi32(geom, _mm256_set1_epi32(static_cast<int>(rh.hit.geomID[kb]))),
+                                       _mm256_cmpeq_epi32(prim, _mm256_set1_epi32(static_cast<int>(rh.hit.primID[kb]))));
+  const bool all_hit = _mm256_movemask_ps(hitf) == 0xFF;
+  if (all_hit && (ma | static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(eqb)))) == 0xFFu) {
+    const Tri& A = sh.tris[sh.first_tri[rh.hit.geomID[0]] + rh.hit.primID[0]];
+    const Tri& B = sh.tris[sh.first_tri[rh.hit.geomID[kb]] + rh.hit.primID[kb]];
+    if (A.planar || B.planar) return false;
+    const __m256 sel = _mm256_castsi256_ps(eqa);  // lanes on triangle A
+#define FN_PICK(f) _mm256_blendv_ps(_mm256_set1_ps(B.f), _mm256_set1_ps(A.f), sel)
+    nx = FN_PICK(nx); ny = FN_PICK(ny); nz = FN_PICK(nz); foot = FN_PICK(foot);
+    u0 = FN_PICK(u0); v0 = FN_PICK(v0); du1 = FN_PICK(du1); dv1 = FN_PICK(dv1); du2 = FN_PICK(du2); dv2 = FN_PICK(dv2);
+#undef FN_PICK
+    size0 = _mm256_blendv_ps(_mm256_set1_ps(sh.tex_size0[B.tex]), _mm256_set1_ps(sh.tex_size0[A.tex]), sel);
+#define FN_PICKI(t) _mm256_blendv_epi8(_mm256_set1_epi32(t[B.tex]), _mm256_set1_epi32(t[A.tex]), eqa)
+    nlev = FN_PICKI(sh.tex_levels);
+    first_level = FN_PICKI(sh.tex_first_level);
+#undef FN_PICKI
+  } else {
+    // Per-lane records, loaded whole and transposed: cheaper than a gather per field.
+    // A miss reads an all-zero record (what the masked gathers gave it).
+    static const Tri kNoTri{};
+    const float* rec[8];
+    for (int k = 0; k < 8; ++k) {
+      const unsigned g = rh.hit.geomID[k];
+      rec[k] = reinterpret_cast<const float*>(g == RTC_INVALID_GEOMETRY_ID ? &kNoTri : &sh.tris[sh.first_tri[g] + rh.hit.primID[k]]);
+    }
+    static_assert(sizeof(Tri) == 12 * sizeof(float) && offsetof(Tri, du2) == 8 * sizeof(float), "Tri layout");
+    // Fields 0-7 (nx ny nz foot u0 v0 du1 dv1): an 8x8 transpose.
+    const __m256 t0 = _mm256_unpacklo_ps(_mm256_loadu_ps(rec[0]), _mm256_loadu_ps(rec[1]));
+    const __m256 t1 = _mm256_unpackhi_ps(_mm256_loadu_ps(rec[0]), _mm256_loadu_ps(rec[1]));
+    const __m256 t2 = _mm256_unpacklo_ps(_mm256_loadu_ps(rec[2]), _mm256_loadu_ps(rec[3]));
+    const __m256 t3 = _mm256_unpackhi_ps(_mm256_loadu_ps(rec[2]), _mm256_loadu_ps(rec[3]));
+    const __m256 t4 = _mm256_unpacklo_ps(_mm256_loadu_ps(rec[4]), _mm256_loadu_ps(rec[5]));
+    const __m256 t5 = _mm256_unpackhi_ps(_mm256_loadu_ps(rec[4]), _mm256_loadu_ps(rec[5]));
+    const __m256 t6 = _mm256_unpacklo_ps(_mm256_loadu_ps(rec[6]), _mm256_loadu_ps(rec[7]));
+    const __m256 t7 = _mm256_unpackhi_ps(_mm256_loadu_ps(rec[6]), _mm256_loadu_ps(rec[7]));
+    const __m256 s0 = _mm256_shuffle_ps(t0, t2, 0x44), s1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+    const __m256 s2 = _mm256_shuffle_ps(t1, t3, 0x44), s3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+    const __m256 s4 = _mm256_shuffle_ps(t4, t6, 0x44), s5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+    const __m256 s6 = _mm256_shuffle_ps(t5, t7, 0x44), s7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+    nx = _mm256_permute2f128_ps(s0, s4, 0x20); ny = _mm256_permute2f128_ps(s1, s5, 0x20);
+    nz = _mm256_permute2f128_ps(s2, s6, 0x20); foot = _mm256_permute2f128_ps(s3, s7, 0x20);
+    u0 = _mm256_permute2f128_ps(s0, s4, 0x31); v0 = _mm256_permute2f128_ps(s1, s5, 0x31);
+    du1 = _mm256_permute2f128_ps(s2, s6, 0x31); dv1 = _mm256_permute2f128_ps(s3, s7, 0x31);
+    // Fields 8-11 (du2 dv2 tex planar): lanes k and k + 4 share a register, then a 4x4 transpose.
+    const __m256 m0 = _mm256_set_m128(_mm_loadu_ps(rec[4] + 8), _mm_loadu_ps(rec[0] + 8));
+    const __m256 m1 = _mm256_set_m128(_mm_loadu_ps(rec[5] + 8), _mm_loadu_ps(rec[1] + 8));
+    const __m256 m2 = _mm256_set_m128(_mm_loadu_ps(rec[6] + 8), _mm_loadu_ps(rec[2] + 8));
+    const __m256 m3 = _mm256_set_m128(_mm_loadu_ps(rec[7] + 8), _mm_loadu_ps(rec[3] + 8));
+    const __m256 a0 = _mm256_unpacklo_ps(m0, m1), a1 = _mm256_unpackhi_ps(m0, m1);
+    const __m256 a2 = _mm256_unpacklo_ps(m2, m3), a3 = _mm256_unpackhi_ps(m2, m3);
+    du2 = _mm256_shuffle_ps(a0, a2, 0x44);
+    dv2 = _mm256_shuffle_ps(a0, a2, 0xEE);
+    const __m256i tex = _mm256_castps_si256(_mm256_shuffle_ps(a1, a3, 0x44));
+    const __m256i planar = _mm256_castps_si256(_mm256_shuffle_ps(a1, a3, 0xEE));
+    if (!_mm256_testz_si256(planar, planar)) return false;
+    size0 = _mm256_i32gather_ps(sh.tex_size0.data(), tex, 4);
+    nlev = _mm256_i32gather_epi32(sh.tex_levels.data(), tex, 4);
+    first_level = _mm256_i32gather_epi32(sh.tex_first_level.data(), tex, 4);
+  }
 
   // Depth: misses read max_depth (or 0).
   const __m256 t = _mm256_load_ps(rh.ray.tfar);
@@ -526,21 +597,21 @@ __attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, cons
   const __m256 fp = _mm256_div_ps(
       _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(t, len), _mm256_set1_ps(c.inv_f)), foot),
       _mm256_max_ps(cosv, _mm256_set1_ps(0.25f)));
-  const __m256 texels = _mm256_mul_ps(fp, _mm256_i32gather_ps(sh.tex_size0.data(), tex, 4));
-  const __m256i nlev = _mm256_i32gather_epi32(sh.tex_levels.data(), tex, 4);
+  const __m256 texels = _mm256_mul_ps(fp, size0);
   const __m256i e = _mm256_sub_epi32(
       _mm256_and_si256(_mm256_srli_epi32(_mm256_castps_si256(texels), 23), _mm256_set1_epi32(255)), _mm256_set1_epi32(127));
   const __m256i li = _mm256_and_si256(_mm256_min_epi32(e, _mm256_sub_epi32(nlev, _mm256_set1_epi32(1))),
                                       _mm256_castps_si256(_mm256_cmp_ps(texels, _mm256_set1_ps(1.0f), _CMP_GT_OQ)));
-  const __m256i lvl = _mm256_add_epi32(_mm256_i32gather_epi32(sh.tex_first_level.data(), tex, 4), li);
+  const __m256i lvl = _mm256_add_epi32(first_level, li);
   const __m256i lw = _mm256_i32gather_epi32(sh.level_w.data(), lvl, 4), lh = _mm256_i32gather_epi32(sh.level_h.data(), lvl, 4);
 
   const __m256 bu = _mm256_load_ps(rh.hit.u), bv = _mm256_load_ps(rh.hit.v);
   const __m256 u = _mm256_add_ps(_mm256_add_ps(u0, _mm256_mul_ps(bu, du1)), _mm256_mul_ps(bv, du2));
   const __m256 v = _mm256_add_ps(_mm256_add_ps(v0, _mm256_mul_ps(bu, dv1)), _mm256_mul_ps(bv, dv2));
-  const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(u, _mm256_cvtepi32_ps(lw)))),
+  // Level-0 texel shifted to each lane's level (see Tex8::fetch_scaled).
+  const __m256i x = _mm256_and_si256(_mm256_srav_epi32(_mm256_cvttps_epi32(_mm256_floor_ps(u)), li),
                                      _mm256_sub_epi32(lw, _mm256_set1_epi32(1)));
-  const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(v, _mm256_cvtepi32_ps(lh)))),
+  const __m256i y = _mm256_and_si256(_mm256_srav_epi32(_mm256_cvttps_epi32(_mm256_floor_ps(v)), li),
                                      _mm256_sub_epi32(lh, _mm256_set1_epi32(1)));
   const __m256i idx = _mm256_add_epi32(_mm256_mullo_epi32(y, lw), x);
   const __m256i off = _mm256_add_epi32(idx, _mm256_add_epi32(idx, idx));
@@ -571,7 +642,8 @@ __attribute__((target("avx2"))) inline void shade_mixed_finish(const MixedPrep& 
 /// are in flight at once. Tiles neither AVX2 path takes go to `scalar`.
 template <class Scalar>
 __attribute__((target("avx2"))) void shade_batch_avx2(const RTCRayHit8* rh, const int (*valid)[8], const int (*px)[8],
-                                                      const int (*py)[8], int n, const TileCtx& c, Scalar& scalar) {
+                                                      const int (*py)[8], int n, const TileCtx& ctx, Scalar& scalar) {
+  const TileCtx c = ctx;  // a local copy: the stores below cannot alias it, so its fields stay in registers
   TilePrep prep[kTraceBatch];
   MixedPrep mprep[kTraceBatch];
   int np = 0, nm = 0;
@@ -581,17 +653,22 @@ __attribute__((target("avx2"))) void shade_batch_avx2(const RTCRayHit8* rh, cons
       ++np;
     else if (shade_mixed_avx2(rh[i], valid[i], pix0, c, mprep[nm]))
       ++nm;
-    else
+    else {
       scalar(rh[i], valid[i], px[i], py[i]);
+    }
   }
+  for (int j = 0; j < np; ++j) address_tile_avx2(prep[j]);
   for (int j = 0; j < np; ++j) shade_tile_finish(prep[j], c);
   for (int j = 0; j < nm; ++j) shade_mixed_finish(mprep[j], c);
 }
 
-/// FEUDALNAV_RENDER_SCALAR=1 forces the scalar paths (to check that the AVX2 ones give the same bytes).
-bool cpu_has_avx2() {
-  static const bool has = __builtin_cpu_supports("avx2") && !std::getenv("FEUDALNAV_RENDER_SCALAR");
-  return has;
+/// FEUDALNAV_RENDER_SCALAR=1 forces the scalar paths (to check that the AVX2
+/// ones give the same bytes). Read at every render, so one process can compare both.
+bool use_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  if (!has) return false;
+  const char* scalar = std::getenv("FEUDALNAV_RENDER_SCALAR");
+  return !(scalar && *scalar && std::strcmp(scalar, "0") != 0);
 }
 #endif
 }  // namespace
@@ -618,7 +695,7 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
   const Eigen::Vector3f L = config_.light_dir;
   const float amb = config_.ambient, dif = config_.diffuse, head = config_.headlight;
 #ifdef FN_RENDER_AVX2
-  const bool avx2 = cpu_has_avx2();
+  const bool avx2 = use_avx2();
   const TileCtx tctx{&sh, inv_len, out.rgb.data(), out.depth.data(), w, inv_f, dmin, dmax, zero,
                      amb, dif, head, L.x(), L.y(), L.z()};
 #endif
@@ -641,8 +718,8 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
                     const float cosv = (dn > 0 ? dn : -dn) * inv_len[pix];
                     return rh.ray.tfar[k] / inv_len[pix] * inv_f * tr.foot / (cosv > 0.25f ? cosv : 0.25f);
                   };
-                  const detail::Tex8::Level& lev =
-                      sh.texs[tris[rh.hit.primID[0]].tex].level(std::max(footprint(0), footprint(7)));
+                  const detail::Tex8& tex = sh.texs[tris[rh.hit.primID[0]].tex];
+                  const int li = tex.level_index(std::max(footprint(0), footprint(7)));
                   unsigned last = RTC_INVALID_GEOMETRY_ID;
                   const Shading::Tri* trp = tris;
                   float nl = 0.0f;
@@ -660,8 +737,8 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
                     const float cosv = (dn > 0 ? dn : -dn) * inv_len[pix];
                     const float ndl = dn > 0 ? -nl : nl;
                     const float bu = rh.hit.u[k], bv = rh.hit.v[k];
-                    const std::uint8_t* c = detail::Tex8::fetch(lev, tr.u0 + bu * tr.du1 + bv * tr.du2,
-                                                                tr.v0 + bu * tr.dv1 + bv * tr.dv2);
+                    const std::uint8_t* c = tex.fetch_scaled(li, tr.u0 + bu * tr.du1 + bv * tr.du2,
+                                                             tr.v0 + bu * tr.dv1 + bv * tr.dv2);
                     const int light = static_cast<int>((amb + dif * (ndl > 0.0f ? ndl : 0.0f) + head * cosv) * 256.0f);
                     const int r = (c[0] * light) >> 8, g = (c[1] * light) >> 8, b = (c[2] * light) >> 8;
                     std::uint8_t* rgb = &out.rgb[3 * pix];
@@ -707,7 +784,8 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
                   }
                   // Pixel footprint on the surface in texture UV units picks the mip level.
                   const float foot = t * len * inv_f * tr.foot / (cosv > 0.25f ? cosv : 0.25f);
-                  const std::uint8_t* c = sh.texs[tr.tex].sample(u, v, foot);
+                  const detail::Tex8& tex = sh.texs[tr.tex];
+                  const std::uint8_t* c = tr.planar ? tex.sample(u, v, foot) : tex.fetch_scaled(tex.level_index(foot), u, v);
                   // Fixed-point light (8.8): one float->int conversion per pixel, not three.
                   const int light = static_cast<int>((amb + dif * (ndl > 0.0f ? ndl : 0.0f) + head * cosv) * 256.0f);
                   const int r = (c[0] * light) >> 8, g = (c[1] * light) >> 8, b = (c[2] * light) >> 8;

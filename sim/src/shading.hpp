@@ -72,8 +72,8 @@ struct Tex8 {
     for (Level& l : levels) l.rgb.push_back(0);
   }
 
-  /// Mip level for a pixel footprint (in UV units), from the float's exponent bits.
-  const Level& level(float footprint) const {
+  /// Mip level index for a pixel footprint (in UV units), from the float's exponent bits.
+  int level_index(float footprint) const {
     const float texels = footprint * size0;
     int li = 0;
     // floor(log2(texels)): a pixel covers 1-2 texels. (The coarser ceil level
@@ -83,7 +83,19 @@ struct Tex8 {
       std::memcpy(&bits, &texels, 4);
       li = std::min(static_cast<int>((bits >> 23) & 255u) - 127, static_cast<int>(levels.size()) - 1);
     }
-    return levels[li];
+    return li;
+  }
+  /// Mip level for a pixel footprint (in UV units).
+  const Level& level(float footprint) const { return levels[level_index(footprint)]; }
+  /// Nearest texel of level `li` at level-0 texel coordinates (U, V) = (u * w0, v * h0).
+  /// Level li's texel is level 0's shifted right by li: floor(U / 2^li) == floor(U) >> li,
+  /// so this reads the same texel as fetch(levels[li], u, v) (sides are powers of two).
+  const std::uint8_t* fetch_scaled(int li, float U, float V) const {
+    const Level& l = levels[li];
+    int x = static_cast<int>(U), y = static_cast<int>(V);
+    x -= U < static_cast<float>(x);  // floor for negatives
+    y -= V < static_cast<float>(y);
+    return &l.rgb[(static_cast<std::size_t>((y >> li) & (l.h - 1)) * l.w + ((x >> li) & (l.w - 1))) * 3];
   }
   /// Nearest texel of a level, wrapping; (0, 0) is the image's top-left corner (glTF convention).
   static const std::uint8_t* fetch(const Level& l, float u, float v) {

@@ -2,10 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <thread>
 
 #include "feudalnav/sim/mesh_builder.hpp"
 #include "feudalnav/sim/renderer.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+#include "feudalnav/sim/scene_query.hpp"
 
 using namespace fn::sim;
 
@@ -176,4 +180,40 @@ TEST(RayScene, IntersectAndOccluded) {
   EXPECT_TRUE(rs->occluded({0, 1, 0}, {0, 0, -5}, 0.0f, 1.0f));   // segment to z = -5 crosses the wall
   EXPECT_FALSE(rs->occluded({0, 1, 0}, {0, 0, -3}, 0.0f, 1.0f));  // stops short of it
   EXPECT_FALSE(rs->intersect({0, 1, 0}, {0, 0, 1}).hit);
+}
+
+// The AVX2 shading paths (one-mesh tiles, object edges on two triangles, edges
+// on more) must give exactly the bytes of the scalar reference shader, on a real
+// house: at the paper's camera, at an odd size (partial tiles take the scalar
+// path), with the "no return" depth rule, and from outside the house (misses).
+TEST(Render, SimdShadingMatchesScalarReferenceBitForBit) {
+  const auto rs = std::make_shared<RayScene>(load_scene("gen:test/0"));
+  std::vector<Pose> poses;
+  for (const Room& room : rs->scene().rooms) {
+    const Eigen::Vector2f c = 0.5f * (room.min_xz + room.max_xz);
+    if (auto p = free_spot_near(*rs, {c.x(), 0, c.y()})) poses.push_back({*p, 0.3f + 1.9f * static_cast<float>(poses.size())});
+  }
+  ASSERT_GE(poses.size(), 3u);
+  Eigen::Vector3f lo, hi;
+  rs->scene().bounds(lo, hi);
+  poses.push_back({Eigen::Vector3f(0.5f * (lo.x() + hi.x()), 0.0f, hi.z() + 4.0f), 0.0f});
+
+  CameraConfig paper, odd, near;
+  odd.width = 130;
+  odd.height = 97;
+  near.max_depth = 3.0f;
+  near.zero_out_of_range = true;
+  for (const CameraConfig& cam : {paper, odd, near}) {
+    Renderer r(rs, cam);
+    for (const Pose& p : poses) {
+      ::unsetenv("FEUDALNAV_RENDER_SCALAR");
+      const RgbdFrame simd = r.render(p);
+      ::setenv("FEUDALNAV_RENDER_SCALAR", "1", 1);
+      const RgbdFrame scalar = r.render(p);
+      ::unsetenv("FEUDALNAV_RENDER_SCALAR");
+      ASSERT_EQ(simd.rgb, scalar.rgb) << cam.width << "x" << cam.height << " at " << p.position.transpose();
+      ASSERT_EQ(0, std::memcmp(simd.depth.data(), scalar.depth.data(), simd.depth.size() * sizeof(float)))
+          << cam.width << "x" << cam.height << " at " << p.position.transpose();
+    }
+  }
 }
