@@ -62,12 +62,12 @@ struct Renderer::Shading {
   std::vector<Tri> tris;
   std::vector<std::uint32_t> first_tri;  // per mesh: index of its first triangle in tris
   std::vector<detail::Tex8> texs;
-  /// The same mip chains as flat tables, for per-lane (gathered) lookups:
-  /// per texture its first entry in the level tables, level count and size0;
-  /// per level its size and texels.
+  /// The same mip chains as flat tables, for per-lane lookups: per texture its
+  /// first entry in level_rgb, level count, size0 and level 0's sides (level l's
+  /// are max(1, side >> l)); per level its texels.
   std::vector<std::int32_t> tex_first_level, tex_levels;
   std::vector<float> tex_size0;
-  std::vector<std::int32_t> level_w, level_h;
+  std::vector<std::int32_t> tex_w0, tex_h0;
   std::vector<const std::uint8_t*> level_rgb;
 };
 
@@ -157,14 +157,12 @@ std::shared_ptr<const Renderer::Shading> build_shading(const RayScene& rs) {
     }
   }
   for (const detail::Tex8& t : sh->texs) {
-    sh->tex_first_level.push_back(static_cast<std::int32_t>(sh->level_w.size()));
+    sh->tex_first_level.push_back(static_cast<std::int32_t>(sh->level_rgb.size()));
     sh->tex_levels.push_back(static_cast<std::int32_t>(t.levels.size()));
     sh->tex_size0.push_back(t.size0);
-    for (const detail::Tex8::Level& l : t.levels) {
-      sh->level_w.push_back(l.w);
-      sh->level_h.push_back(l.h);
-      sh->level_rgb.push_back(l.rgb.data());
-    }
+    sh->tex_w0.push_back(t.levels[0].w);
+    sh->tex_h0.push_back(t.levels[0].h);
+    for (const detail::Tex8::Level& l : t.levels) sh->level_rgb.push_back(l.rgb.data());
   }
   return sh;
 }
@@ -493,7 +491,7 @@ __attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, cons
   const __m256i prim = _mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.primID));
   const __m256 hitf = _mm256_castsi256_ps(hit);
   __m256 nx, ny, nz, foot, u0, v0, du1, dv1, du2, dv2, size0;
-  __m256i nlev, first_level;
+  __m256i nlev, first_level, w0, h0;
   // Most such tiles (3 in 4) lie on exactly two triangles (an object's edge
   // over what is behind it): their records are two broadcasts and a blend.
   // Three or more triangles, or misses, load each lane's record.
@@ -517,6 +515,8 @@ __attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, cons
 #define FN_PICKI(t) _mm256_blendv_epi8(_mm256_set1_epi32(t[B.tex]), _mm256_set1_epi32(t[A.tex]), eqa)
     nlev = FN_PICKI(sh.tex_levels);
     first_level = FN_PICKI(sh.tex_first_level);
+    w0 = FN_PICKI(sh.tex_w0);
+    h0 = FN_PICKI(sh.tex_h0);
 #undef FN_PICKI
   } else {
     // Per-lane records, loaded whole and transposed: cheaper than a gather per field.
@@ -560,6 +560,8 @@ __attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, cons
     size0 = _mm256_i32gather_ps(sh.tex_size0.data(), tex, 4);
     nlev = _mm256_i32gather_epi32(sh.tex_levels.data(), tex, 4);
     first_level = _mm256_i32gather_epi32(sh.tex_first_level.data(), tex, 4);
+    w0 = _mm256_i32gather_epi32(sh.tex_w0.data(), tex, 4);
+    h0 = _mm256_i32gather_epi32(sh.tex_h0.data(), tex, 4);
   }
 
   // Depth: misses read max_depth (or 0).
@@ -603,7 +605,9 @@ __attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, cons
   const __m256i li = _mm256_and_si256(_mm256_min_epi32(e, _mm256_sub_epi32(nlev, _mm256_set1_epi32(1))),
                                       _mm256_castps_si256(_mm256_cmp_ps(texels, _mm256_set1_ps(1.0f), _CMP_GT_OQ)));
   const __m256i lvl = _mm256_add_epi32(first_level, li);
-  const __m256i lw = _mm256_i32gather_epi32(sh.level_w.data(), lvl, 4), lh = _mm256_i32gather_epi32(sh.level_h.data(), lvl, 4);
+  // The level's sides, as Tex8 halves them: max(1, side0 >> level).
+  const __m256i one = _mm256_set1_epi32(1);
+  const __m256i lw = _mm256_max_epi32(_mm256_srav_epi32(w0, li), one), lh = _mm256_max_epi32(_mm256_srav_epi32(h0, li), one);
 
   const __m256 bu = _mm256_load_ps(rh.hit.u), bv = _mm256_load_ps(rh.hit.v);
   const __m256 u = _mm256_add_ps(_mm256_add_ps(u0, _mm256_mul_ps(bu, du1)), _mm256_mul_ps(bv, du2));
