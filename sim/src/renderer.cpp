@@ -149,7 +149,8 @@ std::shared_ptr<const Renderer::Shading> build_shading(const RayScene& rs) {
         const Eigen::Vector2f t0 = m.uvs[i0] * sc, d1 = m.uvs[i1] * sc - t0, d2 = m.uvs[i2] * sc - t0;
         const float ua = std::abs(d1.x() * d2.y() - d1.y() * d2.x());
         if (wa > 1e-12f) r.foot = std::sqrt(ua / wa);
-        // In level-0 texels: power-of-two factors, so exactly the old UVs times the size.
+        // In level-0 texels. The sides are powers of two, so this scaling is exact
+        // and the texel found is the one the unscaled UVs would find.
         const float w0 = static_cast<float>(sh->texs[tex].levels[0].w), h0 = static_cast<float>(sh->texs[tex].levels[0].h);
         r.u0 = t0.x() * w0; r.v0 = t0.y() * h0; r.du1 = d1.x() * w0; r.dv1 = d1.y() * h0; r.du2 = d2.x() * w0; r.dv2 = d2.y() * h0;
       }
@@ -520,7 +521,7 @@ __attribute__((target("avx2"))) bool shade_mixed_avx2(const RTCRayHit8& rh, cons
 #undef FN_PICKI
   } else {
     // Per-lane records, loaded whole and transposed: cheaper than a gather per field.
-    // A miss reads an all-zero record (what the masked gathers gave it).
+    // A miss reads an all-zero record; its light is masked to 0 below, so it comes out black.
     static const Tri kNoTri{};
     const float* rec[8];
     for (int k = 0; k < 8; ++k) {
