@@ -300,7 +300,7 @@ struct TilePrep {
   std::size_t pix0;
 };
 
-/// A mixed tile between its two passes: per-lane texel addresses.
+/// An edge tile between its passes: per-lane texel addresses.
 struct MixedPrep {
   alignas(32) int light[8];
   const std::uint8_t* lane[8];
@@ -642,9 +642,11 @@ __attribute__((target("avx2"))) inline void shade_mixed_finish(const MixedPrep& 
                  c.rgb + 3 * p.pix0, 3 * static_cast<std::size_t>(c.width));
 }
 
-/// Shades one traced batch in two passes: everything up to the texel addresses
-/// (and the depth), then the texel loads and colour, so the loads of many tiles
-/// are in flight at once. Tiles neither AVX2 path takes go to `scalar`.
+/// Shades one traced batch in passes over all its tiles: light, depth and the
+/// level-0 texels (edge tiles: up to their texel addresses); then the one-surface
+/// tiles' mip levels and texel addresses; then every tile's texel loads and
+/// colour. Each pass's dependent loads are then in flight for many tiles at
+/// once. Tiles neither AVX2 path takes go to `scalar`.
 template <class Scalar>
 __attribute__((target("avx2"))) void shade_batch_avx2(const RTCRayHit8* rh, const int (*valid)[8], const int (*px)[8],
                                                       const int (*py)[8], int n, const TileCtx& ctx, Scalar& scalar) {
