@@ -1,4 +1,5 @@
-// Image files through OpenCV (kept out of the public headers).
+// Image files through OpenCV (kept out of the public headers): PNG writing for
+// Image8 and depth, image reading, depth previews.
 #include "cv_texture.hpp"
 #include "feudalnav/sim/image_io.hpp"
 
@@ -29,12 +30,33 @@ Image8 colorize_depth(const RgbdFrame& f, float max_depth) {
   Image8 im;
   im.width = f.width;
   im.height = f.height;
-  im.rgb.resize(static_cast<std::size_t>(f.width) * f.height * 3);
-  for (int i = 0; i < f.width * f.height; ++i) {
-    const bool none = f.depth[i] <= 0.0f;
-    for (int c = 0; c < 3; ++c) im.rgb[3 * i + c] = none ? 0 : bgr.data[3 * i + 2 - c];
-  }
+  im.rgb = detail::rgb_bytes_from_bgr(bgr);
+  for (int i = 0; i < f.width * f.height; ++i)
+    if (f.depth[i] <= 0.0f) im.rgb[3 * i] = im.rgb[3 * i + 1] = im.rgb[3 * i + 2] = 0;  // no reading: black
   return im;
+}
+
+namespace {
+/// cv::imwrite that throws std::runtime_error naming the file, whichever way it fails.
+void imwrite_or_throw(const std::string& path, const cv::Mat& m) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, m);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": cannot write PNG: " + e.what());
+  }
+  if (!ok) throw std::runtime_error(path + ": cannot write PNG (bad directory or extension?)");
+}
+}  // namespace
+
+void write_png(const std::string& path, const Image8& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
+    throw std::runtime_error(path + ": cannot write PNG: image size and data do not match");
+  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<unsigned char*>(image.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  imwrite_or_throw(path, bgr);
 }
 
 void write_depth_png16(const std::string& path, const RgbdFrame& f) {
@@ -42,13 +64,7 @@ void write_depth_png16(const std::string& path, const RgbdFrame& f) {
   for (int i = 0; i < f.width * f.height; ++i)
     mm.at<std::uint16_t>(i / f.width, i % f.width) =
         static_cast<std::uint16_t>(std::clamp(std::lround(f.depth[i] * 1000.0f), 0L, 65535L));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, mm);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": cannot write PNG: " + e.what());
-  }
-  if (!ok) throw std::runtime_error(path + ": cannot write PNG (bad directory or extension?)");
+  imwrite_or_throw(path, mm);
 }
 
 Image8 read_image(const std::string& path) {

@@ -1,9 +1,8 @@
-// Top-down maps like Habitat's, drawn with OpenCV; PNG output.
+// Top-down maps like Habitat's, drawn with OpenCV.
 #include "feudalnav/sim/topdown.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -73,22 +72,6 @@ Image8 draw_topdown_map(const NavGrid& grid, const TopDownOverlay& overlay, floa
   out.height = m.rows;
   out.rgb.assign(m.data, m.data + static_cast<std::size_t>(m.cols) * m.rows * 3);
   return out;
-}
-
-void write_png(const std::string& path, const Image8& image) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
-    throw std::runtime_error(path + ": cannot write PNG: image size and data do not match");
-  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<unsigned char*>(image.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, bgr);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": cannot write PNG: " + e.what());
-  }
-  if (!ok) throw std::runtime_error(path + ": cannot write PNG (bad path or extension?)");
 }
 
 }  // namespace fn::sim

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "feudalnav/sim/renderer.hpp"
-#include "feudalnav/sim/topdown.hpp"
+#include "feudalnav/sim/image.hpp"
 
 namespace fn::sim {
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "feudalnav/sim/image.hpp"
 #include "feudalnav/sim/scene.hpp"
 
 namespace fn::sim {
@@ -20,16 +21,7 @@ struct TopDownOverlay {
   float start_yaw = 0.0f;  ///< radians, Habitat convention (yaw about +Y, 0 looks down -Z)
 };
 
-/// An RGB8 image, row-major, `width * height * 3` bytes.
-struct Image8 {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-};
-
 /// Draws the grid's navigable cells, obstacles and the overlay, `pixels_per_meter` scale.
 Image8 draw_topdown_map(const NavGrid& grid, const TopDownOverlay& overlay, float pixels_per_meter = 40.0f);
-
-/// Writes an Image8 as PNG; throws std::runtime_error naming the file on failure.
-void write_png(const std::string& path, const Image8& image);
 
 }  // namespace fn::sim
