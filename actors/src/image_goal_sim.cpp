@@ -4,7 +4,6 @@
 // (pose, goal, distances, the shortest-path action) goes out only on the
 // privileged ground_truth channel.
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 #include "feudalnav/actors/nav_messages.hpp"
@@ -97,15 +96,21 @@ class ImageGoalSim : public Actor {
   }
 
  private:
+  /// Renders straight into the messages' buffers (no copy of the frame). The
+  /// goal image has no depth message: its depth goes to a scratch buffer.
   void publish_image(Output<fn_Image>& out, const sim::Pose& pose, bool with_depth) {
-    assets_->renderer->render(pose, frame_);
-    auto img = make_image(std::uint32_t(frame_.width), std::uint32_t(frame_.height), 3, 0);
-    std::memcpy(img->data._buffer, frame_.rgb.data(), frame_.rgb.size());
-    out.write(img);
+    const sim::CameraConfig& cam = assets_->renderer->config();
+    const auto w = std::uint32_t(cam.width), h = std::uint32_t(cam.height);
+    auto img = make_image(w, h, 3, 0);
     if (with_depth) {
-      auto d = make_image(std::uint32_t(frame_.width), std::uint32_t(frame_.height), 1, 1);
-      std::memcpy(d->data._buffer, frame_.depth.data(), frame_.depth.size() * sizeof(float));
+      auto d = make_image(w, h, 1, 1);
+      assets_->renderer->render(pose, img->data._buffer, reinterpret_cast<float*>(d->data._buffer));
+      out.write(img);
       depth.write(d);
+    } else {
+      scratch_depth_.resize(std::size_t(w) * h);
+      assets_->renderer->render(pose, img->data._buffer, scratch_depth_.data());
+      out.write(img);
     }
   }
 
@@ -136,7 +141,7 @@ class ImageGoalSim : public Actor {
   std::shared_ptr<const SceneAssets> assets_;
   std::unique_ptr<sim::GeodesicField> field_;
   sim::AgentState state_;
-  sim::RgbdFrame frame_;
+  std::vector<float> scratch_depth_;
   std::mt19937_64 rng_;
   int actions_ = 0;
   double path_length_ = 0;

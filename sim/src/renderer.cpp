@@ -687,11 +687,15 @@ RgbdFrame Renderer::render(const Pose& pose) const {
 }
 
 void Renderer::render(const Pose& pose, RgbdFrame& out) const {
+  out.width = config_.width;
+  out.height = config_.height;
+  out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  out.depth.resize(static_cast<std::size_t>(out.width) * out.height);
+  render(pose, out.rgb.data(), out.depth.data());
+}
+
+void Renderer::render(const Pose& pose, std::uint8_t* rgb_out, float* depth_out) const {
   const int w = config_.width, h = config_.height;
-  out.width = w;
-  out.height = h;
-  out.rgb.resize(static_cast<std::size_t>(w) * h * 3);
-  out.depth.resize(static_cast<std::size_t>(w) * h);
   const Eigen::Vector3f org = camera_position(pose);
   const Eigen::Matrix3f rot = camera_rotation(pose.yaw, config_.pitch_deg);
   const Shading& sh = *shading_;
@@ -703,7 +707,7 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
   const float amb = config_.ambient, dif = config_.diffuse, head = config_.headlight;
 #ifdef FN_RENDER_AVX2
   const bool avx2 = use_avx2();
-  const TileCtx tctx{&sh, inv_len, out.rgb.data(), out.depth.data(), w, inv_f, dmin, dmax, zero,
+  const TileCtx tctx{&sh, inv_len, rgb_out, depth_out, w, inv_f, dmin, dmax, zero,
                      amb, dif, head, L.x(), L.y(), L.z()};
 #endif
 
@@ -739,7 +743,7 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
                     const Shading::Tri& tr = *trp;
                     const std::size_t pix = static_cast<std::size_t>(py[k]) * w + px[k];
                     const float t = rh.ray.tfar[k];
-                    out.depth[pix] = (t < dmin || t > dmax) ? (zero ? 0.0f : std::clamp(t, dmin, dmax)) : t;
+                    depth_out[pix] = (t < dmin || t > dmax) ? (zero ? 0.0f : std::clamp(t, dmin, dmax)) : t;
                     const float dn = tr.nx * rh.ray.dir_x[k] + tr.ny * rh.ray.dir_y[k] + tr.nz * rh.ray.dir_z[k];
                     const float cosv = (dn > 0 ? dn : -dn) * inv_len[pix];
                     const float ndl = dn > 0 ? -nl : nl;
@@ -748,7 +752,7 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
                                                              tr.v0 + bu * tr.dv1 + bv * tr.dv2);
                     const int light = static_cast<int>((amb + dif * (ndl > 0.0f ? ndl : 0.0f) + head * cosv) * 256.0f);
                     const int r = (c[0] * light) >> 8, g = (c[1] * light) >> 8, b = (c[2] * light) >> 8;
-                    std::uint8_t* rgb = &out.rgb[3 * pix];
+                    std::uint8_t* rgb = &rgb_out[3 * pix];
                     rgb[0] = static_cast<std::uint8_t>(r > 255 ? 255 : r);
                     rgb[1] = static_cast<std::uint8_t>(g > 255 ? 255 : g);
                     rgb[2] = static_cast<std::uint8_t>(b > 255 ? 255 : b);
@@ -758,15 +762,15 @@ void Renderer::render(const Pose& pose, RgbdFrame& out) const {
                 for (int k = 0; k < 8; ++k) {
                   if (!valid[k]) continue;
                   const std::size_t pix = static_cast<std::size_t>(py[k]) * w + px[k];
-                  std::uint8_t* rgb = &out.rgb[3 * pix];
+                  std::uint8_t* rgb = &rgb_out[3 * pix];
                   const unsigned gid = rh.hit.geomID[k];
                   if (gid == RTC_INVALID_GEOMETRY_ID) {
-                    out.depth[pix] = zero ? 0.0f : dmax;
+                    depth_out[pix] = zero ? 0.0f : dmax;
                     rgb[0] = rgb[1] = rgb[2] = 0;
                     continue;
                   }
                   const float t = rh.ray.tfar[k];
-                  out.depth[pix] = (t < dmin || t > dmax) ? (zero ? 0.0f : std::clamp(t, dmin, dmax)) : t;
+                  depth_out[pix] = (t < dmin || t > dmax) ? (zero ? 0.0f : std::clamp(t, dmin, dmax)) : t;
 
                   const Shading::Tri& tr = sh.tris[sh.first_tri[gid] + rh.hit.primID[k]];
                   const float len = 1.0f / inv_len[pix];

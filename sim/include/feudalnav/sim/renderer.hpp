@@ -81,6 +81,9 @@ class Renderer {
   RgbdFrame render(const Pose& pose) const;
   /// Same, reusing `out`'s buffers (no allocation once sized).
   void render(const Pose& pose, RgbdFrame& out) const;
+  /// Same, into caller-owned buffers (a message's, say, so the frame is not
+  /// copied again): `rgb` holds width*height*3 bytes, `depth` width*height floats.
+  void render(const Pose& pose, std::uint8_t* rgb, float* depth) const;
   /// Depth only (no shading), for callers that need no colour.
   void render_depth(const Pose& pose, std::vector<float>& depth) const;
 
