@@ -1,12 +1,13 @@
 // ImageGoalJudge: scores an episode from the privileged ground truth with the
-// NRNS rules (REFERENCE.md): success = the agent stopped within
-// success_distance (Euclidean) of the goal before the action limit;
-// SPL = success * l / max(l, p).
-#include <algorithm>
+// NRNS rules (REFERENCE.md), through sim::score_episode: success = the agent
+// stopped within success_distance (Euclidean) of the goal before the action
+// limit; SPL = success * l / max(l, p).
+#include <limits>
 
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/registry.hpp"
 #include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/metrics.hpp"
 
 namespace fn::actors {
 namespace {
@@ -18,14 +19,17 @@ class ImageGoalJudge : public Actor {
   void fire(FireContext& ctx) override {
     const auto gt = ground_truth.latest();
     if (!gt || !gt->finished) return;
-    const bool success = gt->stopped && gt->euclidean_to_goal <= *success_distance;
-    const double l = gt->shortest_length, p = gt->path_length;
-    ctx.report("success", success ? 1.0 : 0.0);
-    ctx.report("spl", success ? l / std::max(l, p) : 0.0);
-    ctx.report("distance_to_goal", gt->euclidean_to_goal);
-    ctx.report("path_length", p);
-    ctx.report("shortest_length", l);
-    ctx.report("actions", double(gt->actions));
+    sim::MetricsConfig rules;
+    rules.success_distance = float(*success_distance);
+    rules.max_actions = std::numeric_limits<int>::max();  // the simulator ends the episode at its own limit
+    const sim::EpisodeMetrics m = sim::score_episode(gt->stopped, int(gt->actions), float(gt->euclidean_to_goal),
+                                                     float(gt->path_length), float(gt->shortest_length), rules);
+    ctx.report("success", m.success ? 1.0 : 0.0);
+    ctx.report("spl", m.spl);
+    ctx.report("distance_to_goal", m.distance_to_goal);
+    ctx.report("path_length", m.path_length);
+    ctx.report("shortest_length", m.shortest_length);
+    ctx.report("actions", double(m.num_actions));
     ctx.report("category", gt->category < 6 ? sim::Category::from_index(gt->category).name() : "unknown");
   }
 };

@@ -14,18 +14,24 @@ float path_length(const std::vector<Eigen::Vector3f>& p) {
   return static_cast<float>(s);
 }
 
-EpisodeMetrics compute_metrics(const EpisodeRun& run, const MetricsConfig& cfg) {
+EpisodeMetrics score_episode(bool called_stop, int num_actions, float distance_to_goal, float path_length,
+                             float shortest_length, const MetricsConfig& cfg) {
   EpisodeMetrics m;
-  m.num_actions = run.num_actions;
-  m.shortest_length = run.shortest_length;
-  m.path_length = path_length(run.positions);
-  const Eigen::Vector3f end = run.positions.empty() ? Eigen::Vector3f(Eigen::Vector3f::Constant(NAN)) : run.positions.back();
-  m.distance_to_goal = (end - run.goal_position).norm();
-  m.success = run.called_stop && run.num_actions <= cfg.max_actions && std::isfinite(m.distance_to_goal) &&
-              m.distance_to_goal <= cfg.success_distance;
-  const float l = run.shortest_length;
-  if (m.success) m.spl = l > 0 ? l / std::max(l, m.path_length) : 1.0f;
+  m.num_actions = num_actions;
+  m.shortest_length = shortest_length;
+  m.path_length = path_length;
+  m.distance_to_goal = distance_to_goal;
+  m.success = called_stop && num_actions <= cfg.max_actions && std::isfinite(distance_to_goal) &&
+              distance_to_goal <= cfg.success_distance;
+  const float l = shortest_length;
+  if (m.success) m.spl = l > 0 ? l / std::max(l, path_length) : 1.0f;
   return m;
+}
+
+EpisodeMetrics compute_metrics(const EpisodeRun& run, const MetricsConfig& cfg) {
+  const Eigen::Vector3f end = run.positions.empty() ? Eigen::Vector3f(Eigen::Vector3f::Constant(NAN)) : run.positions.back();
+  return score_episode(run.called_stop, run.num_actions, (end - run.goal_position).norm(), path_length(run.positions),
+                       run.shortest_length, cfg);
 }
 
 void MetricsTable::add(const Category& c, const EpisodeMetrics& m) { per_[static_cast<std::size_t>(c.index())].push_back(m); }

@@ -42,6 +42,12 @@ struct EpisodeMetrics {
 
 /// Sum of the segment lengths of a polyline.
 float path_length(const std::vector<Eigen::Vector3f>& positions);
+/// The scoring rules on an episode's outcome, its trajectory already reduced
+/// to its length and final distance (what a judge sees): the one definition of
+/// success and SPL, which compute_metrics uses too. SPL is 1 for a success on
+/// an episode of zero shortest length.
+EpisodeMetrics score_episode(bool called_stop, int num_actions, float distance_to_goal, float path_length,
+                             float shortest_length, const MetricsConfig& config = {});
 EpisodeMetrics compute_metrics(const EpisodeRun& run, const MetricsConfig& config = {});
 
 /// Per-category and averaged results.
