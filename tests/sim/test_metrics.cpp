@@ -35,6 +35,19 @@ TEST(Metrics, SuccessAndSpl) {
   EXPECT_NEAR(compute_metrics(run(true, 10, {4.5f, 0, 0}, 5.0f, 4.5f)).spl, 1.0f, 1e-6f);
 }
 
+// The rules on a reduced outcome, as the judge actor calls them.
+TEST(Metrics, ScoreEpisodeFromOutcome) {
+  const EpisodeMetrics m = score_episode(true, 40, 0.5f, 5.5f, 5.0f);
+  EXPECT_TRUE(m.success);
+  EXPECT_NEAR(m.spl, 5.0f / 5.5f, 1e-6f);
+  EXPECT_FALSE(score_episode(true, 40, 1.01f, 5.5f, 5.0f).success);
+  EXPECT_FALSE(score_episode(false, 40, 0.5f, 5.5f, 5.0f).success);
+  // A zero-length episode stopped on the spot: SPL 1, not 0/0.
+  const EpisodeMetrics z = score_episode(true, 1, 0.0f, 0.0f, 0.0f);
+  EXPECT_TRUE(z.success);
+  EXPECT_EQ(z.spl, 1.0f);
+}
+
 TEST(Metrics, TableLayoutAndAverages) {
   MetricsTable t;
   const Category se{PathType::Straight, Difficulty::Easy}, sm{PathType::Straight, Difficulty::Medium},
