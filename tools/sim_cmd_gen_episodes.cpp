@@ -108,7 +108,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
     for (const auto& c : fn::sim::all_categories()) {
       auto& v = by_cat[static_cast<std::size_t>(c.index())];
       for (std::size_t k = 0; k < v.size(); ++k) v[k].episode_id = std::to_string(k);
-      const std::string path = (out / (c.name() + ".json.gz")).string();
+      const std::string path = fn::sim::category_episode_file(out.string(), c);
       fn::sim::write_episodes(path, v);
       total += v.size();
       std::printf("%-15s %8zu  %s\n", c.name().c_str(), v.size(), path.c_str());

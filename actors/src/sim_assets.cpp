@@ -27,7 +27,7 @@ std::shared_ptr<const std::vector<sim::Episode>> episode_list(Resources& resourc
     if (std::filesystem::is_directory(path)) {
       std::vector<std::vector<sim::Episode>> per_category;
       for (const auto& c : sim::all_categories()) {
-        const std::string file = path + "/" + c.name() + ".json.gz";
+        const std::string file = sim::category_episode_file(path, c);
         if (std::filesystem::exists(file)) per_category.push_back(sim::read_episodes(file));
       }
       if (per_category.empty())

@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -155,6 +156,10 @@ void write_episodes(const std::string& path, const std::vector<Episode>& episode
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
   f.write(gz.data(), static_cast<std::streamsize>(gz.size()));
   if (!f) throw std::runtime_error(path + ": write failed");
+}
+
+std::string category_episode_file(const std::string& dir, const Category& category) {
+  return (std::filesystem::path(dir) / (category.name() + ".json.gz")).string();
 }
 
 std::vector<Episode> read_episodes(const std::string& path) {

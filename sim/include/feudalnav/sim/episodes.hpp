@@ -137,6 +137,10 @@ class EpisodeGenerator {
   GenerationStats stats_;
 };
 
+/// An episode set on disk is a directory of one file per category, as NRNS
+/// ships them: `DIR/<category name>.json.gz` (e.g. DIR/straight_easy.json.gz).
+std::string category_episode_file(const std::string& dir, const Category& category);
+
 /// Writes `{"episodes": [...]}` as gzip JSON. Throws std::runtime_error naming the file.
 void write_episodes(const std::string& path, const std::vector<Episode>& episodes);
 /// Reads and validates an NRNS-style episode file; throws EpisodeFormatError naming
