@@ -171,12 +171,13 @@ struct Pipeline::Impl {
           n.actor = make_replay_actor(*n.actor, a.name, options.replay.recording);
           n.replayed = true;
         }
-        for (const auto& [k, v] : a.params) {
-          if (n.replayed) break;
-          ParamBase* p = n.actor->find_param(k);
-          if (!p) throw GraphError({{v.where, "unknown parameter " + k, ""}});
-          if (std::string e = p->assign(v); !e.empty()) throw GraphError({{v.where, e, ""}});
-        }
+        // A stand-in has no parameters: the recording decides what it writes.
+        if (!n.replayed)
+          for (const auto& [k, v] : a.params) {
+            ParamBase* p = n.actor->find_param(k);
+            if (!p) throw GraphError({{v.where, "unknown parameter " + k, ""}});
+            if (std::string e = p->assign(v); !e.empty()) throw GraphError({{v.where, e, ""}});
+          }
       }
       node_index[a.name] = int(nodes.size());
       nodes.push_back(std::move(n));
