@@ -48,14 +48,16 @@ class ReplayActor : public Actor {
   ReplayActor(const Actor& original, const std::string& name, std::shared_ptr<const ReplayIndex> recording)
       : recording_(std::move(recording)) {
     set_name(name);
-    for (const OutputBase* o : original.outputs())
+    for (const OutputBase* o : original.outputs()) {
       outputs_.push_back(std::make_unique<OutputBase>(this, o->name(), o->type(), o->privileged()));
+      channels_.push_back(name + "." + o->name());  // built once, not per tick
+    }
   }
   bool is_agent() const override { return false; }
   void fire(FireContext& ctx) override {
-    for (auto& out : outputs_)
-      if (const auto* msgs = recording_->at(name() + "." + out->name(), ctx.episode().id, ctx.tick()))
-        for (const auto& m : *msgs) emit(*out, m);
+    for (std::size_t i = 0; i < outputs_.size(); ++i)
+      if (const auto* msgs = recording_->at(channels_[i], ctx.episode().id, ctx.tick()))
+        for (const auto& m : *msgs) emit(*outputs_[i], m);
     const long last = recording_->last_tick(name(), ctx.episode().id);
     if (last < 0) throw std::runtime_error("recording " + recording_->path() + " holds no message of '" + name() +
                                            "' for episode " + std::to_string(ctx.episode().id));
@@ -70,6 +72,7 @@ class ReplayActor : public Actor {
   }
   std::shared_ptr<const ReplayIndex> recording_;
   std::vector<std::unique_ptr<OutputBase>> outputs_;
+  std::vector<std::string> channels_;  ///< "actor.port" of each output, the recording's key
 };
 
 }  // namespace
