@@ -34,4 +34,34 @@ std::string summarize_ground_truth(const void* sample) {
   return buf;
 }
 
+std::string validate_goal_match(const void* sample) {
+  const auto* m = static_cast<const fn_GoalMatch*>(sample);
+  if (!(m->confidence >= 0.0f && m->confidence <= 1.0f)) return "confidence outside [0, 1]";
+  if (!std::isfinite(m->x) || !std::isfinite(m->y) || !(m->depth >= 0.0f) || !std::isfinite(m->depth))
+    return "non-finite or negative match pixel or depth";
+  return "";
+}
+
+std::string summarize_goal_match(const void* sample) {
+  const auto* m = static_cast<const fn_GoalMatch*>(sample);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "confidence %.2f%s, %u inliers at (%.0f, %.0f), depth %.2f m", m->confidence,
+                m->seen ? " (seen)" : "", m->inliers, m->x, m->y, m->depth);
+  return buf;
+}
+
+std::string validate_waypoint(const void* sample) {
+  const auto* w = static_cast<const fn_Waypoint*>(sample);
+  if (!std::isfinite(w->x) || !std::isfinite(w->y)) return "non-finite waypoint";
+  if (w->source > 1) return "unknown waypoint source " + std::to_string(w->source);
+  return "";
+}
+
+std::string summarize_waypoint(const void* sample) {
+  const auto* w = static_cast<const fn_Waypoint*>(sample);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.0f, %.0f) from %s", w->x, w->y, w->source == 1 ? "the goal" : "the manager");
+  return buf;
+}
+
 }  // namespace fn

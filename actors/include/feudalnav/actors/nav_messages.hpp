@@ -9,7 +9,13 @@ std::string validate_action(const void* sample);
 std::string summarize_action(const void* sample);
 std::string validate_ground_truth(const void* sample);
 std::string summarize_ground_truth(const void* sample);
+std::string validate_goal_match(const void* sample);
+std::string summarize_goal_match(const void* sample);
+std::string validate_waypoint(const void* sample);
+std::string summarize_waypoint(const void* sample);
 }  // namespace fn
 
 FEUDALNAV_MESSAGE(fn_Action, fn::validate_action, fn::summarize_action, fn::detail::not_an_image)
 FEUDALNAV_MESSAGE(fn_GroundTruth, fn::validate_ground_truth, fn::summarize_ground_truth, fn::detail::not_an_image)
+FEUDALNAV_MESSAGE(fn_GoalMatch, fn::validate_goal_match, fn::summarize_goal_match, fn::detail::not_an_image)
+FEUDALNAV_MESSAGE(fn_Waypoint, fn::validate_waypoint, fn::summarize_waypoint, fn::detail::not_an_image)

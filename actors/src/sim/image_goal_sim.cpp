@@ -11,7 +11,7 @@
 #include "feudalnav/sim/agent.hpp"
 #include "feudalnav/sim/follower.hpp"
 #include "feudalnav/sim/geodesic.hpp"
-#include "sim_assets.hpp"
+#include "sim/sim_assets.hpp"
 
 namespace fn::actors {
 namespace {

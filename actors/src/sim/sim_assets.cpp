@@ -1,4 +1,4 @@
-#include "sim_assets.hpp"
+#include "sim/sim_assets.hpp"
 
 #include <filesystem>
 #include <stdexcept>

@@ -1,0 +1,72 @@
+// The project's learned networks behind a plain C++ interface (no libtorch
+// in this header): a ResNet-18 whose first layer takes a variant's channels
+// and whose head regresses a few numbers. The same network serves as the
+// mid-level manager's WayNet (2 outputs: the click pixel, as fractions of the
+// image) and as the high-level manager's encoder (D outputs: features).
+//
+// A model file is a libtorch archive holding the weights and the NetSpec, so
+// that a graph names only the file and the file says what it is.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fn::nets {
+
+/// What a network is: enough to rebuild it before loading its weights.
+struct NetSpec {
+  std::string kind = "waynet";    ///< "waynet" (click pixel) or "encoder" (features)
+  std::string variant = "rgbd";   ///< input variant name (see input_channels())
+  int width = 32;                 ///< channels of the first ResNet stage (64 = the paper's full width)
+  int input_height = 96;          ///< input image size the network expects, pixels
+  int input_width = 128;
+  int outputs = 2;                ///< 2 for WayNet; feature dimension for an encoder
+  /// Channels of the input: rgb 3, rgbd 4, rgbd3 12, rgbd_mpm 7, rgbd_mpm3 21.
+  int input_channels() const;
+  /// Throws std::invalid_argument with what is wrong.
+  void check() const;
+};
+
+/// The input variants of the paper's Table 2 (and the encoder's rgb).
+const std::vector<std::string>& variant_names();
+/// Channels of one observation in a variant (rgb 3, rgbd 4, rgbd_mpm 7) and
+/// how many consecutive observations it stacks (1 or 3).
+int variant_frame_channels(const std::string& variant);
+int variant_frames(const std::string& variant);
+bool variant_has_map(const std::string& variant);
+
+/// A network ready for inference. forward() is const and may be called from
+/// several threads at once (no gradients, eval mode).
+class Net {
+ public:
+  /// A freshly initialised network (weights from `seed`), for training.
+  Net(const NetSpec& spec, std::uint64_t seed);
+  ~Net();
+  Net(const Net&) = delete;
+  Net& operator=(const Net&) = delete;
+
+  /// Loads a model file; throws std::runtime_error naming the file and what is wrong.
+  static std::shared_ptr<Net> load(const std::string& path);
+  /// Writes the weights and spec to `path` (atomically: a temporary file, then rename).
+  void save(const std::string& path) const;
+
+  const NetSpec& spec() const { return spec_; }
+  /// `batch` inputs, each input_channels() x input_height x input_width floats
+  /// (channel-major), to `batch` x outputs floats. WayNet outputs are in [0, 1].
+  void forward(const float* input, int batch, float* output) const;
+
+  /// libtorch internals, for the training code only (nets/src).
+  struct Impl;
+  Impl& impl() const { return *impl_; }
+
+ private:
+  NetSpec spec_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Threads libtorch may use inside one forward pass (the executor's budget).
+void set_torch_threads(int threads);
+
+}  // namespace fn::nets

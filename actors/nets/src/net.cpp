@@ -1,0 +1,145 @@
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+
+#include "resnet.hpp"
+
+namespace fn::nets {
+
+namespace {
+struct VariantInfo {
+  const char* name;
+  int frame_channels;
+  int frames;
+  bool map;
+};
+constexpr VariantInfo kVariants[] = {
+    {"rgb", 3, 1, false},      {"rgbd", 4, 1, false},      {"rgbd3", 4, 3, false},
+    {"rgbd_mpm", 7, 1, true},  {"rgbd_mpm3", 7, 3, true},
+};
+const VariantInfo& variant_info(const std::string& v) {
+  for (const auto& i : kVariants)
+    if (v == i.name) return i;
+  std::string names;
+  for (const auto& i : kVariants) names += std::string(names.empty() ? "" : ", ") + i.name;
+  throw std::invalid_argument("unknown input variant '" + v + "' (one of " + names + ")");
+}
+// torch::manual_seed is process-wide: initialising two nets at once would interleave their draws.
+std::mutex& seed_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+const std::vector<std::string>& variant_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& i : kVariants) v.push_back(i.name);
+    return v;
+  }();
+  return names;
+}
+int variant_frame_channels(const std::string& v) { return variant_info(v).frame_channels; }
+int variant_frames(const std::string& v) { return variant_info(v).frames; }
+bool variant_has_map(const std::string& v) { return variant_info(v).map; }
+
+int NetSpec::input_channels() const { return variant_frame_channels(variant) * variant_frames(variant); }
+
+void NetSpec::check() const {
+  if (kind != "waynet" && kind != "encoder") throw std::invalid_argument("kind must be waynet or encoder, got '" + kind + "'");
+  (void)variant_info(variant);
+  if (width < 1 || width > 256) throw std::invalid_argument("width must be in [1, 256], got " + std::to_string(width));
+  if (input_height < 16 || input_width < 16 || input_height > 2048 || input_width > 2048)
+    throw std::invalid_argument("input size must be in [16, 2048] pixels, got " + std::to_string(input_width) + "x" +
+                                std::to_string(input_height));
+  if (outputs < 1 || outputs > 4096) throw std::invalid_argument("outputs must be in [1, 4096], got " + std::to_string(outputs));
+  if (kind == "waynet" && outputs != 2) throw std::invalid_argument("a WayNet has 2 outputs (the click pixel)");
+}
+
+Net::Net(const NetSpec& spec, std::uint64_t seed) : spec_(spec) {
+  spec_.check();
+  std::lock_guard<std::mutex> lock(seed_mutex());
+  torch::manual_seed(seed);
+  impl_ = std::make_unique<Impl>(spec_);
+  impl_->model->eval();
+}
+
+Net::~Net() = default;
+
+void Net::save(const std::string& path) const {
+  torch::serialize::OutputArchive archive;
+  impl_->model->save(archive);
+  archive.write("feudalnav.kind", c10::IValue(spec_.kind));
+  archive.write("feudalnav.variant", c10::IValue(spec_.variant));
+  archive.write("feudalnav.width", c10::IValue(std::int64_t(spec_.width)));
+  archive.write("feudalnav.input_height", c10::IValue(std::int64_t(spec_.input_height)));
+  archive.write("feudalnav.input_width", c10::IValue(std::int64_t(spec_.input_width)));
+  archive.write("feudalnav.outputs", c10::IValue(std::int64_t(spec_.outputs)));
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+std::shared_ptr<Net> Net::load(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error("model file " + path + " does not exist (train one, or point the graph at models/)");
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("model file " + path + " is not a FeudalNav model archive (" +
+                             std::string(e.what()).substr(0, 200) + ")");
+  }
+  auto text = [&](const char* key) {
+    c10::IValue v;
+    if (!archive.try_read(key, v) || !v.isString())
+      throw std::runtime_error("model file " + path + " has no '" + key + "' entry (not made by FeudalNav?)");
+    return v.toStringRef();
+  };
+  auto number = [&](const char* key) {
+    c10::IValue v;
+    if (!archive.try_read(key, v) || !v.isInt())
+      throw std::runtime_error("model file " + path + " has no integer '" + key + "' entry");
+    return int(v.toInt());
+  };
+  NetSpec spec;
+  spec.kind = text("feudalnav.kind");
+  spec.variant = text("feudalnav.variant");
+  spec.width = number("feudalnav.width");
+  spec.input_height = number("feudalnav.input_height");
+  spec.input_width = number("feudalnav.input_width");
+  spec.outputs = number("feudalnav.outputs");
+  try {
+    spec.check();
+  } catch (const std::exception& e) {
+    throw std::runtime_error("model file " + path + ": " + e.what());
+  }
+  auto net = std::make_shared<Net>(spec, 0);
+  try {
+    net->impl_->model->load(archive);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("model file " + path + ": weights do not fit its spec (" +
+                             std::string(e.what()).substr(0, 200) + ")");
+  }
+  net->impl_->model->eval();
+  return net;
+}
+
+void Net::forward(const float* input, int batch, float* output) const {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = torch::from_blob(const_cast<float*>(input),
+                                           {batch, spec_.input_channels(), spec_.input_height, spec_.input_width});
+  const torch::Tensor y = impl_->outputs(x, spec_).contiguous();
+  std::memcpy(output, y.data_ptr<float>(), sizeof(float) * std::size_t(batch) * std::size_t(spec_.outputs));
+}
+
+void set_torch_threads(int threads) {
+  torch::set_num_threads(std::max(1, threads));
+  // OpenBLAS (Debian's libtorch BLAS when libopenblas is installed) keeps its own pool.
+  using SetThreads = void (*)(int);
+  if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(std::max(1, threads));
+}
+
+}  // namespace fn::nets

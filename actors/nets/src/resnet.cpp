@@ -1,0 +1,48 @@
+#include "resnet.hpp"
+
+namespace fn::nets {
+
+namespace nn = torch::nn;
+
+BasicBlockImpl::BasicBlockImpl(int in, int out, int stride) {
+  conv1 = register_module("conv1", nn::Conv2d(nn::Conv2dOptions(in, out, 3).stride(stride).padding(1).bias(false)));
+  bn1 = register_module("bn1", nn::BatchNorm2d(out));
+  conv2 = register_module("conv2", nn::Conv2d(nn::Conv2dOptions(out, out, 3).padding(1).bias(false)));
+  bn2 = register_module("bn2", nn::BatchNorm2d(out));
+  if (stride != 1 || in != out)
+    downsample = register_module(
+        "downsample", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, 1).stride(stride).bias(false)),
+                                     nn::BatchNorm2d(out)));
+}
+
+torch::Tensor BasicBlockImpl::forward(const torch::Tensor& x) {
+  torch::Tensor y = torch::relu(bn1(conv1(x)));
+  y = bn2(conv2(y));
+  return torch::relu(y + (downsample ? downsample->forward(x) : x));
+}
+
+ResNet18Impl::ResNet18Impl(const NetSpec& spec) {
+  const int w = spec.width;
+  stem = register_module("stem", nn::Conv2d(nn::Conv2dOptions(spec.input_channels(), w, 7).stride(2).padding(3).bias(false)));
+  stem_bn = register_module("stem_bn", nn::BatchNorm2d(w));
+  nn::Sequential s;
+  int in = w;
+  for (int stage = 0; stage < 4; ++stage) {
+    const int out = w << stage;
+    s->push_back(BasicBlock(in, out, stage == 0 ? 1 : 2));
+    s->push_back(BasicBlock(out, out, 1));
+    in = out;
+  }
+  stages = register_module("stages", s);
+  head = register_module("head", nn::Linear(in, spec.outputs));
+}
+
+torch::Tensor ResNet18Impl::forward(const torch::Tensor& x) {
+  torch::Tensor y = torch::relu(stem_bn(stem(x)));
+  y = torch::max_pool2d(y, 3, 2, 1);
+  y = stages->forward(y);
+  y = torch::adaptive_avg_pool2d(y, {1, 1}).flatten(1);
+  return head(y);
+}
+
+}  // namespace fn::nets

@@ -1,0 +1,42 @@
+// ResNet-18 (He et al. 2016) with a configurable first-stage width, input
+// channels and output size, in libtorch. Private to nets/src: libtorch
+// headers stay out of the rest of the project.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "feudalnav/nets/net.hpp"
+
+namespace fn::nets {
+
+struct BasicBlockImpl : torch::nn::Module {
+  BasicBlockImpl(int in, int out, int stride);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
+  torch::nn::BatchNorm2d bn1{nullptr}, bn2{nullptr};
+  torch::nn::Sequential downsample{nullptr};
+};
+TORCH_MODULE(BasicBlock);
+
+struct ResNet18Impl : torch::nn::Module {
+  explicit ResNet18Impl(const NetSpec& spec);
+  /// Raw head outputs (no squashing).
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Conv2d stem{nullptr};
+  torch::nn::BatchNorm2d stem_bn{nullptr};
+  torch::nn::Sequential stages{nullptr};
+  torch::nn::Linear head{nullptr};
+};
+TORCH_MODULE(ResNet18);
+
+struct Net::Impl {
+  explicit Impl(const NetSpec& spec) : model(spec) {}
+  ResNet18 model;
+  /// What forward() returns for this kind: sigmoid for WayNet, raw for an encoder.
+  torch::Tensor outputs(const torch::Tensor& x, const NetSpec& spec) {
+    torch::Tensor y = model->forward(x);
+    return spec.kind == "waynet" ? torch::sigmoid(y) : y;
+  }
+};
+
+}  // namespace fn::nets

@@ -1,0 +1,72 @@
+// GoalMatcher: keypoint matching of every observation against the episode's
+// goal image (REFERENCE.md: the paper uses SuperGlue; we use OpenCV features
+// with RANSAC verification). Publishes a confidence in [0, 1], whether the
+// goal is seen (confidence > beta), the verified matches' mean pixel and the
+// depth there, which the mid-level manager's goal override and the worker's
+// stop rule use. An agent actor: RGB, depth and the goal image only.
+#include <opencv2/core.hpp>
+
+#include "feudalnav/actors/nav_messages.hpp"
+#include "feudalnav/framework/registry.hpp"
+#include "vision/cv_image.hpp"
+#include "vision/keypoints.hpp"
+
+namespace fn::actors {
+namespace {
+
+class GoalMatcher : public Actor {
+ public:
+  Param<std::string> detector{this, "detector", "orb", "keypoint detector/descriptor: orb, akaze or sift"};
+  Param<int> max_features{this, "max_features", 1000, "keypoints per image", Range{16, 20000}};
+  Param<double> ratio{this, "ratio", 0.8, "Lowe's ratio test", Range{0.1, 1.0}};
+  Param<double> half_inliers{this, "half_inliers", 25, "verified matches that give confidence 0.5", Range{1, 1000}};
+  Param<double> beta{this, "beta", 0.7, "confidence above which the goal counts as seen", Range{0, 1}};
+  Param<int> depth_window{this, "depth_window", 4, "half-size (px) of the window whose median depth is reported",
+                          Range{0, 64}};
+
+  Input<fn_Image> rgb{this, "rgb"};
+  Input<fn_Image> depth{this, "depth"};
+  Input<fn_Image> goal{this, "goal"};
+  Output<fn_GoalMatch> match{this, "match"};
+
+  bool is_agent() const override { return true; }
+
+  void configure(Resources&) override {
+    matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, *ratio);
+  }
+  void reset(const EpisodeInfo&) override { goal_seen_msg_ = nullptr; }
+
+  void fire(FireContext&) override {
+    const auto g = goal.latest();
+    const auto obs = rgb.latest();
+    const auto d = depth.latest();
+    if (!g || !obs || !d) throw std::runtime_error(name() + ": needs rgb, depth and goal at the first tick");
+    if (g.get() != goal_seen_msg_) {  // a new episode's goal: describe it once
+      goal_features_ = matcher_->detect(vision::rgb_view(*g, name() + ".goal"));
+      goal_seen_msg_ = g.get();
+    }
+    const vision::Features here = matcher_->detect(vision::rgb_view(*obs, name() + ".rgb"));
+    const vision::MatchResult r = matcher_->match(goal_features_, here, vision::Geometry::Fundamental);
+    auto out = match.make();
+    out->inliers = std::uint32_t(r.inliers);
+    out->confidence = vision::match_confidence(r.inliers, *half_inliers);
+    out->seen = out->confidence > *beta;
+    if (r.inliers > 0) {
+      out->x = r.mean.x;
+      out->y = r.mean.y;
+      out->depth = vision::depth_at(vision::depth_view(*d, name() + ".depth"), r.mean.x, r.mean.y, *depth_window);
+    }
+    match.write(out);
+  }
+
+ private:
+  std::unique_ptr<vision::KeypointMatcher> matcher_;
+  vision::Features goal_features_;
+  const void* goal_seen_msg_ = nullptr;
+};
+
+}  // namespace
+}  // namespace fn::actors
+
+FEUDALNAV_REGISTER_ACTOR(fn::actors::GoalMatcher, "GoalMatcher",
+                         "agent: keypoint match of the observation against the goal image (confidence, pixel, depth)");

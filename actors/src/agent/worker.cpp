@@ -1,0 +1,131 @@
+// Worker (the low level): turns waypoints into simulator actions with the
+// paper's grid (worker_grid.hpp). One tick = one simulator action, so "t
+// actions per waypoint" is the mid-level manager's clock (`every: t`):
+//   - on the tick a waypoint arrives it is used directly;
+//   - on the next ticks the worker re-finds it by matching a crop around it
+//     (from the observation it was chosen on) into the new observation, and
+//     uses the matches' mean (the old pixel when too few matches survive);
+//   - a turn-then-forward cell takes two ticks; a new waypoint replaces what
+//     is left of the previous plan.
+// With probability epsilon the tick's action is a random one. The bottom-
+// middle cell means "no action": since the next observation, and hence the
+// next waypoint, would be the same, the worker spends the tick on a random
+// turn instead (docs/AGENT.md). Stop: the matcher sees the goal (confidence >
+// beta) and the depth at the matched centre is <= stop_distance.
+#include <random>
+
+#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/nav_messages.hpp"
+#include "feudalnav/framework/registry.hpp"
+#include "vision/cv_image.hpp"
+#include "vision/keypoints.hpp"
+
+namespace fn::actors {
+namespace {
+
+using namespace fn::agent;
+
+class Worker : public Actor {
+ public:
+  Param<double> epsilon{this, "epsilon", 0.1, "probability of a random action", Range{0, 1}};
+  Param<double> stop_distance{this, "stop_distance", 1.0, "stop when the seen goal's depth is at most this, metres",
+                              Range{0, 100}};
+  Param<int> crop{this, "crop", 48, "half-size of the crop around a waypoint, pixels", Range{4, 1024}};
+  Param<std::string> detector{this, "detector", "orb", "keypoint detector for re-finding the waypoint: orb, akaze, sift"};
+  Param<int> max_features{this, "max_features", 500, "keypoints per observation when re-finding", Range{16, 20000}};
+  Param<int> min_matches{this, "min_matches", 6, "verified matches needed to move the waypoint", Range{4, 1000}};
+
+  Input<fn_Image> rgb{this, "rgb"};
+  Input<fn_Waypoint> waypoint{this, "waypoint"};
+  Input<fn_GoalMatch> goal{this, "goal", Optional{}};
+  Output<fn_Action> action{this, "action"};
+  Output<fn_Waypoint> target{this, "target"};  ///< the waypoint the worker steered by this tick (for taps)
+
+  bool is_agent() const override { return true; }
+
+  void configure(Resources&) override {
+    matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, 0.8);
+  }
+  void reset(const EpisodeInfo&) override {
+    plan_.clear();
+    crop_features_ = {};
+  }
+
+  void fire(FireContext& ctx) override {
+    const auto obs = rgb.latest();
+    if (!obs) throw std::runtime_error(name() + ": no observation");
+    const int w = int(obs->width), h = int(obs->height);
+    std::uniform_real_distribution<double> coin(0.0, 1.0);
+    const double draw = coin(ctx.rng());  // drawn every tick so the stream never depends on the path taken
+    const std::uint8_t random_action = std::uint8_t(1 + std::uniform_int_distribution<int>(0, 2)(ctx.rng()));
+    const std::uint8_t random_turn = std::uint8_t(2 + std::uniform_int_distribution<int>(0, 1)(ctx.rng()));
+
+    const auto g = goal.latest();
+    if (g && g->stamp.tick == ctx.tick() && g->seen && g->depth > 0 && g->depth <= *stop_distance) {
+      emit(kStop);
+      return;
+    }
+
+    const auto wp = waypoint.latest();
+    if (wp && wp->stamp.tick == ctx.tick()) {  // a new waypoint: use it directly, remember its surroundings
+      x_ = wp->x;
+      y_ = wp->y;
+      remember_crop(*obs);
+      plan_ = grid_actions(x_, y_, w, h);
+    } else if (plan_.empty()) {
+      if (!wp) throw std::runtime_error(name() + ": no waypoint yet (connect a mid-level manager firing at tick 0)");
+      refind(*obs);
+      plan_ = grid_actions(x_, y_, w, h);
+    }
+    publish_target(wp ? wp->source : 0);
+
+    std::uint8_t a = plan_.empty() ? random_turn : plan_.front();
+    if (!plan_.empty()) plan_.erase(plan_.begin());
+    if (draw < *epsilon) {
+      a = random_action;
+      plan_.clear();
+    }
+    emit(a);
+  }
+
+ private:
+  void emit(std::uint8_t code) {
+    auto a = action.make();
+    a->code = code;
+    action.write(a);
+  }
+  void publish_target(std::uint8_t source) {
+    auto t = target.make();
+    t->x = x_;
+    t->y = y_;
+    t->source = source;
+    target.write(t);
+  }
+  void remember_crop(const fn_Image& obs) {
+    const cv::Mat image = vision::rgb_view(obs, name() + ".rgb");
+    cv::Mat mask = cv::Mat::zeros(image.rows, image.cols, CV_8U);
+    const cv::Rect box = cv::Rect(int(x_) - *crop, int(y_) - *crop, 2 * *crop + 1, 2 * *crop + 1) &
+                         cv::Rect(0, 0, image.cols, image.rows);
+    if (box.area() > 0) mask(box).setTo(255);
+    crop_features_ = matcher_->detect(image, mask);
+  }
+  void refind(const fn_Image& obs) {
+    if (crop_features_.keypoints.size() < std::size_t(*min_matches)) return;
+    const vision::Features here = matcher_->detect(vision::rgb_view(obs, name() + ".rgb"));
+    const vision::MatchResult r = matcher_->match(crop_features_, here, vision::Geometry::Homography);
+    if (r.inliers < *min_matches) return;
+    x_ = r.mean.x;
+    y_ = r.mean.y;
+  }
+
+  std::unique_ptr<vision::KeypointMatcher> matcher_;
+  vision::Features crop_features_;
+  std::vector<std::uint8_t> plan_;
+  float x_ = 0, y_ = 0;
+};
+
+}  // namespace
+}  // namespace fn::actors
+
+FEUDALNAV_REGISTER_ACTOR(fn::actors::Worker, "Worker",
+                         "agent: waypoints to actions by the paper's grid, t actions per waypoint, epsilon-random, stop rule");

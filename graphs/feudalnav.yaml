@@ -1,0 +1,22 @@
+# FeudalNav (paper, Fig. 2): high-level manager (memory proxy map, every 2 ticks), WayNet on
+# RGB-D + map (every t = 2 ticks: 2 worker actions per waypoint), worker, keypoint goal matcher.
+# Agent actors (matcher, hlm, mlm, worker) see RGB, depth and the goal image
+# only; the validator refuses any wiring of ground truth into them.
+name: feudalnav
+max_ticks: 510
+actors:
+  sim:     {type: ImageGoalSim, params: {episodes: data/episodes/test-14}}
+  matcher: {type: GoalMatcher, params: {detector: orb, beta: 0.7}}
+  hlm:     {type: MemoryProxyMap, clock: {every: 2}, params: {encoder: models/hlm-encoder.pt, alpha: 300}}
+  mlm:     {type: WayNet, clock: {every: 2}, params: {model: models/waynet-rgbd-mpm.pt, variant: rgbd_mpm}}
+  worker:  {type: Worker, params: {epsilon: 0.1}}
+  judge:   {type: ImageGoalJudge}
+connect:
+  - sim.rgb -> [matcher.rgb, hlm.rgb, mlm.rgb, worker.rgb]
+  - sim.depth -> [matcher.depth, mlm.depth]
+  - sim.goal -> matcher.goal
+  - hlm.map -> mlm.map
+  - matcher.match -> [mlm.goal, worker.goal]
+  - mlm.waypoint -> worker.waypoint
+  - {from: worker.action, to: sim.action, delay: 1}
+  - sim.ground_truth -> judge.ground_truth
