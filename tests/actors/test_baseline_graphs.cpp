@@ -1,47 +1,15 @@
 // The simulator, judge and baselines as actors of a graph: episodes run end to
 // end, the oracle succeeds, an agent cannot read ground truth, and a seed fixes
 // the run whatever the thread count.
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <filesystem>
 
-#include "feudalnav/framework/executor.hpp"
-#include "feudalnav/sim/episodes.hpp"
-#include "feudalnav/sim/navigation.hpp"
-#include "feudalnav/sim/raycast.hpp"
-#include "feudalnav/sim/scene_io.hpp"
+#include "agent_test_support.hpp"
 
 namespace {
 
-// A few episodes on one generated test house, made once for the suite.
-const std::string& episode_file() {
-  static const std::string path = [] {
-    const std::string p = ::testing::TempDir() + "/actors_eps_" + std::to_string(getpid()) + ".json.gz";
-    auto scene = std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene("gen:test/0"));
-    const auto grid = fn::sim::NavGrid::build(*scene);
-    fn::sim::EpisodeGenerator gen(grid, fn::sim::EpisodeProtocol::paper(), fn::sim::scene_id_for("gen:test/0"), 5);
-    auto eps = gen.generate({1, 1, 0, 1, 1, 0}, 4000);
-    fn::sim::write_episodes(p, eps);
-    return p;
-  }();
-  return path;
-}
+using fn::test::episode_file;
 
-fn::GraphSpec graph(const std::string& yaml) {
-  auto g = fn::parse_graph(yaml, "baseline.yaml");
-  for (auto& a : g.actors)
-    if (a.type == "ImageGoalSim") {
-      fn::ParamValue v;
-      v.scalar = episode_file();
-      a.params["episodes"] = v;
-      fn::ParamValue w, h;
-      w.scalar = "160", h.scalar = "120";  // small frames: fast tests
-      a.params["width"] = w, a.params["height"] = h;
-    }
-  fn::validate_graph(g);
-  return g;
-}
+fn::GraphSpec graph(const std::string& yaml) { return fn::test::graph_on_test_episodes(yaml); }
 
 const char* kOracle = R"(
 name: oracle_test
@@ -69,11 +37,7 @@ connect:
 )";
 
 std::vector<fn::EpisodeResult> run(const fn::GraphSpec& g, int threads, int n = 4) {
-  fn::ExecutorOptions o;
-  o.threads = threads;
-  o.digest = true;
-  fn::Executor ex(g, o);
-  return ex.run(fn::make_episodes(n, 3));
+  return fn::test::run_graph(g, threads, n);
 }
 
 TEST(BaselineGraphs, TheOracleReachesEveryGoalWithFullSpl) {

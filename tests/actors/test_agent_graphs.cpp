@@ -1,0 +1,217 @@
+// The FeudalNav graphs end to end with small models trained here on rendered
+// frames: an encoder (contrastive, positives = consecutive frames of a
+// shortest path) and a WayNet for every Table 2 variant (regressing the grid
+// cell of the shortest path's next action). Every learned graph under graphs/
+// runs on the test episodes; a seed fixes the results whatever the thread and
+// pipeline counts.
+#include <filesystem>
+#include <fstream>
+
+#include "agent/memory_proxy_map.hpp"
+#include "agent/net_input.hpp"
+#include "agent_test_support.hpp"
+#include "feudalnav/framework/graph.hpp"
+#include "feudalnav/nets/train.hpp"
+#include "feudalnav/sim/follower.hpp"
+#include "feudalnav/sim/geodesic.hpp"
+#include "feudalnav/sim/renderer.hpp"
+
+#ifndef FEUDALNAV_SOURCE_DIR
+#error "FEUDALNAV_SOURCE_DIR must name the repository root"
+#endif
+
+namespace {
+
+namespace nets = fn::nets;
+
+constexpr int kNetW = 32, kNetH = 24;  // tiny inputs: ResNet-18 reduces them to 1 x 1
+
+/// Frames along the shortest paths of the test episodes, with the click a
+/// demonstrator would make for the path's next action.
+struct Demonstrations {
+  std::vector<std::shared_ptr<fn_Image>> rgb, depth;
+  std::vector<float> clicks;     // x, y fractions per frame
+  std::vector<int> next_frame;   // the following frame of the same path (itself at a path's end)
+  std::vector<int> first_of_path;
+};
+
+std::shared_ptr<fn_Image> image_of(const std::uint8_t* data, int w, int h, int c, int encoding) {
+  auto img = fn::make_image(std::uint32_t(w), std::uint32_t(h), std::uint32_t(c), std::uint8_t(encoding));
+  std::memcpy(img->data._buffer, data, std::size_t(w) * h * c * (encoding ? 4 : 1));
+  return img;
+}
+
+const Demonstrations& demonstrations() {
+  static const Demonstrations d = [] {
+    Demonstrations out;
+    auto scene = std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene("gen:test/0"));
+    const auto grid = fn::sim::NavGrid::build(*scene);
+    fn::sim::CameraConfig cam;
+    cam.width = 64, cam.height = 48;
+    const fn::sim::Renderer renderer(scene, cam);
+    for (const auto& ep : fn::sim::read_episodes(fn::test::episode_file())) {
+      const fn::sim::GeodesicField field(grid, ep.goal_position);
+      fn::sim::AgentState s;
+      s.position = ep.start_position;
+      s.yaw = fn::sim::quaternion_to_yaw(ep.start_rotation);
+      const auto path = fn::sim::follow_shortest_path(field, s);
+      out.first_of_path.push_back(int(out.rgb.size()));
+      for (std::size_t i = 0; i < path.actions.size() && i < 60; ++i) {
+        const auto o = renderer.render({path.poses[i].position, path.poses[i].yaw});
+        out.rgb.push_back(image_of(o.rgb.data(), 64, 48, 3, 0));
+        out.depth.push_back(image_of(reinterpret_cast<const std::uint8_t*>(o.depth.data()), 64, 48, 1, 1));
+        const int a = int(path.actions[i]);
+        const float x = a == 2 ? 0.2f : a == 3 ? 0.8f : 0.5f, y = a == 0 ? 0.9f : 0.4f;
+        out.clicks.push_back(x);
+        out.clicks.push_back(y);
+        out.next_frame.push_back(int(out.rgb.size()));
+      }
+      out.next_frame.back() = int(out.rgb.size()) - 1;
+    }
+    return out;
+  }();
+  return d;
+}
+
+struct TrainedModels {
+  std::string dir, encoder;
+  std::map<std::string, std::string> waynet;  // variant -> file
+  std::map<std::string, std::pair<double, double>> losses;  // model -> (first, last) reported loss
+};
+
+nets::TrainOptions tiny_training(std::vector<double>* losses) {
+  nets::TrainOptions o;
+  o.steps = 40;
+  o.batch = 8;
+  o.learning_rate = 3e-3;
+  o.report_every = 10;
+  o.progress = [losses](int, double loss) { losses->push_back(loss); };
+  return o;
+}
+
+const TrainedModels& models() {
+  static const TrainedModels m = [] {
+    TrainedModels t;
+    t.dir = ::testing::TempDir() + "/feudalnav_models_" + std::to_string(getpid());
+    std::filesystem::create_directories(t.dir);
+    const Demonstrations& d = demonstrations();
+    const int n = int(d.rgb.size());
+
+    nets::NetSpec es;
+    es.kind = "encoder", es.variant = "rgb", es.width = 4, es.input_height = kNetH, es.input_width = kNetW, es.outputs = 8;
+    nets::Net encoder(es, 1);
+    std::vector<float> rgb_inputs;
+    for (int i = 0; i < n; ++i) fn::agent::append_frame(*d.rgb[std::size_t(i)], nullptr, nullptr, 3, kNetW, kNetH, rgb_inputs);
+    std::vector<double> losses;
+    nets::train_encoder(encoder, rgb_inputs, d.next_frame, tiny_training(&losses));
+    t.losses["encoder"] = {losses.front(), losses.back()};
+    t.encoder = t.dir + "/encoder.pt";
+    encoder.save(t.encoder);
+
+    // The maps WayNet learns from: the memory proxy map of each path so far, drawn with the trained encoder.
+    std::vector<std::shared_ptr<fn_Image>> maps(static_cast<std::size_t>(n));
+    fn::agent::MpmConfig mc;
+    mc.alpha = 1e-3, mc.map_width = kNetW, mc.map_height = kNetH;
+    fn::agent::MemoryProxyMap mpm(mc);
+    std::vector<float> f(8);
+    for (int i = 0; i < n; ++i) {
+      if (std::find(d.first_of_path.begin(), d.first_of_path.end(), i) != d.first_of_path.end()) mpm.clear();
+      encoder.forward(rgb_inputs.data() + std::size_t(i) * 3 * kNetW * kNetH, 1, f.data());
+      mpm.add(Eigen::Map<const Eigen::VectorXf>(f.data(), 8));
+      maps[std::size_t(i)] = image_of(mpm.draw().data(), kNetW, kNetH, 3, 0);
+    }
+    for (const std::string& variant : nets::variant_names()) {
+      nets::NetSpec ws;
+      ws.variant = variant, ws.width = 4, ws.input_height = kNetH, ws.input_width = kNetW;
+      const int fc = nets::variant_frame_channels(variant), frames = nets::variant_frames(variant);
+      std::vector<float> inputs;
+      for (int i = 0; i < n; ++i)
+        for (int k = frames - 1; k >= 0; --k) {
+          int j = i;  // k firings back along the same path, the first frame repeated before it began
+          for (int b = 0; b < k && std::find(d.first_of_path.begin(), d.first_of_path.end(), j) == d.first_of_path.end(); ++b) --j;
+          fn::agent::append_frame(*d.rgb[std::size_t(j)], d.depth[std::size_t(j)].get(), maps[std::size_t(j)].get(), fc,
+                                  kNetW, kNetH, inputs);
+        }
+      nets::Net net(ws, 2);
+      losses.clear();
+      nets::train_waynet(net, inputs, d.clicks, tiny_training(&losses));
+      t.losses["waynet-" + variant] = {losses.front(), losses.back()};
+      t.waynet[variant] = t.dir + "/waynet-" + variant + ".pt";
+      net.save(t.waynet[variant]);
+    }
+    return t;
+  }();
+  return m;
+}
+
+/// A graph file of the repository on the test episodes with the tiny models.
+fn::GraphSpec learned_graph(const std::string& file) {
+  fn::GraphSpec g = fn::load_graph_file(std::string(FEUDALNAV_SOURCE_DIR) + "/" + file);
+  std::map<std::string, std::string> params;
+  for (const auto& a : g.actors) {
+    if (a.type == "MemoryProxyMap") {
+      params[a.name + ".encoder"] = models().encoder;
+      params[a.name + ".alpha"] = "0.01";
+      params[a.name + ".map_width"] = std::to_string(kNetW);
+      params[a.name + ".map_height"] = std::to_string(kNetH);
+    }
+    if (a.type == "WayNet") params[a.name + ".model"] = models().waynet.at(a.params.at("variant").scalar);
+  }
+  return fn::test::graph_on_test_episodes(g, params);
+}
+
+TEST(AgentTraining, TinyModelsLearnFromRenderedFrames) {
+  for (const auto& [name, loss] : models().losses) EXPECT_LT(loss.second, loss.first) << name << " did not learn";
+}
+
+TEST(AgentTraining, AModelFileSaysWhatItIsAndBadFilesAreRefusedByName) {
+  const auto net = nets::Net::load(models().waynet.at("rgbd_mpm3"));
+  EXPECT_EQ(net->spec().variant, "rgbd_mpm3");
+  EXPECT_EQ(net->spec().input_channels(), 21);
+  const std::string bad = models().dir + "/not_a_model.pt";
+  std::ofstream(bad) << "hello";
+  for (const std::string& f : {bad, models().dir + "/missing.pt"}) {
+    try {
+      nets::Net::load(f);
+      FAIL() << f << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(AgentGraphs, EveryLearnedGraphRunsEndToEnd) {
+  for (const char* file : {"graphs/feudalnav.yaml", "graphs/stacked_feudalnav.yaml", "graphs/ablations/waynet_rgb.yaml",
+                           "graphs/ablations/waynet_rgbd.yaml", "graphs/ablations/waynet_rgbd3.yaml",
+                           "graphs/ablations/hlm_every_1.yaml", "graphs/ablations/hlm_every_4.yaml"}) {
+    const auto results = fn::test::run_graph(learned_graph(file), 2, 2);
+    ASSERT_EQ(results.size(), 2u) << file;
+    for (const auto& r : results) {
+      ASSERT_EQ(r.status, "ok") << file << ": " << r.error;
+      EXPECT_GT(r.numbers.at("actions"), 0) << file;
+      EXPECT_EQ(r.message_counts.at("mlm.waypoint"), (r.ticks + 1) / 2) << file << ": WayNet fires every 2 ticks";
+    }
+  }
+}
+
+TEST(AgentGraphs, TheLearningFreeTwinRunsEndToEnd) {
+  const auto results = fn::test::run_graph(
+      fn::test::graph_on_test_episodes(fn::load_graph_file(std::string(FEUDALNAV_SOURCE_DIR) + "/graphs/baselines/feudal_depth_twin.yaml")), 2, 2);
+  for (const auto& r : results) ASSERT_EQ(r.status, "ok") << r.error;
+}
+
+TEST(AgentGraphs, ASeedFixesFeudalNavWhateverTheThreadsAndPipelines) {
+  const auto g = learned_graph("graphs/feudalnav.yaml");
+  const auto base = fn::test::run_graph(g, 1, 4, 1);
+  for (auto [threads, pipelines] : {std::pair{2, 1}, std::pair{2, 4}, std::pair{1, 4}}) {
+    const auto other = fn::test::run_graph(g, threads, 4, pipelines);
+    ASSERT_EQ(other.size(), base.size());
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      ASSERT_EQ(base[i].status, "ok") << base[i].error;
+      EXPECT_EQ(other[i].digests, base[i].digests) << threads << " threads, " << pipelines << " pipelines, episode " << i;
+      EXPECT_EQ(other[i].numbers, base[i].numbers);
+    }
+  }
+}
+
+}  // namespace
