@@ -11,7 +11,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools          # libddsc, idlc, ddsperf
   libembree-dev libassimp-dev
   libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev
-  libtorch-dev
+  libtorch-dev libopenblas0-pthread      # libtorch on OpenBLAS, not the reference BLAS
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   graphviz iproute2
 )

@@ -1,0 +1,124 @@
+// The worker as an actor, driven by scripted inputs: the grid's action pairs
+// span ticks, a new waypoint replaces what is left of a plan, the stop rule
+// needs both a seen goal and a near depth, epsilon randomises, and the
+// bottom-middle cell turns.
+#include <gtest/gtest.h>
+
+#include "feudalnav/actors/nav_messages.hpp"
+#include "feudalnav/framework/executor.hpp"
+#include "feudalnav/framework/registry.hpp"
+
+namespace {
+
+using namespace fn;
+
+/// A plain grey 160 x 120 RGB frame every tick (nothing for keypoints to find).
+class GreyCamera : public Actor {
+ public:
+  Output<fn_Image> rgb{this, "rgb"};
+  void fire(FireContext&) override {
+    auto img = make_image(160, 120, 3, 0);
+    std::fill(img->data._buffer, img->data._buffer + 160 * 120 * 3, 128);
+    rgb.write(img);
+  }
+};
+
+/// The same waypoint at every firing.
+class FixedWaypoint : public Actor {
+ public:
+  Param<double> x{this, "x", 80, "pixel"};
+  Param<double> y{this, "y", 30, "pixel"};
+  Output<fn_Waypoint> waypoint{this, "waypoint"};
+  void fire(FireContext&) override {
+    auto w = waypoint.make();
+    w->x = float(*x), w->y = float(*y);
+    waypoint.write(w);
+  }
+};
+
+/// The goal seen from tick `seen_from` on, at `depth` metres.
+class ScriptedGoal : public Actor {
+ public:
+  Param<int> seen_from{this, "seen_from", 1000, "tick"};
+  Param<double> depth{this, "depth", 0.8, "metres"};
+  Output<fn_GoalMatch> match{this, "match"};
+  void fire(FireContext& ctx) override {
+    auto m = match.make();
+    m->seen = int(ctx.tick()) >= *seen_from;
+    m->confidence = m->seen ? 0.9f : 0.1f;
+    m->inliers = m->seen ? 100 : 2;
+    m->x = 80, m->y = 30, m->depth = float(*depth);
+    match.write(m);
+  }
+};
+
+/// Writes the actions as letters: S stop, F forward, L left, R right; ends at stop.
+class ActionLog : public Actor {
+ public:
+  Input<fn_Action> action{this, "action"};
+  void reset(const EpisodeInfo&) override { log_.clear(); }
+  void fire(FireContext& ctx) override {
+    const auto a = action.latest();
+    log_ += "SFLR"[a->code];
+    ctx.report("actions", log_);
+    if (a->code == 0) ctx.end_episode("stop");
+  }
+
+ private:
+  std::string log_;
+};
+
+FEUDALNAV_REGISTER_ACTOR(GreyCamera, "TestGreyCamera", "test: grey frames");
+FEUDALNAV_REGISTER_ACTOR(FixedWaypoint, "TestFixedWaypoint", "test: a fixed waypoint");
+FEUDALNAV_REGISTER_ACTOR(ScriptedGoal, "TestScriptedGoal", "test: goal seen from a tick on");
+FEUDALNAV_REGISTER_ACTOR(ActionLog, "TestActionLog", "test: actions as letters");
+
+std::string actions(const std::string& worker_params, const std::string& waypoint_params = "{}",
+                    const std::string& goal_params = "{}") {
+  const GraphSpec g = parse_graph(R"(
+name: worker_test
+max_ticks: 12
+actors:
+  camera: {type: TestGreyCamera}
+  mlm:    {type: TestFixedWaypoint, clock: {every: 2}, params: )" + waypoint_params + R"(}
+  goal:   {type: TestScriptedGoal, params: )" + goal_params + R"(}
+  worker: {type: Worker, params: )" + worker_params + R"(}
+  log:    {type: TestActionLog}
+connect:
+  - camera.rgb -> worker.rgb
+  - mlm.waypoint -> worker.waypoint
+  - goal.match -> worker.goal
+  - worker.action -> log.action
+)", "worker_test.yaml");
+  ExecutorOptions o;
+  o.threads = 1;
+  Executor ex(g, o);
+  const auto r = ex.run(make_episodes(1, 5));
+  EXPECT_EQ(r.at(0).status, "ok") << r.at(0).error;
+  return r.at(0).texts.at("actions");
+}
+
+TEST(Worker, ATurnThenForwardCellTakesBothTicksOfItsWaypoint) {
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 10, y: 30}"), "LFLFLFLFLFLF");
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 150, y: 30}"), "RFRFRFRFRFRF");
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 80, y: 30}"), "FFFFFFFFFFFF");
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 10, y: 110}"), "LLLLLLLLLLLL");
+}
+
+TEST(Worker, StopsOnlyWhenTheGoalIsSeenAndNear) {
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 80, y: 30}", "{seen_from: 5, depth: 0.8}"), "FFFFFS");
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 80, y: 30}", "{seen_from: 5, depth: 1.5}"), "FFFFFFFFFFFF");
+  EXPECT_EQ(actions("{epsilon: 0, stop_distance: 2}", "{x: 80, y: 30}", "{seen_from: 5, depth: 1.5}"), "FFFFFS");
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 80, y: 30}", "{seen_from: 5, depth: 0}"), "FFFFFFFFFFFF");  // unknown depth
+}
+
+TEST(Worker, EpsilonOneActsAtRandomAndTheBottomMiddleCellTurns) {
+  const std::string random = actions("{epsilon: 1}", "{x: 80, y: 30}");
+  EXPECT_EQ(random.find('S'), std::string::npos);
+  EXPECT_NE(random, std::string(12, 'F'));
+  const std::string idle = actions("{epsilon: 0}", "{x: 80, y: 110}");
+  EXPECT_EQ(idle.find_first_not_of("LR"), std::string::npos) << idle;
+  EXPECT_EQ(actions("{epsilon: 1}", "{x: 80, y: 30}"), random) << "a seed fixes the random actions";
+}
+
+}  // namespace
