@@ -1,0 +1,119 @@
+// Cost per step of each FeudalNav stage at the paper's 640 x 480 on one
+// thread: render, goal matcher (ORB detect + match + RANSAC), worker
+// re-finding (ORB detect + homography), network input assembly, encoder and
+// WayNet forward passes at the default size (ResNet-18, width 32, 96 x 128;
+// batch 1, 2, 4, 8 per sample), memory proxy map update + draw. The weights
+// are untrained (cost does not depend on them).
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
+#include <random>
+
+#include "agent/memory_proxy_map.hpp"
+#include "agent/net_input.hpp"
+#include "feudalnav/framework/messages.hpp"
+#include "feudalnav/nets/net.hpp"
+#include "feudalnav/sim/agent.hpp"
+#include "feudalnav/sim/navigation.hpp"
+#include "feudalnav/sim/renderer.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+#include "vision/keypoints.hpp"
+
+namespace {
+
+using namespace fn;
+
+struct Scene {
+  std::shared_ptr<const sim::RayScene> rays = std::make_shared<const sim::RayScene>(sim::load_scene("gen:test/0"));
+  sim::Renderer renderer{rays, sim::CameraConfig{}};
+  sim::Pose pose{Eigen::Vector3f(0, 0, 0), 0};
+  std::shared_ptr<fn_Image> rgb, depth;
+  Scene() {
+    const auto grid = sim::NavGrid::build(*rays);
+    // The navigable cell nearest the grid's middle: a view into a room.
+    int best = -1;
+    for (int j = 0; j < grid.height(); ++j)
+      for (int i = 0; i < grid.width(); ++i) {
+        const int d = std::abs(i - grid.width() / 2) + std::abs(j - grid.height() / 2);
+        if (grid.navigable_cell(i, j) && (best < 0 || d < best)) best = d, pose.position = grid.cell_center(i, j);
+      }
+    rgb = make_image(640, 480, 3, 0);
+    depth = make_image(640, 480, 1, 1);
+    renderer.render(pose, rgb->data._buffer, reinterpret_cast<float*>(depth->data._buffer));
+  }
+  cv::Mat view() const { return cv::Mat(480, 640, CV_8UC3, rgb->data._buffer); }
+};
+const Scene& scene() {
+  static const Scene s;
+  return s;
+}
+
+void BM_Render(benchmark::State& st) {
+  const Scene& s = scene();
+  for (auto _ : st) s.renderer.render(s.pose, s.rgb->data._buffer, reinterpret_cast<float*>(s.depth->data._buffer));
+}
+BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
+
+void BM_GoalMatcher(benchmark::State& st) {
+  vision::KeypointMatcher m(vision::Detector::Orb, 1000, 0.8);
+  const auto goal = m.detect(scene().view());
+  for (auto _ : st) benchmark::DoNotOptimize(m.match(goal, m.detect(scene().view()), vision::Geometry::Fundamental));
+}
+BENCHMARK(BM_GoalMatcher)->Unit(benchmark::kMillisecond);
+
+void BM_WorkerRefind(benchmark::State& st) {
+  vision::KeypointMatcher m(vision::Detector::Orb, 500, 0.8);
+  cv::Mat mask = cv::Mat::zeros(480, 640, CV_8U);
+  mask(cv::Rect(272, 192, 97, 97)).setTo(255);
+  const auto crop = m.detect(scene().view(), mask);
+  for (auto _ : st) benchmark::DoNotOptimize(m.match(crop, m.detect(scene().view()), vision::Geometry::Homography));
+}
+BENCHMARK(BM_WorkerRefind)->Unit(benchmark::kMillisecond);
+
+void BM_NetInput(benchmark::State& st) {
+  auto map = make_image(128, 96, 3, 0);
+  std::vector<float> in;
+  for (auto _ : st) {
+    in.clear();
+    agent::append_frame(*scene().rgb, scene().depth.get(), map.get(), 7, 128, 96, in);
+  }
+}
+BENCHMARK(BM_NetInput)->Unit(benchmark::kMillisecond);
+
+void BM_Net(benchmark::State& st, const char* kind, const char* variant, int outputs) {
+  nets::set_torch_threads(1);
+  nets::NetSpec s;
+  s.kind = kind, s.variant = variant, s.outputs = outputs;
+  const nets::Net net(s, 1);
+  const int batch = int(st.range(0));
+  std::vector<float> in(std::size_t(batch) * std::size_t(s.input_channels()) * 96 * 128, 0.5f), out(std::size_t(batch * outputs));
+  for (auto _ : st) net.forward(in.data(), batch, out.data());
+  st.counters["ms_per_sample"] = benchmark::Counter(double(batch) * 1e-3, benchmark::Counter::kIsIterationInvariantRate |
+                                                                          benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_Net, waynet_rgbd_mpm, "waynet", "rgbd_mpm", 2)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Net, encoder_rgb, "encoder", "rgb", 128)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_MpmUpdateAndDraw(benchmark::State& st) {
+  agent::MpmConfig c;
+  c.alpha = 0.5;
+  agent::MemoryProxyMap mpm(c);
+  std::mt19937 rng(1);
+  std::normal_distribution<float> n(0, 1);
+  const int clusters = int(st.range(0));
+  for (int i = 0; i < clusters; ++i) {
+    Eigen::VectorXf f(128);
+    for (auto& v : f) v = n(rng);
+    mpm.add(f);
+  }
+  Eigen::VectorXf f = mpm.clusters()[0].centre;
+  for (auto _ : st) {
+    mpm.add(f);  // joins a cluster: no relayout (the common case)
+    benchmark::DoNotOptimize(mpm.draw());
+  }
+}
+BENCHMARK(BM_MpmUpdateAndDraw)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
