@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <atomic>
-#include <condition_variable>
 #include <deque>
 #include <mutex>
 #include <thread>
 
+#include "feudalnav/framework/core_gate.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/recorder.hpp"
 
@@ -32,6 +32,7 @@ struct Executor::Shared {
   std::unique_ptr<DdsContext> dds;
   std::unique_ptr<Liveness> liveness;
   std::unique_ptr<Recorder> recorder;
+  std::unique_ptr<CoreGate> gate;  ///< in-process runs: the pipelines share the cores through it
 };
 
 Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
@@ -58,6 +59,10 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   const std::string run_id = options_.run_id.empty() ? graph_.name : options_.run_id;
   if (!options_.group.empty())
     shared_->liveness = std::make_unique<Liveness>(*shared_->dds, run_id, options_.group, graph_.groups());
+  if (options_.group.empty()) {
+    shared_->gate = std::make_unique<CoreGate>(threads_);
+    resources_.set_core_gate(shared_->gate.get());
+  }
   if (!options_.record_path.empty()) shared_->recorder = std::make_unique<Recorder>(options_.record_path);
   PipelineOptions po;
   po.group = options_.group;
@@ -114,39 +119,34 @@ std::vector<EpisodeResult> Executor::run(const std::vector<EpisodeInfo>& episode
     }
     for (auto& t : threads) t.join();
   } else {
-    // Shared queue of episodes; a free pipeline takes the next one.
+    // Each pipeline on a thread of its own, all over the executor's cores
+    // (CoreGate): with more pipelines than cores, the extra ones keep work
+    // ready and their network requests join batches. Episodes come from a
+    // shared queue, so a pipeline that finishes early takes the next one.
     std::deque<const EpisodeInfo*> queue;
     for (const auto& e : episodes) queue.push_back(&e);
-    std::deque<Pipeline*> free_pipelines;
-    for (auto& p : pipelines_) free_pipelines.push_back(p.get());
-    std::condition_variable cv;
     for (auto& p : pipelines_) p->wait_for_readers(options_.peer_timeout);
     std::vector<std::thread> threads;
-    for (int t = 0; t < threads_; ++t) {
-      threads.emplace_back([&] {
+    shared_->gate->add_runners(int(pipelines_.size()));
+    for (auto& p : pipelines_) {
+      Pipeline* pipe = p.get();
+      threads.emplace_back([&, pipe] {
+        shared_->gate->enter();
         for (;;) {
           const EpisodeInfo* ep = nullptr;
-          Pipeline* pipe = nullptr;
           {
-            std::unique_lock<std::mutex> lock(mutex);
-            cv.wait(lock, [&] { return queue.empty() || stop || !free_pipelines.empty(); });
-            if (queue.empty() || stop) return;
+            std::lock_guard<std::mutex> lock(mutex);
+            if (queue.empty() || stop) break;
             ep = queue.front();
             queue.pop_front();
-            pipe = free_pipelines.front();
-            free_pipelines.pop_front();
           }
           try {
             deliver(pipe->run_episode(*ep));
           } catch (const std::exception& ex) {
             abort_with(ex.what());
           }
-          {
-            std::lock_guard<std::mutex> lock(mutex);
-            free_pipelines.push_back(pipe);
-          }
-          cv.notify_all();
         }
+        shared_->gate->leave();
       });
     }
     for (auto& t : threads) t.join();

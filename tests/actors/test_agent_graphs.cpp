@@ -10,6 +10,7 @@
 #include "agent/memory_proxy_map.hpp"
 #include "agent/net_input.hpp"
 #include "agent_test_support.hpp"
+#include "feudalnav/framework/core_gate.hpp"
 #include "feudalnav/framework/graph.hpp"
 #include "feudalnav/nets/train.hpp"
 #include "feudalnav/sim/follower.hpp"
@@ -212,6 +213,32 @@ TEST(AgentGraphs, ASeedFixesFeudalNavWhateverTheThreadsAndPipelines) {
       EXPECT_EQ(other[i].numbers, base[i].numbers);
     }
   }
+}
+
+TEST(AgentGraphs, BatchedInferenceGivesTheSameActionsAsUnbatched) {
+  auto g = learned_graph("graphs/feudalnav.yaml");
+  auto run = [&](bool batched, std::map<std::string, std::pair<std::uint64_t, std::uint64_t>>* stats) {
+    auto spec = g;
+    fn::test::set_param(spec, "mlm", "batched", batched ? "true" : "false");
+    fn::test::set_param(spec, "hlm", "batched", batched ? "true" : "false");
+    fn::ExecutorOptions o;
+    o.threads = 2;
+    o.pipelines = 4;
+    o.digest = true;
+    fn::Executor ex(spec, o);
+    auto r = ex.run(fn::make_episodes(4, 3));
+    if (stats) *stats = ex.resources().core_gate()->stats();
+    return r;
+  };
+  std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> stats;
+  const auto batched = run(true, &stats), unbatched = run(false, nullptr);
+  ASSERT_EQ(batched.size(), unbatched.size());
+  for (std::size_t i = 0; i < batched.size(); ++i) {
+    ASSERT_EQ(batched[i].status, "ok") << batched[i].error;
+    EXPECT_EQ(batched[i].digests, unbatched[i].digests) << "episode " << i;
+  }
+  const auto& waynet = stats.at("net:" + models().waynet.at("rgbd_mpm"));
+  EXPECT_GT(waynet.second, waynet.first) << "requests of several pipelines were never batched";
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ void NetSpec::check() const {
 
 Net::Net(const NetSpec& spec, std::uint64_t seed) : spec_(spec) {
   spec_.check();
+  at::globalContext().setUserEnabledMkldnn(false);  // see set_torch_threads
   std::lock_guard<std::mutex> lock(seed_mutex());
   torch::manual_seed(seed);
   impl_ = std::make_unique<Impl>(spec_);
@@ -131,12 +132,16 @@ void Net::forward(const float* input, int batch, float* output) const {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = torch::from_blob(const_cast<float*>(input),
                                            {batch, spec_.input_channels(), spec_.input_height, spec_.input_width});
-  const torch::Tensor y = impl_->outputs(x, spec_).contiguous();
+  const torch::Tensor y = impl_->outputs(x, spec_, true).contiguous();
   std::memcpy(output, y.data_ptr<float>(), sizeof(float) * std::size_t(batch) * std::size_t(spec_.outputs));
 }
 
 void set_torch_threads(int threads) {
   torch::set_num_threads(std::max(1, threads));
+  // oneDNN picks its convolution algorithm by batch size, so a sample's
+  // numbers would depend on the batch it ran in; the native convolution
+  // computes each sample alike.
+  at::globalContext().setUserEnabledMkldnn(false);
   // OpenBLAS (Debian's libtorch BLAS when libopenblas is installed) keeps its own pool.
   using SetThreads = void (*)(int);
   if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(std::max(1, threads));

@@ -37,12 +37,25 @@ ResNet18Impl::ResNet18Impl(const NetSpec& spec) {
   head = register_module("head", nn::Linear(in, spec.outputs));
 }
 
-torch::Tensor ResNet18Impl::forward(const torch::Tensor& x) {
-  torch::Tensor y = torch::relu(stem_bn(stem(x)));
+namespace {
+torch::Tensor backbone(ResNet18Impl& m, const torch::Tensor& x) {
+  torch::Tensor y = torch::relu(m.stem_bn(m.stem(x)));
   y = torch::max_pool2d(y, 3, 2, 1);
-  y = stages->forward(y);
-  y = torch::adaptive_avg_pool2d(y, {1, 1}).flatten(1);
-  return head(y);
+  y = m.stages->forward(y);
+  return torch::adaptive_avg_pool2d(y, {1, 1}).flatten(1);
+}
+}  // namespace
+
+torch::Tensor ResNet18Impl::forward(const torch::Tensor& x) { return head(backbone(*this, x)); }
+
+torch::Tensor ResNet18Impl::forward_per_sample_exact(const torch::Tensor& x) {
+  // The convolutions compute each sample on its own (im2col + GEMM per
+  // sample); the head's GEMM over the batch may sum in another order, so it
+  // runs row by row.
+  const torch::Tensor f = backbone(*this, x);
+  std::vector<torch::Tensor> rows;
+  for (long i = 0; i < f.size(0); ++i) rows.push_back(head(f.narrow(0, i, 1)));
+  return torch::cat(rows, 0);
 }
 
 }  // namespace fn::nets

@@ -22,6 +22,9 @@ struct ResNet18Impl : torch::nn::Module {
   explicit ResNet18Impl(const NetSpec& spec);
   /// Raw head outputs (no squashing).
   torch::Tensor forward(const torch::Tensor& x);
+  /// The same, computing each sample exactly as a batch of one would (for
+  /// inference: a batch's make-up must not change a pipeline's numbers).
+  torch::Tensor forward_per_sample_exact(const torch::Tensor& x);
   torch::nn::Conv2d stem{nullptr};
   torch::nn::BatchNorm2d stem_bn{nullptr};
   torch::nn::Sequential stages{nullptr};
@@ -33,8 +36,8 @@ struct Net::Impl {
   explicit Impl(const NetSpec& spec) : model(spec) {}
   ResNet18 model;
   /// What forward() returns for this kind: sigmoid for WayNet, raw for an encoder.
-  torch::Tensor outputs(const torch::Tensor& x, const NetSpec& spec) {
-    torch::Tensor y = model->forward(x);
+  torch::Tensor outputs(const torch::Tensor& x, const NetSpec& spec, bool exact = false) {
+    torch::Tensor y = exact ? model->forward_per_sample_exact(x) : model->forward(x);
     return spec.kind == "waynet" ? torch::sigmoid(y) : y;
   }
 };

@@ -24,6 +24,8 @@ class MemoryProxyMapActor : public Actor {
   Param<int> map_height{this, "map_height", 96, "map image height", Range{16, 2048}};
   Param<int> max_clusters{this, "max_clusters", 360, "at most this many clusters; then features join the nearest (colours are unique up to 360)", Range{1, 360}};
 
+  Param<bool> batched{this, "batched", true, "join other pipelines' samples into one forward pass (same results)"};
+
   Input<fn_Image> rgb{this, "rgb"};
   Input<fn_Image> depth{this, "depth", Optional{}};
   Output<fn_Image> map{this, "map"};
@@ -31,7 +33,7 @@ class MemoryProxyMapActor : public Actor {
   bool is_agent() const override { return true; }
 
   void configure(Resources& resources) override {
-    net_ = std::make_unique<agent::SharedNet>(resources, *encoder, "encoder", true);
+    net_ = std::make_unique<agent::SharedNet>(resources, *encoder, "encoder", *batched);
     agent::MpmConfig c;
     c.alpha = *alpha;
     c.neighbours = *neighbours;

@@ -21,6 +21,8 @@ class WayNet : public Actor {
   Param<std::string> model{this, "model", Required{}, "WayNet model file (kind waynet)"};
   Param<std::string> variant{this, "variant", "", "expected input variant (checked against the model file; empty = any)"};
 
+  Param<bool> batched{this, "batched", true, "join other pipelines' samples into one forward pass (same results)"};
+
   Input<fn_Image> rgb{this, "rgb"};
   Input<fn_Image> depth{this, "depth", Optional{}};
   Input<fn_Image> map{this, "map", Optional{}};
@@ -30,7 +32,7 @@ class WayNet : public Actor {
   bool is_agent() const override { return true; }
 
   void configure(Resources& resources) override {
-    net_ = std::make_unique<agent::SharedNet>(resources, *model, "waynet", true);
+    net_ = std::make_unique<agent::SharedNet>(resources, *model, "waynet", *batched);
     const nets::NetSpec& s = net_->spec();
     if (!variant->empty() && *variant != s.variant)
       throw std::runtime_error(name() + ": the graph expects variant '" + *variant + "' but " + *model + " is a '" +

@@ -11,11 +11,16 @@
 #include "feudalnav/framework/resources.hpp"
 #include "feudalnav/nets/net.hpp"
 
+namespace fn {
+class BatchQueue;
+}
+
 namespace fn::agent {
 
 class SharedNet {
  public:
-  /// Loads `path` (once per executor) and checks it is a network of `kind`.
+  /// Loads `path` (once per executor) and checks it is a network of `kind`;
+  /// `batched` joins concurrent pipelines' samples into one forward pass.
   SharedNet(Resources& resources, const std::string& path, const std::string& kind, bool batched);
   ~SharedNet();
   const nets::NetSpec& spec() const;
@@ -25,6 +30,7 @@ class SharedNet {
  private:
   struct State;
   std::shared_ptr<const State> state_;
+  BatchQueue* queue_ = nullptr;  ///< set when batching across pipelines
 };
 
 }  // namespace fn::agent

@@ -1,6 +1,6 @@
 // Read-only state shared between the pipelines of one executor (scene BVHs,
 // network weights): built once under its key, then handed out as shared_ptr
-// to const.
+// to const. Also where actors find the executor's CoreGate (core_gate.hpp).
 #pragma once
 
 #include <functional>
@@ -10,6 +10,8 @@
 #include <string>
 
 namespace fn {
+
+class CoreGate;
 
 class Resources {
  public:
@@ -28,8 +30,13 @@ class Resources {
     std::lock_guard<std::mutex> lock(mutex_);
     return items_.size();
   }
+  /// The executor's gate over its cores when its pipelines share them (then
+  /// actors may batch work across pipelines through it); null otherwise.
+  CoreGate* core_gate() const { return gate_; }
+  void set_core_gate(CoreGate* gate) { gate_ = gate; }
 
  private:
+  CoreGate* gate_ = nullptr;
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const void>> items_;
 };
