@@ -10,6 +10,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "graph_override.hpp"
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/free_runner.hpp"
 
@@ -27,35 +28,6 @@ std::vector<EpisodeInfo> episodes_from(const Args& args) {
   std::vector<EpisodeInfo> eps = make_episodes(int(specs.size()), seed);
   for (std::size_t i = 0; i < specs.size(); ++i) eps[i].spec = specs[i];
   return eps;
-}
-
-/// Applies `--set actor.param=value` to the graph before validation, so that
-/// the validator checks the value like any other.
-void apply_override(GraphSpec& g, const std::string& setting) {
-  const auto eq = setting.find('='), dot = setting.find('.');
-  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    throw UsageError("--set expects ACTOR.PARAM=VALUE, got '" + setting + "'");
-  const std::string actor = setting.substr(0, dot), key = setting.substr(dot + 1, eq - dot - 1);
-  std::string value = setting.substr(eq + 1);
-  for (auto& a : g.actors) {
-    if (a.name != actor) continue;
-    ParamValue v;
-    v.where = SourceLocation("--set " + setting, 0, 0);
-    if (!value.empty() && value.front() == '[' && value.back() == ']') {
-      v.is_list = true;
-      std::stringstream items(value.substr(1, value.size() - 2));
-      for (std::string item; std::getline(items, item, ',');) {
-        item.erase(0, item.find_first_not_of(' '));
-        item.erase(item.find_last_not_of(' ') + 1);
-        if (!item.empty()) v.list.push_back(item);
-      }
-    } else {
-      v.scalar = value;
-    }
-    a.params[key] = v;
-    return;
-  }
-  throw UsageError("--set " + setting + ": the graph has no actor '" + actor + "'");
 }
 
 /// Means of every number the actors reported, per "category" text when the

@@ -1,0 +1,94 @@
+#include "bench_manifest.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fn::tools {
+namespace {
+
+/// FNV-1a of a file's bytes: an edited graph must not resume into old results.
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c; in.get(c);) h = (h ^ std::uint8_t(c)) * 1099511628211ull;
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string value_text(const ParamValue& v) {
+  if (!v.is_list) return v.scalar;
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.list.size(); ++i) s += (i ? ", " : "") + v.list[i];
+  return s + "]";
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> BenchManifest::graphs() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& g : identity.at("graphs")) out.emplace_back(g.at("name"), g.at("file"));
+  return out;
+}
+
+BenchManifest make_manifest(const BenchConfig& config, const Shard& shard) {
+  BenchManifest m;
+  m.shard = shard;
+  auto& id = m.identity;
+  id["name"] = config.name;
+  id["episodes"] = config.episodes_dir;
+  id["per_category"] = config.per_category;
+  id["seed"] = config.seed;
+  id["bootstrap"] = {{"resamples", config.bootstrap_resamples}, {"seed", config.bootstrap_seed}};
+  id["graphs"] = nlohmann::ordered_json::array();
+  for (const auto& g : config.graphs) {
+    nlohmann::ordered_json set = nlohmann::ordered_json::object();
+    for (const auto& [k, v] : g.set) set[k] = value_text(v);
+    id["graphs"].push_back({{"name", g.name}, {"file", g.file}, {"hash", file_hash(g.file)}, {"set", set}});
+  }
+  return m;
+}
+
+bool read_manifest(const std::string& dir, BenchManifest& out) {
+  const std::string path = dir + "/bench.json";
+  std::ifstream in(path);
+  if (!in) return false;
+  try {
+    const auto j = nlohmann::ordered_json::parse(in);
+    out.identity = j.at("identity");
+    out.shard.index = j.at("shard").at("index");
+    out.shard.count = j.at("shard").at("count");
+    out.shard.source = path;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not a bench manifest (" + e.what() + ")");
+  }
+  return true;
+}
+
+void write_manifest(const std::string& dir, const BenchManifest& m) {
+  nlohmann::ordered_json j;
+  j["identity"] = m.identity;
+  j["shard"] = {{"index", m.shard.index}, {"count", m.shard.count}};
+  const std::string path = dir + "/bench.json", tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << j.dump(2) << "\n";
+  }
+  std::filesystem::rename(tmp, path);  // never a half-written manifest
+}
+
+std::string identity_difference(const BenchManifest& a, const BenchManifest& b) {
+  std::string out;
+  for (const auto& [k, v] : a.identity.items())
+    if (!b.identity.contains(k) || b.identity.at(k) != v) out += (out.empty() ? "" : ", ") + k;
+  for (const auto& [k, v] : b.identity.items())
+    if (!a.identity.contains(k)) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+}  // namespace fn::tools

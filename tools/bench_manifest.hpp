@@ -1,0 +1,36 @@
+// OUT/bench.json: what a benchmark output directory holds results of (config
+// name, episode set, per-category count, seed, each graph's file, content hash
+// and overrides, interval settings) and which shard. A resumed run must match
+// it; `bench --merge` checks that its shards match each other.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench_config.hpp"
+#include "bench_shard.hpp"
+
+namespace fn::tools {
+
+struct BenchManifest {
+  nlohmann::ordered_json identity;  ///< everything the results depend on
+  Shard shard;
+
+  std::string name() const { return identity.at("name"); }
+  int per_category() const { return identity.at("per_category"); }
+  std::uint64_t seed() const { return identity.at("seed"); }
+  int bootstrap_resamples() const { return identity.at("bootstrap").at("resamples"); }
+  std::uint64_t bootstrap_seed() const { return identity.at("bootstrap").at("seed"); }
+  /// (display name, file) of each graph in order.
+  std::vector<std::pair<std::string, std::string>> graphs() const;
+};
+
+BenchManifest make_manifest(const BenchConfig& config, const Shard& shard);
+/// Reads DIR/bench.json; returns false when there is none. Throws when unreadable.
+bool read_manifest(const std::string& dir, BenchManifest& out);
+void write_manifest(const std::string& dir, const BenchManifest& manifest);
+/// The identity keys in which `a` and `b` differ ("" = none).
+std::string identity_difference(const BenchManifest& a, const BenchManifest& b);
+
+}  // namespace fn::tools

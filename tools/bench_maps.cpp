@@ -1,0 +1,77 @@
+#include "bench_maps.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "feudalnav/sim/image_io.hpp"
+#include "feudalnav/sim/navigation.hpp"
+#include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+#include "feudalnav/sim/topdown.hpp"
+#include "feudalnav/sim/video.hpp"
+
+namespace fn::tools {
+
+std::vector<sim::Pose> parse_trajectory(const std::string& text) {
+  std::vector<sim::Pose> poses;
+  std::stringstream all(text);
+  for (std::string item; std::getline(all, item, ';');) {
+    std::istringstream in(item);
+    sim::Pose p;
+    if (!(in >> p.position.x() >> p.position.y() >> p.position.z() >> p.yaw))
+      throw std::runtime_error("malformed trajectory pose '" + item + "'");
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+/// A scene's navigation grid (as the simulator builds it) and a renderer for videos.
+struct EpisodeDrawer::Scene {
+  std::shared_ptr<const sim::RayScene> rays;
+  sim::NavGrid grid;
+  std::unique_ptr<sim::Renderer> renderer;
+};
+
+EpisodeDrawer::EpisodeDrawer(float pixels_per_meter, int video_width, int video_height)
+    : pixels_per_meter_(pixels_per_meter), video_width_(video_width), video_height_(video_height) {}
+
+EpisodeDrawer::~EpisodeDrawer() = default;
+
+const EpisodeDrawer::Scene& EpisodeDrawer::scene(const std::string& scene_id) {
+  auto& s = scenes_[scene_id];
+  if (!s) {
+    s = std::make_unique<Scene>();
+    s->rays = std::make_shared<const sim::RayScene>(sim::load_scene(sim::scene_spec_for(scene_id)));
+    s->grid = sim::NavGrid::build(*s->rays);
+    sim::CameraConfig cam;
+    cam.width = video_width_;
+    cam.height = video_height_;
+    s->renderer = std::make_unique<sim::Renderer>(s->rays, cam);
+  }
+  return *s;
+}
+
+void EpisodeDrawer::map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png) {
+  sim::TopDownOverlay ov;
+  ov.has_start = ov.has_goal = true;
+  ov.start = episode.start_position;
+  ov.start_yaw = sim::quaternion_to_yaw(episode.start_rotation);
+  ov.goal = episode.goal_position;
+  for (const auto& p : poses) ov.trajectory.push_back(p.position);
+  sim::write_png(png, sim::draw_topdown_map(scene(episode.scene_id).grid, ov, pixels_per_meter_));
+}
+
+void EpisodeDrawer::video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4) {
+  const Scene& s = scene(episode.scene_id);
+  sim::VideoConfig vc;
+  vc.pixels_per_meter = pixels_per_meter_;
+  vc.frame_height = video_height_;
+  sim::EpisodeVideoWriter writer(mp4, s.grid, vc);
+  const sim::Image8 goal = sim::frame_rgb(
+      s.renderer->render(sim::Pose{episode.goal_position, sim::quaternion_to_yaw(episode.goal_rotation)}));
+  writer.set_goal(episode.goal_position, &goal);
+  for (const auto& p : poses) writer.add_frame(sim::frame_rgb(s.renderer->render(p)), sim::AgentState{p.position, p.yaw});
+  writer.close();
+}
+
+}  // namespace fn::tools

@@ -1,0 +1,36 @@
+// Top-down maps (trajectory, start, goal) and MP4s of benchmark episodes,
+// drawn after the episodes ran from the poses that the TrajectoryLog actor
+// reported (saved as OUT/trajectories/GRAPH/episode-I.txt).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/renderer.hpp"
+
+namespace fn::tools {
+
+/// Parses TrajectoryLog's text ("x y z yaw;x y z yaw..."); throws on a malformed pose.
+std::vector<sim::Pose> parse_trajectory(const std::string& text);
+
+class EpisodeDrawer {
+ public:
+  EpisodeDrawer(float pixels_per_meter, int video_width, int video_height);
+  ~EpisodeDrawer();
+  /// The top-down map of `episode` with the poses as its trajectory (PNG).
+  void map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png);
+  /// The episode's MP4: each pose's view beside the map so far.
+  void video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4);
+
+ private:
+  struct Scene;
+  const Scene& scene(const std::string& scene_id);
+  float pixels_per_meter_;
+  int video_width_, video_height_;
+  std::map<std::string, std::unique_ptr<Scene>> scenes_;
+};
+
+}  // namespace fn::tools

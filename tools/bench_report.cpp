@@ -1,0 +1,34 @@
+#include "bench_report.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "bench_chart.hpp"
+#include "bench_table.hpp"
+
+namespace fn::tools {
+
+ReportSummary write_report(const BenchManifest& manifest, const std::vector<BenchRecord>& records, const std::string& out_dir) {
+  BenchTable table;
+  table.name = manifest.name();
+  table.per_category = manifest.per_category();
+  table.seed = manifest.seed();
+  table.bootstrap_resamples = manifest.bootstrap_resamples();
+  table.bootstrap_seed = manifest.bootstrap_seed();
+  fill_table(table, manifest.graphs(), records);
+  write_table_markdown(table, out_dir + "/table.md");
+  write_table_csv(table, out_dir + "/table.csv");
+  write_table_json(table, out_dir + "/table.json");
+  ReportSummary s;
+  for (const auto& row : table.rows) {
+    s.scored += row.cells.back().episodes;
+    s.failed += row.cells.back().failed;
+  }
+  s.chart_problem = write_chart(table, out_dir + "/chart.gp", out_dir + "/chart.png");
+  std::ifstream md(out_dir + "/table.md");
+  std::cout << md.rdbuf();
+  return s;
+}
+
+}  // namespace fn::tools

@@ -1,0 +1,64 @@
+// The benchmark table in the paper's layout: one row per graph; columns
+// straight / curved x easy / medium / hard, each path type's average and the
+// overall average; success and SPL in %, each with a 95 % interval (Wilson
+// for success, a seeded percentile bootstrap for SPL). Written as OUT/table.md,
+// table.csv and table.json; the same records give byte-identical files, in
+// whatever order the episodes finished.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench_results.hpp"
+
+namespace fn::tools {
+
+struct TableColumn {
+  std::string key;    ///< "straight_easy", ..., "straight" (average), "curved", "all"
+  std::string title;  ///< "Straight easy", "Straight avg", ...
+};
+/// The nine columns in order.
+const std::array<TableColumn, 9>& table_columns();
+
+struct Interval {
+  double value = 0, lo = 0, hi = 0;  ///< in %
+};
+
+struct TableCell {
+  int episodes = 0;  ///< scored (status ok)
+  int failed = 0;    ///< failed episodes, not scored
+  Interval success, spl;
+};
+
+struct TableRow {
+  std::string graph, file;
+  std::array<TableCell, 9> cells;
+};
+
+struct BenchTable {
+  std::string name;
+  int per_category = 0;
+  std::uint64_t seed = 0;
+  int bootstrap_resamples = 2000;
+  std::uint64_t bootstrap_seed = 1;
+  std::vector<TableRow> rows;
+};
+
+/// Wilson score interval (95 %) of `successes` out of `n`, in %.
+Interval wilson_interval(int successes, int n);
+/// Mean of `values` (in [0, 1]) with a percentile bootstrap interval (95 %),
+/// in %: `resamples` means of n values drawn with replacement by a
+/// mt19937_64 seeded with `seed`. `values` must be in a fixed order.
+Interval bootstrap_interval(const std::vector<double>& values, int resamples, std::uint64_t seed);
+
+/// Fills the rows of `table` (graphs in the given order) from the records.
+void fill_table(BenchTable& table, const std::vector<std::pair<std::string, std::string>>& graphs,
+                const std::vector<BenchRecord>& records);
+
+void write_table_markdown(const BenchTable& table, const std::string& path);
+void write_table_csv(const BenchTable& table, const std::string& path);
+void write_table_json(const BenchTable& table, const std::string& path);
+
+}  // namespace fn::tools

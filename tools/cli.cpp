@@ -1,0 +1,71 @@
+#include "cli.hpp"
+
+#include <cstdlib>
+#include <iostream>
+
+namespace fn::tools::cli {
+
+const CLI::Validator Integer(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      std::strtoll(s.c_str(), &end, 10);
+      return s.empty() || *end != '\0' ? "expects an integer, got '" + s + "'" : std::string();
+    },
+    "");
+
+const CLI::Validator Number(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      std::strtod(s.c_str(), &end);
+      return s.empty() || *end != '\0' ? "expects a number, got '" + s + "'" : std::string();
+    },
+    "");
+
+std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& description) {
+  auto app = std::make_unique<CLI::App>(description, "feudalnav " + name);
+  app->option_defaults()->always_capture_default();
+  app->get_formatter()->column_width(32);
+  return app;
+}
+
+int run(const std::string& name, CLI::App& app, const std::vector<std::string>& argv, const std::function<int()>& body) {
+  std::vector<std::string> reversed(argv.rbegin(), argv.rend());  // CLI11 takes them last first
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "feudalnav " << name << ": " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  return guarded(name.c_str(), body);
+}
+
+CLI::Option* seed(CLI::App& app, std::uint64_t& value, const std::string& help) {
+  return app.add_option("--seed", value, help)->check(Integer);
+}
+CLI::Option* threads(CLI::App& app, int& value) {
+  return app.add_option("--threads", value, "worker threads (0 = cores)")->check(Integer);
+}
+CLI::Option* pipelines(CLI::App& app, int& value) {
+  return app.add_option("--pipelines", value, "graph instances (0 = threads)")->check(Integer);
+}
+CLI::Option* episodes(CLI::App& app, int& value, const std::string& help) {
+  return app.add_option("--episodes", value, help)->check(Integer);
+}
+CLI::Option* out(CLI::App& app, std::string& value, const std::string& help) { return app.add_option("--out", value, help); }
+CLI::Option* sets(CLI::App& app, std::vector<std::string>& values) {
+  // One value per --set: a following positional is never taken as a second one.
+  return app.add_option("--set", values, "override a parameter: ACTOR.PARAM=VALUE (lists as [a, b]); repeatable")
+      ->allow_extra_args(false);
+}
+CLI::Option* quiet(CLI::App& app, bool& value, const std::string& help) { return app.add_flag("--quiet", value, help); }
+CLI::Option* domain(CLI::App& app, int& value) {
+  return app.add_option("--domain", value, "DDS domain id")->check(Integer);
+}
+
+}  // namespace fn::tools::cli

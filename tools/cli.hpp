@@ -1,0 +1,40 @@
+// Command-line parsing over CLI11, shared by every subcommand so that they all
+// behave alike: `--name value` or `--name=value`, `--help`, exit 2 with a
+// one-line message for an unknown option or a bad value. The options that
+// several commands share are declared here once.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "args.hpp"  // UsageError, guarded()
+
+namespace fn::tools::cli {
+
+/// A CLI11 app for `feudalnav NAME`, with `description` at the top of --help.
+std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& description);
+
+/// Parses `argv` (the words after the subcommand) and then runs `body` through
+/// guarded(): --help prints and returns 0, a usage error prints one line and
+/// returns 2, an exception from `body` returns 1 (UsageError: 2).
+int run(const std::string& name, CLI::App& app, const std::vector<std::string>& argv, const std::function<int()>& body);
+
+/// Validators whose messages say what was expected ("expects an integer, got 'x'").
+extern const CLI::Validator Integer;
+extern const CLI::Validator Number;
+
+// Options several commands share. Each returns the option for further tuning.
+CLI::Option* seed(CLI::App& app, std::uint64_t& value, const std::string& help = "run seed: fixes every episode's seed");
+CLI::Option* threads(CLI::App& app, int& value);
+CLI::Option* pipelines(CLI::App& app, int& value);
+CLI::Option* episodes(CLI::App& app, int& value, const std::string& help = "number of episodes");
+CLI::Option* out(CLI::App& app, std::string& value, const std::string& help);
+CLI::Option* sets(CLI::App& app, std::vector<std::string>& values);
+CLI::Option* quiet(CLI::App& app, bool& value, const std::string& help = "no per-episode progress lines");
+CLI::Option* domain(CLI::App& app, int& value);
+
+}  // namespace fn::tools::cli

@@ -1,0 +1,328 @@
+// `feudalnav bench CONFIG`: scores every graph of a benchmark definition
+// (configs/*.yaml, docs/BENCH.md) on the same NRNS episodes, K pipelines over N
+// threads, streaming each result to OUT/results.jsonl; resumes after a kill;
+// writes the paper-layout table with 95 % intervals and a chart; runs one
+// shard of a cluster job, and `--merge` joins the shards.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include "bench_config.hpp"
+#include "bench_episodes.hpp"
+#include "bench_manifest.hpp"
+#include "bench_maps.hpp"
+#include "bench_merge.hpp"
+#include "bench_progress.hpp"
+#include "bench_report.hpp"
+#include "bench_results.hpp"
+#include "bench_shard.hpp"
+#include "cli.hpp"
+#include "command.hpp"
+#include "feudalnav/framework/executor.hpp"
+#include "graph_override.hpp"
+
+namespace fn::tools {
+namespace {
+namespace fs = std::filesystem;
+
+const char* const kTrajectoryActor = "bench_trajectory";
+
+struct BenchOptions {
+  std::string config, out, shard;
+  std::vector<std::string> merge;
+  int shard_count = 0, threads = -1, pipelines = -1, per_category = 0, maps = -1, videos = -1;
+  bool quiet = false;
+};
+
+/// The actor of `type` in the graph; throws naming the graph when it has none.
+ActorSpec& actor_of_type(GraphSpec& g, const std::string& type, const std::string& why) {
+  for (auto& a : g.actors)
+    if (a.type == type) return a;
+  throw std::runtime_error("graph " + g.file + " has no " + type + " actor (" + why + ")");
+}
+
+/// A graph of the benchmark as it runs: the config's overrides applied, the
+/// simulator on the benchmark's episodes, and the trajectory logger when maps
+/// or videos are wanted.
+GraphSpec load_bench_graph(const BenchGraph& entry, const std::string& episodes, int draw_below) {
+  GraphSpec g = load_graph_file(entry.file);
+  for (const auto& [key, value] : entry.set) {
+    const auto dot = key.find('.');
+    set_param(g, key.substr(0, dot), key.substr(dot + 1), value, entry.where.str() + ": set " + key);
+  }
+  ActorSpec& sim = actor_of_type(g, "ImageGoalSim", "bench runs NRNS episodes through it");
+  ParamValue ep;
+  ep.scalar = episodes;
+  ep.where = entry.where;
+  sim.params["episodes"] = ep;
+  actor_of_type(g, "ImageGoalJudge", "it scores success and SPL");
+  if (draw_below > 0) {
+    ActorSpec log;
+    log.name = kTrajectoryActor;
+    log.type = "TrajectoryLog";
+    log.clock.on = "ground_truth";
+    ParamValue below;
+    below.scalar = std::to_string(draw_below);
+    log.params["episodes_below"] = below;
+    g.actors.push_back(log);
+    ConnectionSpec c;
+    c.from = PortRef{sim.name, "ground_truth", {}};
+    c.to = PortRef{kTrajectoryActor, "ground_truth", {}};
+    c.transport = g.transport;
+    g.connections.push_back(c);
+  }
+  validate_graph(g);
+  return g;
+}
+
+/// Holds OUT/.lock for the life of the run: two benches must not append to one results file.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& dir) {
+    const std::string path = dir + "/.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot create " + path);
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+      throw std::runtime_error("another feudalnav bench is writing " + dir + " (wait for it, or use another --out)");
+  }
+  ~OutputLock() { ::close(fd_); }
+
+ private:
+  int fd_ = -1;
+};
+
+std::string episode_stem(std::uint64_t episode, const std::string& category) {
+  return "episode-" + std::to_string(episode) + "-" + category;
+}
+
+/// Writes a file whole or not at all (tmp + rename), so a kill leaves no torn trajectory.
+void write_atomically(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+  }
+  fs::rename(tmp, path);
+}
+
+int run_benchmark(const BenchOptions& o) {
+  BenchConfig cfg;
+  try {
+    cfg = load_bench_config(o.config, o.per_category);
+  } catch (const GraphError& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  if (o.threads >= 0) cfg.threads = o.threads;
+  if (o.pipelines >= 0) cfg.pipelines = o.pipelines;
+  if (o.maps >= 0) cfg.map_episodes = o.maps;
+  if (o.videos >= 0) cfg.video_episodes = o.videos;
+  const Shard shard = resolve_shard(o.shard, o.shard_count, [](const char* name) { return std::getenv(name); });
+  std::string out = o.out.empty() ? cfg.out : o.out;
+  if (o.out.empty() && shard.count > 1)
+    out += "/shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
+
+  ensure_episode_set(cfg.episodes_dir, cfg.episodes_make);
+  Resources episode_resources;
+  const auto episodes = load_episode_set(episode_resources, cfg.episodes_dir, cfg.per_category);
+  const int draw_below = std::max(cfg.map_episodes, cfg.video_episodes);
+
+  // Every graph loads and validates before anything runs.
+  std::vector<GraphSpec> graphs;
+  std::vector<Diagnostic> problems;
+  for (const auto& entry : cfg.graphs) {
+    try {
+      graphs.push_back(load_bench_graph(entry, cfg.episodes_dir, draw_below));
+    } catch (const GraphError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!problems.empty()) {
+    std::cerr << GraphError(problems).what() << "\n";
+    return 1;
+  }
+
+  fs::create_directories(out);
+  OutputLock lock(out);
+  const BenchManifest manifest = make_manifest(cfg, shard);
+  BenchManifest before;
+  if (read_manifest(out, before)) {
+    const std::string diff = identity_difference(before, manifest);
+    if (!diff.empty())
+      throw std::runtime_error(out + " holds results of another benchmark (differs in: " + diff +
+                               "); use another --out, or delete it to start afresh");
+    if (before.shard.index != shard.index || before.shard.count != shard.count)
+      throw std::runtime_error(out + " holds shard " + std::to_string(before.shard.index) + "/" +
+                               std::to_string(before.shard.count) + ", not " + std::to_string(shard.index) + "/" +
+                               std::to_string(shard.count));
+  }
+  write_manifest(out, manifest);
+  const std::string results_path = out + "/results.jsonl";
+  auto latest = latest_records(read_results(results_path, true));
+
+  // The same episodes (ids, seeds) for every graph and on every shard.
+  const int total = 6 * cfg.per_category;
+  std::vector<EpisodeInfo> all = make_episodes(total, cfg.seed);
+  for (auto& e : all) e.spec = std::to_string(e.id);
+  std::vector<std::vector<EpisodeInfo>> pending(graphs.size());
+  std::size_t to_run = 0, resumed = 0;
+  std::vector<std::string> names;
+  for (const auto& g : cfg.graphs) names.push_back(g.name);
+  for (std::size_t gi = 0; gi < graphs.size(); ++gi)
+    for (const auto& e : all) {
+      if (!shard.owns(e.id)) continue;
+      const auto it = latest.find({names[gi], e.id});
+      if (it != latest.end() && it->second.status == "ok") {
+        ++resumed;
+        continue;
+      }
+      pending[gi].push_back(e);  // never run, or failed last time: run it (again)
+    }
+  for (const auto& p : pending) to_run += p.size();
+
+  std::cerr << "bench " << cfg.name << ": " << graphs.size() << " graphs x " << total << " episodes of "
+            << cfg.episodes_dir << " (" << cfg.per_category << " per category, seed " << cfg.seed << ")"
+            << (shard.count > 1 ? ", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + " (" +
+                                      shard.source + ")"
+                                : std::string())
+            << "; " << to_run << " to run" << (resumed ? ", " + std::to_string(resumed) + " done before" : std::string())
+            << "; results in " << results_path << "\n";
+
+  BenchProgress progress(names, to_run, ::isatty(STDERR_FILENO) == 1, o.quiet);
+  for (const auto& [key, r] : latest)
+    if (shard.owns(key.second)) progress.add_previous(r);
+  ResultsAppender appender(results_path);
+  int failed_now = 0, drawing_failed = 0;
+  EpisodeDrawer drawer(float(cfg.pixels_per_meter), cfg.video_width, cfg.video_height);
+
+  for (std::size_t gi = 0; gi < graphs.size(); ++gi) {
+    const std::string& name = names[gi];
+    const fs::path traj_dir = fs::path(out) / "trajectories" / name;
+    if (!pending[gi].empty()) {
+      ExecutorOptions eo;
+      eo.threads = cfg.threads;
+      eo.pipelines = cfg.pipelines;
+      Executor ex(graphs[gi], eo);
+      ex.run(pending[gi], [&](const EpisodeResult& r) {
+        BenchRecord rec;
+        rec.graph = name;
+        rec.episode = r.episode.id;
+        const auto& cat = (*episodes)[std::size_t(r.episode.id)].category;
+        rec.category = cat ? cat->name() : "unknown";
+        rec.seed = r.episode.seed;
+        rec.status = r.status;
+        rec.error = r.error;
+        rec.end_reason = r.end_reason;
+        rec.ticks = r.ticks;
+        rec.numbers = r.numbers;
+        rec.texts = r.texts;
+        rec.wall_seconds = r.wall_seconds;
+        // The trajectory goes to its own file, before the result line that marks the episode done.
+        if (const auto t = rec.texts.find("trajectory"); t != rec.texts.end()) {
+          write_atomically(traj_dir / (episode_stem(rec.episode, rec.category) + ".txt"), t->second);
+          rec.texts.erase(t);
+        }
+        appender.append(rec);
+        latest[{name, rec.episode}] = rec;
+        progress.add(rec);
+        if (rec.status != "ok") {
+          ++failed_now;
+          progress.note("bench: FAILED " + name + " episode " + std::to_string(rec.episode) + " (" + rec.category +
+                        "): " + rec.error);
+        }
+      });
+      if (!ex.aborted().empty()) throw std::runtime_error("run of " + name + " aborted: " + ex.aborted());
+    }
+    // Maps and videos of this shard's first episodes, unless drawn before.
+    for (std::uint64_t e = 0; e < std::uint64_t(std::min(draw_below, total)); ++e) {
+      if (!shard.owns(e)) continue;
+      const auto& ep = (*episodes)[std::size_t(e)];
+      const std::string stem = episode_stem(e, ep.category ? ep.category->name() : "unknown");
+      const fs::path traj = traj_dir / (stem + ".txt");
+      const fs::path png = fs::path(out) / "maps" / name / (stem + ".png");
+      const fs::path mp4 = fs::path(out) / "videos" / name / (stem + ".mp4");
+      const bool want_map = int(e) < cfg.map_episodes && !fs::exists(png);
+      const bool want_video = int(e) < cfg.video_episodes && !fs::exists(mp4);
+      if (!want_map && !want_video) continue;
+      try {
+        if (!fs::exists(traj)) throw std::runtime_error("no trajectory (did the episode fail?)");
+        std::ifstream in(traj);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const auto poses = parse_trajectory(text);
+        if (want_map) {
+          fs::create_directories(png.parent_path());
+          drawer.map(ep, poses, png.string());
+        }
+        if (want_video) {
+          fs::create_directories(mp4.parent_path());
+          const fs::path tmp = mp4.parent_path() / (stem + ".tmp.mp4");
+          drawer.video(ep, poses, tmp.string());
+          fs::rename(tmp, mp4);
+        }
+      } catch (const std::exception& ex) {
+        ++drawing_failed;
+        progress.note("bench: no map/video of " + name + " episode " + std::to_string(e) + ": " + ex.what());
+      }
+    }
+  }
+  progress.finish();
+
+  std::vector<BenchRecord> mine;
+  for (const auto& [key, r] : latest)
+    if (shard.owns(key.second) && key.second < std::uint64_t(total)) mine.push_back(r);
+  const ReportSummary s = write_report(manifest, mine, out);
+  std::cerr << "bench: " << s.scored << " episodes scored, " << s.failed << " failed; table in " << out
+            << "/table.{md,csv,json}" << (s.chart_problem.empty() ? ", chart " + out + "/chart.png" : std::string())
+            << "\n";
+  if (!s.chart_problem.empty()) std::cerr << "bench: no chart: " << s.chart_problem << "\n";
+  if (s.failed > 0)
+    std::cerr << "bench: " << s.failed << " episodes failed (their lines in " << results_path
+              << " say why); run the same command again to retry them\n";
+  return s.failed > 0 || drawing_failed > 0 || !s.chart_problem.empty() ? 1 : 0;
+}
+
+int run_bench(const std::vector<std::string>& argv) {
+  BenchOptions o;
+  auto app = cli::make_app(
+      "bench",
+      "Scores the graphs of a benchmark definition (configs/*.yaml; docs/BENCH.md) on the same NRNS episodes:\n"
+      "success and SPL per category with 95 % intervals, as OUT/table.{md,csv,json} and OUT/chart.png.\n"
+      "Each finished episode is appended to OUT/results.jsonl; the same command again resumes.\n"
+      "  feudalnav bench CONFIG [options]\n"
+      "  feudalnav bench --merge DIR... [--out DIR]   (join the shards of one benchmark)");
+  app->add_option("CONFIG", o.config, "benchmark definition (YAML)");
+  cli::out(*app, o.out, "output directory (default: the config's out; a shard adds /shard-I-of-N)");
+  cli::threads(*app, o.threads)->default_str("config");
+  cli::pipelines(*app, o.pipelines)->default_str("config");
+  app->add_option("--per-category", o.per_category, "episodes per category (replaces the config's; {n} in its paths)")
+      ->check(cli::Integer)
+      ->default_str("config");
+  app->add_option("--maps", o.maps, "top-down maps of the first M episodes of each graph")->check(cli::Integer)->default_str("config");
+  app->add_option("--videos", o.videos, "MP4s of the first M episodes of each graph")->check(cli::Integer)->default_str("config");
+  app->add_option("--shard", o.shard, "run shard I of N (every N-th episode from I): I/N; default from "
+                                      "SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX");
+  app->add_option("--shard-count", o.shard_count, "shard count N for SLURM_ARRAY_TASK_ID / JOB_COMPLETION_INDEX")
+      ->check(cli::Integer);
+  app->add_option("--merge", o.merge, "join the output directories of a benchmark's shards into one table");
+  cli::quiet(*app, o.quiet, "no progress bar or per-episode lines (failures are still reported)");
+  return cli::run("bench", *app, argv, [&] {
+    if (!o.merge.empty()) {
+      if (!o.config.empty()) throw UsageError("--merge takes output directories, not a CONFIG");
+      return merge_shards(o.merge, o.out);
+    }
+    if (o.config.empty()) throw UsageError("missing CONFIG (see --help)");
+    return run_benchmark(o);
+  });
+}
+
+}  // namespace
+FEUDALNAV_COMMAND("bench", "score graphs on NRNS episodes: table with intervals, chart, resume, shards", run_bench);
+}  // namespace fn::tools
