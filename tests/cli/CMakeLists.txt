@@ -4,5 +4,13 @@ foreach(script validate_and_run tap_and_replay)
   set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
 
+# `feudalnav bench` (bench_common.sh holds their shared helpers).
+if(FEUDALNAV_BUILD_SIM)
+  foreach(script bench_resume bench_shards bench_errors)
+    add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 300)
+  endforeach()
+endif()
+
 add_test(NAME cli.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.find_package PROPERTIES LABELS cli TIMEOUT 300)

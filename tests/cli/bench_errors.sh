@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# `feudalnav bench` errors: a malformed config names file:line:column and what
+# is wrong; a failed episode is reported, counted in the table, retried on
+# resume, and makes the exit code non-zero; usage errors exit 2.
+set -euo pipefail
+F=$(realpath "$1"); ROOT=$(realpath "$2"); T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+source "$(dirname "$0")/bench_common.sh"
+make_bench_set "$T" 1
+cd "$T" && ln -s "$ROOT/graphs" graphs  # configs below name paths relative to where bench runs, as users do
+
+expect_config_error() {  # NAME MESSAGE: the config $T/NAME.yaml is refused with MESSAGE
+  if "$F" bench "$T/$1.yaml" > /dev/null 2> "$T/err"; then echo "$1: accepted"; exit 1; fi
+  grep -qF -- "$2" "$T/err" || { echo "$1: expected '$2', got:"; cat "$T/err"; exit 1; }
+}
+cat > "$T/typo.yaml" <<YAML
+name: x
+episodes: {dir: $T/ep, per_category: 1}
+graph:
+  - $ROOT/graphs/baselines/oracle.yaml
+YAML
+expect_config_error typo "typo.yaml:3:1: error: unknown key 'graph' in the benchmark config"
+expect_config_error typo "typo.yaml:1:1: error: no 'graphs'"
+cat > "$T/values.yaml" <<YAML
+episodes: {dir: ep, per_category: lots}
+threads: -3
+graphs:
+  - missing.yaml
+  - {name: x}
+  - {file: graphs/baselines/oracle.yaml, set: {width: 3}}
+YAML
+expect_config_error values "values.yaml:1:35: error: 'episodes.per_category' must be an integer"
+expect_config_error values "values.yaml:2:10: error: 'threads' is -3, outside [0, 1024]"
+expect_config_error values "values.yaml:4:5: error: graph file 'missing.yaml' does not exist"
+expect_config_error values "values.yaml:5:5: error: graph entry has no 'file'"
+expect_config_error values "values.yaml:6:48: error: 'set' key 'width' is not ACTOR.PARAM"
+printf 'graphs: [a\n' > "$T/syntax.yaml"
+expect_config_error syntax "syntax.yaml:2:1: error: YAML syntax"
+cat > "$T/param.yaml" <<YAML
+episodes: {dir: $T/ep, per_category: 1}
+graphs:
+  - {file: $ROOT/graphs/baselines/oracle.yaml, set: {sim.widht: 3}}
+YAML
+expect_config_error param "param.yaml:3:74: error: actor 'sim' (ImageGoalSim) has no parameter 'widht' (fix: did you mean 'width'?)"
+cat > "$T/many.yaml" <<YAML
+episodes: {dir: $T/ep, per_category: 5}
+graphs: [$ROOT/graphs/baselines/oracle.yaml]
+YAML
+expect_config_error many "has 1 straight_easy episodes, fewer than per_category = 5"
+
+# An episode whose goal cannot be reached fails (the simulator says why); the others run.
+cp -r "$T/ep" "$T/bad"
+gzip -dc "$T/ep/curved_easy.json.gz" | sed 's/"goals":\[{"position":\[[^]]*\]/"goals":[{"position":[900.0,0.0,900.0]/' \
+  | gzip > "$T/bad/curved_easy.json.gz"
+sed "s|$T/ep|$T/bad|" "$T/bench.yaml" > "$T/bad.yaml"
+set +e
+"$F" bench "$T/bad.yaml" --out "$T/badout" > /dev/null 2> "$T/err"; rc=$?
+set -e
+[ $rc -eq 1 ] || { echo "a failed episode gave exit $rc"; cat "$T/err"; exit 1; }
+grep -q "FAILED oracle episode 3 (curved_easy): .*the goal cannot be reached" "$T/err" || { cat "$T/err"; exit 1; }
+grep -q "bench: 10 episodes scored, 2 failed" "$T/err" || { cat "$T/err"; exit 1; }
+grep -q '"failed": 1' "$T/badout/table.json" && grep -q "Some episodes failed" "$T/badout/table.md"
+# The resume retries the failed episodes (and only them).
+set +e
+"$F" bench "$T/bad.yaml" --out "$T/badout" > /dev/null 2> "$T/err"; rc=$?
+set -e
+[ $rc -eq 1 ] && grep -q "2 to run, 10 done before" "$T/err" || { echo "failed episodes not retried"; cat "$T/err"; exit 1; }
+
+# Usage errors: exit 2 with a one-line reason.
+expect_usage() {  # MESSAGE ARGS...
+  local msg=$1; shift
+  set +e; "$F" bench "$@" > /dev/null 2> "$T/err"; local rc=$?; set -e
+  [ $rc -eq 2 ] || { echo "bench $*: exit $rc, not 2"; exit 1; }
+  grep -qF -- "$msg" "$T/err" || { echo "bench $*: expected '$msg', got:"; cat "$T/err"; exit 1; }
+}
+expect_usage "missing CONFIG" 
+expect_usage "not expected: --bogus" "$T/bench.yaml" --bogus
+expect_usage "--threads: expects an integer, got 'two'" "$T/bench.yaml" --threads two
+expect_usage "--shard expects I/N" "$T/bench.yaml" --shard 1
+expect_usage "is not a bench output directory" --merge "$T"
+"$F" bench --help | grep -q -- "--merge"
+echo "cli bench errors: ok"

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# `feudalnav bench` resumes: a bench killed with kill -9 midway (and a torn
+# last line in results.jsonl) loses no finished episode, runs each remaining
+# one once, and ends with the same table as an uninterrupted run.
+set -euo pipefail
+F=$1; ROOT=$2; T=$(mktemp -d); trap 'kill -9 $PID 2>/dev/null || true; rm -rf "$T"' EXIT; PID=
+source "$(dirname "$0")/bench_common.sh"
+make_bench_set "$T" 3
+TOTAL=36  # 2 graphs x 6 categories x 3
+
+"$F" bench "$T/bench.yaml" --out "$T/full" --quiet > /dev/null
+[ "$(wc -l < "$T/full/results.jsonl")" -eq $TOTAL ] || { echo "uninterrupted run: expected $TOTAL lines"; exit 1; }
+
+"$F" bench "$T/bench.yaml" --out "$T/part" --threads 1 --pipelines 1 > "$T/part.log" 2>&1 & PID=$!
+until [ -f "$T/part/results.jsonl" ] && [ "$(wc -l < "$T/part/results.jsonl")" -ge 8 ]; do
+  kill -0 $PID 2>/dev/null || { echo "bench ended before it could be killed"; cat "$T/part.log"; exit 1; }
+  sleep 0.02
+done
+kill -9 $PID; wait $PID 2>/dev/null || true; PID=
+DONE=$(wc -l < "$T/part/results.jsonl")
+[ "$DONE" -lt $TOTAL ] || { echo "bench finished before the kill"; exit 1; }
+[ ! -f "$T/part/table.json" ] || { echo "a killed run wrote a table"; exit 1; }
+printf '{"category":"straight_easy","end_reason":"st' >> "$T/part/results.jsonl"  # a write cut by the kill
+
+"$F" bench "$T/bench.yaml" --out "$T/part" --threads 1 --pipelines 1 > /dev/null 2> "$T/resume.log"
+grep -q "$((TOTAL - DONE)) to run, $DONE done before" "$T/resume.log" || { cat "$T/resume.log"; exit 1; }
+[ "$(tail -c 1 "$T/part/results.jsonl" | od -An -c | tr -d ' ')" = '\n' ] || { echo "results.jsonl does not end a line"; exit 1; }
+[ "$(wc -l < "$T/part/results.jsonl")" -eq $TOTAL ] || { echo "resumed run: expected $TOTAL lines"; exit 1; }
+[ "$(grep -c '^{"category"' "$T/part/results.jsonl")" -eq $TOTAL ] || { echo "a torn line is left"; exit 1; }
+diff <(results_digest "$T/full/results.jsonl") <(results_digest "$T/part/results.jsonl") || { echo "episode results differ"; exit 1; }
+same_tables "$T/full" "$T/part"
+
+# Once complete, the same command runs nothing and rewrites the same table.
+"$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/again.log"
+grep -q "0 to run, $TOTAL done before" "$T/again.log" || { cat "$T/again.log"; exit 1; }
+same_tables "$T/full" "$T/part"
+
+# A changed benchmark does not resume into old results.
+sed -i 's/seed: 7/seed: 8/' "$T/bench.yaml"
+if "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/err"; then echo "resumed another benchmark"; exit 1; fi
+grep -q "holds results of another benchmark (differs in: seed)" "$T/err" || { cat "$T/err"; exit 1; }
+echo "cli bench resume: ok"
