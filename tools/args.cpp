@@ -120,16 +120,4 @@ std::string Args::help() const {
   return out.str();
 }
 
-int guarded(const char* command, const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const UsageError& e) {
-    std::cerr << "feudalnav " << command << ": " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "feudalnav " << command << ": error: " << e.what() << "\n";
-    return 1;
-  }
-}
-
 }  // namespace fn::tools

@@ -10,12 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"  // UsageError, guarded()
+
 namespace fn::tools {
 
-/// Thrown for a usage error; the message says what is wrong.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 class Args {
  public:
@@ -58,8 +56,5 @@ class Args {
   std::map<std::string, std::string> values_;
 };
 
-/// Runs `body`, turning UsageError into exit 2 and other exceptions into exit 1,
-/// each with a one-line message on stderr.
-int guarded(const char* command, const std::function<int()>& body);
 
 }  // namespace fn::tools

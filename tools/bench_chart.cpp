@@ -12,6 +12,10 @@ namespace {
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
@@ -45,7 +49,7 @@ void panel(std::ofstream& out, const std::string& block, const std::string& ylab
   for (std::size_t g = 0; g < table.rows.size(); ++g) {
     const std::size_t col = 2 + 3 * g;
     out << (g ? ", \\\n     " : "") << "$" << block << " using " << col << ":" << col + 1 << ":" << col + 2
-        << (g ? "" : ":xtic(1)") << " title " << quoted(table.rows[g].graph);
+        << " title " << quoted(table.rows[g].graph);
   }
   out << "\n";
 }
@@ -64,9 +68,17 @@ std::string write_chart(const BenchTable& table, const std::string& script, cons
     out << "set multiplot layout 2,1 title " << quoted(table.name + ": " + std::to_string(table.per_category) +
                                                         " episodes per category, bars = 95 % intervals")
         << "\nset style data histograms\nset style histogram errorbars gap 2 lw 1\n"
-        << "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset yrange [0:105]\nset grid ytics\n"
-        << "set key outside right top\nset xtics nomirror\n";
+        << "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset yrange [0:105]\nset grid ytics\nset bmargin 4\n"
+        << "set key outside top center horizontal\nset xtics nomirror (";
+    // Two-line labels ("Straight" over "easy"): one line each is too wide for nine columns.
+    for (std::size_t c = 0; c < table_columns().size(); ++c) {
+      std::string title = table_columns()[c].title;
+      if (const auto sp = title.find(' '); sp != std::string::npos) title[sp] = '\n';
+      out << (c ? ", " : "") << quoted(title) << " " << c;
+    }
+    out << ")\n";
     panel(out, "SUCC", "Success (%)", table);
+    out << "unset key\n";  // one legend, above the first panel
     panel(out, "SPL", "SPL (%)", table);
     out << "unset multiplot\n";
   }

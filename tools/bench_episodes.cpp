@@ -39,7 +39,8 @@ void ensure_episode_set(const std::string& dir, const std::string& make) {
     std::string path_env = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
     if (n > 0) path_env = fs::path(std::string(self, std::size_t(n))).parent_path().string() + ":" + path_env;
     std::cerr << "bench: making the episode set " << dir << ": " << make << "\n";
-    const std::string command = "PATH='" + path_env + "' " + make;
+    // Its output goes to stderr: stdout carries bench's table.
+    const std::string command = "PATH='" + path_env + "'; export PATH; { " + make + "\n} 1>&2";
     const int status = std::system(command.c_str());
     if (status != 0 || !has_episode_files(dir)) {
       ::close(fd);

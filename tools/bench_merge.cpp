@@ -5,7 +5,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "bench_manifest.hpp"
 #include "bench_report.hpp"
 #include "bench_results.hpp"

@@ -1,5 +1,8 @@
 #include "bench_progress.hpp"
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 
@@ -76,6 +79,9 @@ void BenchProgress::draw() {
   char buf[128];
   std::snprintf(buf, sizeof buf, " %zu/%zu ETA %s", done_, to_run_, duration(eta).c_str());
   std::string line = bar + buf + (failed_ ? " FAILED " + std::to_string(failed_) : std::string()) + "  " + scores();
+  // A line wider than the terminal would wrap, and \r would then redraw only its tail.
+  winsize ws{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 && line.size() >= ws.ws_col) line.resize(ws.ws_col - 1);
   std::cerr << "\r\033[K" << line << std::flush;
   drawn_ = true;
 }

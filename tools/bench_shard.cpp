@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "args.hpp"
+#include "cli.hpp"
 
 namespace fn::tools {
 namespace {

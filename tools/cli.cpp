@@ -3,6 +3,22 @@
 #include <cstdlib>
 #include <iostream>
 
+namespace fn::tools {
+
+int guarded(const char* command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << "feudalnav " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "feudalnav " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace fn::tools
+
 namespace fn::tools::cli {
 
 const CLI::Validator Integer(
@@ -66,6 +82,13 @@ CLI::Option* sets(CLI::App& app, std::vector<std::string>& values) {
 CLI::Option* quiet(CLI::App& app, bool& value, const std::string& help) { return app.add_flag("--quiet", value, help); }
 CLI::Option* domain(CLI::App& app, int& value) {
   return app.add_option("--domain", value, "DDS domain id")->check(Integer);
+}
+
+CLI::Option* integer(CLI::App& app, const std::string& name, int& value, const std::string& help) {
+  return app.add_option(name, value, help)->check(Integer);
+}
+CLI::Option* number(CLI::App& app, const std::string& name, double& value, const std::string& help) {
+  return app.add_option(name, value, help)->check(Number);
 }
 
 }  // namespace fn::tools::cli

@@ -11,7 +11,20 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"  // UsageError, guarded()
+#include <stdexcept>
+
+namespace fn::tools {
+
+/// Thrown for a usage error found after parsing; the message says what is wrong.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs `body`, turning UsageError into exit 2 and other exceptions into exit 1,
+/// each with a one-line message on stderr.
+int guarded(const char* command, const std::function<int()>& body);
+
+}  // namespace fn::tools
 
 namespace fn::tools::cli {
 
@@ -36,5 +49,7 @@ CLI::Option* out(CLI::App& app, std::string& value, const std::string& help);
 CLI::Option* sets(CLI::App& app, std::vector<std::string>& values);
 CLI::Option* quiet(CLI::App& app, bool& value, const std::string& help = "no per-episode progress lines");
 CLI::Option* domain(CLI::App& app, int& value);
+CLI::Option* integer(CLI::App& app, const std::string& name, int& value, const std::string& help);
+CLI::Option* number(CLI::App& app, const std::string& name, double& value, const std::string& help);
 
 }  // namespace fn::tools::cli

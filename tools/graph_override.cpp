@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "args.hpp"
+#include "cli.hpp"
 
 namespace fn::tools {
 

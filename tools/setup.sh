@@ -14,6 +14,7 @@ PACKAGES=(
   libtorch-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   graphviz iproute2
+  libcli11-dev gnuplot-nox                 # command line (tools/cli.hpp); bench charts
 )
 
 SUDO=""
