@@ -7,7 +7,7 @@ file(GLOB FEUDALNAV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(feudalnav main.cpp args.cpp cli.cpp graph_override.cpp ${FEUDALNAV_COMMAND_SOURCES})
+add_executable(feudalnav main.cpp cli.cpp graph_override.cpp ${FEUDALNAV_COMMAND_SOURCES})
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(feudalnav PRIVATE feudalnav_framework feudalnav_example_actors ${OpenCV_LIBS} CLI11::CLI11)
 target_include_directories(feudalnav PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -77,7 +77,9 @@ CLI::Option* out(CLI::App& app, std::string& value, const std::string& help) { r
 CLI::Option* sets(CLI::App& app, std::vector<std::string>& values) {
   // One value per --set: a following positional is never taken as a second one.
   return app.add_option("--set", values, "override a parameter: ACTOR.PARAM=VALUE (lists as [a, b]); repeatable")
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)
+      ->type_name("ACTOR.PARAM=VALUE")
+      ->default_str("");
 }
 CLI::Option* quiet(CLI::App& app, bool& value, const std::string& help) { return app.add_flag("--quiet", value, help); }
 CLI::Option* domain(CLI::App& app, int& value) {

@@ -311,7 +311,9 @@ int run_bench(const std::vector<std::string>& argv) {
                                       "SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX");
   app->add_option("--shard-count", o.shard_count, "shard count N for SLURM_ARRAY_TASK_ID / JOB_COMPLETION_INDEX")
       ->check(cli::Integer);
-  app->add_option("--merge", o.merge, "join the output directories of a benchmark's shards into one table");
+  app->add_option("--merge", o.merge, "join the output directories of a benchmark's shards into one table")
+      ->type_name("DIR")
+      ->default_str("");
   cli::quiet(*app, o.quiet, "no progress bar or per-episode lines (failures are still reported)");
   return cli::run("bench", *app, argv, [&] {
     if (!o.merge.empty()) {

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/framework/graph.hpp"
 
@@ -11,15 +11,16 @@ namespace fn::tools {
 namespace {
 
 int run_graph(const std::vector<std::string>& argv) {
-  return guarded("graph", [&] {
-    Args args("feudalnav graph GRAPH [--png FILE]",
-              "Prints the graph as Graphviz DOT: actors with their clocks, channels (dashed blue =\n"
-              "DDS), deploy groups as clusters. With --png, renders it with graphviz's `dot`.");
-    args.positional("GRAPH", "graph YAML file").option("png", "also write a PNG picture here (needs `dot`)");
-    if (!args.parse(argv)) return 0;
+  std::string graph, png;
+  auto app = cli::make_app("graph",
+                           "Prints the graph as Graphviz DOT: actors with their clocks, channels (dashed blue =\n"
+                           "DDS), deploy groups as clusters. With --png, renders it with graphviz's `dot`.");
+  app->add_option("GRAPH", graph, "graph YAML file")->required();
+  app->add_option("--png", png, "also write a PNG picture here (needs `dot`)");
+  return cli::run("graph", *app, argv, [&] {
     GraphSpec g;
     try {
-      g = load_graph_file(args.get("GRAPH"));
+      g = load_graph_file(graph);
       validate_graph(g);
     } catch (const GraphError& e) {
       std::cerr << e.what() << "\n";
@@ -27,8 +28,7 @@ int run_graph(const std::vector<std::string>& argv) {
     }
     const std::string dot = to_dot(g);
     std::cout << dot;
-    if (args.has("png")) {
-      const std::string png = args.get("png");
+    if (!png.empty()) {
       const std::string cmd = "dot -Tpng -o '" + png + "'";
       FILE* p = popen(cmd.c_str(), "w");
       if (!p) throw std::runtime_error("cannot run graphviz `dot`");

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "graph_override.hpp"
 #include "feudalnav/framework/executor.hpp"
@@ -17,15 +17,23 @@
 namespace fn::tools {
 namespace {
 
-std::vector<EpisodeInfo> episodes_from(const Args& args) {
-  const std::uint64_t seed = std::uint64_t(args.get_int("seed"));
-  if (!args.has("episodes-file")) return make_episodes(args.get_int("episodes"), seed);
-  std::ifstream in(args.get("episodes-file"));
-  if (!in) throw std::runtime_error("cannot open episodes file " + args.get("episodes-file"));
+struct RunOptions {
+  std::string graph, episodes_file, group, run_id, out = "results.jsonl", record, replay, replace;
+  int episodes = 4, threads = 0, pipelines = 0, domain = 0;
+  std::uint64_t seed = 1;
+  double peer_timeout = 30, duration = 5;
+  std::vector<std::string> sets;
+  bool digest = false, tap = false, quiet = false;
+};
+
+std::vector<EpisodeInfo> episodes_from(const RunOptions& o) {
+  if (o.episodes_file.empty()) return make_episodes(o.episodes, o.seed);
+  std::ifstream in(o.episodes_file);
+  if (!in) throw std::runtime_error("cannot open episodes file " + o.episodes_file);
   std::vector<std::string> specs;
   for (std::string line; std::getline(in, line);)
     if (!line.empty() && line[0] != '#') specs.push_back(line);
-  std::vector<EpisodeInfo> eps = make_episodes(int(specs.size()), seed);
+  std::vector<EpisodeInfo> eps = make_episodes(int(specs.size()), o.seed);
   for (std::size_t i = 0; i < specs.size(); ++i) eps[i].spec = specs[i];
   return eps;
 }
@@ -71,36 +79,36 @@ void print_summary(const std::vector<EpisodeResult>& results) {
 }
 
 int run_run(const std::vector<std::string>& argv) {
-  return guarded("run", [&] {
-    Args args("feudalnav run GRAPH [options]",
-              "Runs episodes of a graph. Lockstep graphs run K pipelines over N threads; each\n"
-              "episode's result is written as one JSON line as soon as it completes. With --group,\n"
-              "runs only that deploy group: start one process per group with the same --run-id.\n"
-              "Free-running graphs run one episode for --duration seconds.");
-    args.positional("GRAPH", "graph YAML file")
-        .option("episodes", "number of episodes", "4")
-        .option("episodes-file", "one episode spec per line (overrides --episodes)")
-        .option("seed", "run seed: fixes every episode's seed", "1")
-        .option("threads", "worker threads (0 = cores)", "0")
-        .option("pipelines", "graph instances (0 = threads)", "0")
-        .option("group", "deploy group to run in this process")
-        .option("run-id", "shared by the processes of one run (default: graph name)")
-        .option("out", "results file (JSON lines)", "results.jsonl")
-        .option("record", "record every channel of the run to this file")
-        .option("replay", "replay this recording in place of the --replace actors")
-        .option("replace", "comma-separated actors to stand in for with --replay")
-        .option("peer-timeout", "seconds to wait for peer processes", "30")
-        .option("duration", "free-running: seconds to run", "5")
-        .option("domain", "DDS domain id", "0")
-        .repeated("set", "override a parameter: ACTOR.PARAM=VALUE (lists as [a, b])")
-        .flag("digest", "add per-channel digests of all messages (bit-identity checks)")
-        .flag("tap", "publish every channel for `feudalnav tap` (written only while a tap listens)")
-        .flag("quiet", "no per-episode progress lines");
-    if (!args.parse(argv)) return 0;
+  RunOptions o;
+  auto app = cli::make_app("run",
+                           "Runs episodes of a graph. Lockstep graphs run K pipelines over N threads; each\n"
+                           "episode's result is written as one JSON line as soon as it completes. With --group,\n"
+                           "runs only that deploy group: start one process per group with the same --run-id.\n"
+                           "Free-running graphs run one episode for --duration seconds.");
+  app->add_option("GRAPH", o.graph, "graph YAML file")->required();
+  cli::episodes(*app, o.episodes);
+  app->add_option("--episodes-file", o.episodes_file, "one episode spec per line (overrides --episodes)");
+  cli::seed(*app, o.seed);
+  cli::threads(*app, o.threads);
+  cli::pipelines(*app, o.pipelines);
+  app->add_option("--group", o.group, "deploy group to run in this process");
+  app->add_option("--run-id", o.run_id, "shared by the processes of one run (default: graph name)");
+  cli::out(*app, o.out, "results file (JSON lines)");
+  app->add_option("--record", o.record, "record every channel of the run to this file");
+  app->add_option("--replay", o.replay, "replay this recording in place of the --replace actors");
+  app->add_option("--replace", o.replace, "comma-separated actors to stand in for with --replay");
+  cli::number(*app, "--peer-timeout", o.peer_timeout, "seconds to wait for peer processes");
+  cli::number(*app, "--duration", o.duration, "free-running: seconds to run");
+  cli::domain(*app, o.domain);
+  cli::sets(*app, o.sets);
+  app->add_flag("--digest", o.digest, "add per-channel digests of all messages (bit-identity checks)");
+  app->add_flag("--tap", o.tap, "publish every channel for `feudalnav tap` (written only while a tap listens)");
+  cli::quiet(*app, o.quiet);
+  return cli::run("run", *app, argv, [&] {
     GraphSpec g;
     try {
-      g = load_graph_file(args.get("GRAPH"));
-      for (const auto& s : args.get_all("set")) apply_override(g, s);
+      g = load_graph_file(o.graph);
+      for (const auto& s : o.sets) apply_override(g, s);
       validate_graph(g);
     } catch (const GraphError& e) {
       std::cerr << e.what() << "\n";
@@ -108,39 +116,37 @@ int run_run(const std::vector<std::string>& argv) {
     }
     if (g.mode == "free_running") {
       Resources res;
-      const auto r = run_free(g, res, EpisodeInfo{0, std::uint64_t(args.get_int("seed")), "", 0},
-                              std::chrono::milliseconds(int(args.get_double("duration") * 1000)));
+      const auto r = run_free(g, res, EpisodeInfo{0, o.seed, "", 0},
+                              std::chrono::milliseconds(int(o.duration * 1000)));
       std::cout << "free-running " << r.wall_seconds << " s, ended: " << r.end_reason << "\n";
       for (const auto& [a, n] : r.firings) std::cout << "  " << a << ": " << n << " firings (" << n / r.wall_seconds << " Hz)\n";
       for (const auto& [c, n] : r.dropped) std::cout << "  " << c << ": " << r.received.at(c) << " received, " << n << " dropped\n";
       if (r.status != "ok") std::cerr << "failed: " << r.error << "\n";
       return r.status == "ok" ? 0 : 1;
     }
-    ExecutorOptions o;
-    o.threads = args.get_int("threads");
-    o.pipelines = args.get_int("pipelines");
-    o.group = args.get("group");
-    o.run_id = args.get("run-id");
-    o.digest = args.flag_set("digest");
-    o.taps = args.flag_set("tap");
-    o.record_path = args.get("record");
-    o.replay_path = args.get("replay");
-    if (args.has("replace")) {
-      std::stringstream names(args.get("replace"));
-      for (std::string a; std::getline(names, a, ',');)
-        if (!a.empty()) o.replay_actors.push_back(a);
-    }
-    if (o.replay_actors.empty() != o.replay_path.empty()) throw UsageError("--replay and --replace go together");
-    o.dds_domain = args.get_int("domain");
-    o.peer_timeout = std::chrono::milliseconds(int(args.get_double("peer-timeout") * 1000));
-    const std::vector<EpisodeInfo> episodes = episodes_from(args);
-    Executor ex(g, o);
-    std::ofstream out(args.get("out"), std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write results file " + args.get("out"));
+    ExecutorOptions eo;
+    eo.threads = o.threads;
+    eo.pipelines = o.pipelines;
+    eo.group = o.group;
+    eo.run_id = o.run_id;
+    eo.digest = o.digest;
+    eo.taps = o.tap;
+    eo.record_path = o.record;
+    eo.replay_path = o.replay;
+    std::stringstream names(o.replace);
+    for (std::string a; std::getline(names, a, ',');)
+      if (!a.empty()) eo.replay_actors.push_back(a);
+    if (eo.replay_actors.empty() != eo.replay_path.empty()) throw UsageError("--replay and --replace go together");
+    eo.dds_domain = o.domain;
+    eo.peer_timeout = std::chrono::milliseconds(int(o.peer_timeout * 1000));
+    const std::vector<EpisodeInfo> episodes = episodes_from(o);
+    Executor ex(g, eo);
+    std::ofstream out(o.out, std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write results file " + o.out);
     std::size_t done = 0, failed = 0;
-    const bool quiet = args.flag_set("quiet");
+    const bool quiet = o.quiet;
     std::cerr << "running " << episodes.size() << " episodes of " << g.name << " on " << ex.pipelines()
-              << " pipelines, " << ex.threads() << " threads" << (o.group.empty() ? "" : ", group " + o.group) << "\n";
+              << " pipelines, " << ex.threads() << " threads" << (eo.group.empty() ? "" : ", group " + eo.group) << "\n";
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<EpisodeResult> all;
     ex.run(episodes, [&](const EpisodeResult& r) {
@@ -155,7 +161,7 @@ int run_run(const std::vector<std::string>& argv) {
     });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     print_summary(all);
-    std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << args.get("out") << "\n";
+    std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
     if (!ex.aborted().empty()) {
       std::cerr << "run aborted: " << ex.aborted() << std::endl;
       out.close();

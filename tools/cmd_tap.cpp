@@ -11,7 +11,7 @@
 #include <iostream>
 #include <thread>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/framework/cdr.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
@@ -45,22 +45,23 @@ void save_png(const MessageType& type, const void* msg, const std::string& dir, 
 }
 
 int run_tap(const std::vector<std::string>& argv) {
-  return guarded("tap", [&] {
-    Args args("feudalnav tap GRAPH ACTOR.PORT [options]",
-              "Shows live messages of one channel of a running graph (started with `feudalnav run\n"
-              "GRAPH --tap`): stamp, rate, size and a summary per message. Read-only: tapping never\n"
-              "changes the run's results.");
-    args.positional("GRAPH", "the graph file the run was started with")
-        .positional("CHANNEL", "actor.port of an output")
-        .option("run-id", "run id of the run (default: graph name)")
-        .option("count", "stop after this many messages (0 = no limit)", "0")
-        .option("duration", "stop after this many seconds (0 = no limit)", "0")
-        .option("save", "write image payloads as PNG into this directory")
-        .option("domain", "DDS domain id", "0");
-    if (!args.parse(argv)) return 0;
-    GraphSpec g = load_graph_file(args.get("GRAPH"));
+  std::string graph, channel, run_id_arg, save;
+  int max_count = 0, domain = 0;
+  double max_secs = 0;
+  auto app = cli::make_app("tap",
+                           "Shows live messages of one channel of a running graph (started with `feudalnav run\n"
+                           "GRAPH --tap`): stamp, rate, size and a summary per message. Read-only: tapping never\n"
+                           "changes the run's results.");
+  app->add_option("GRAPH", graph, "the graph file the run was started with")->required();
+  app->add_option("CHANNEL", channel, "actor.port of an output")->required();
+  app->add_option("--run-id", run_id_arg, "run id of the run (default: graph name)");
+  cli::integer(*app, "--count", max_count, "stop after this many messages (0 = no limit)");
+  cli::number(*app, "--duration", max_secs, "stop after this many seconds (0 = no limit)");
+  app->add_option("--save", save, "write image payloads as PNG into this directory");
+  cli::domain(*app, domain);
+  return cli::run("tap", *app, argv, [&] {
+    GraphSpec g = load_graph_file(graph);
     validate_graph(g);
-    const std::string channel = args.get("CHANNEL");
     const auto dot = channel.find('.');
     if (dot == std::string::npos) throw UsageError("CHANNEL must be actor.port, got '" + channel + "'");
     const ActorSpec* a = g.find_actor(channel.substr(0, dot));
@@ -69,18 +70,16 @@ int run_tap(const std::vector<std::string>& argv) {
     OutputBase* out = probe->find_output(channel.substr(dot + 1));
     if (!out) throw UsageError("actor '" + a->name + "' has no output '" + channel.substr(dot + 1) + "'");
     const MessageType& type = out->type();
-    const std::string run_id = args.has("run-id") ? args.get("run-id") : g.name;
-    DdsContext dds(args.get_int("domain"));
+    const std::string run_id = run_id_arg.empty() ? g.name : run_id_arg;
+    DdsContext dds(domain);
     QosSpec q;
     q.reliable = false;
     q.keep_all = false;
     q.history_depth = 1;
     const std::string topic = "fn_tap_" + topic_safe(run_id) + "_" + topic_safe(a->name) + "_" + topic_safe(out->name());
     const dds_entity_t reader = dds.reader(dds.topic(type, topic), q);
-    if (args.has("save")) std::filesystem::create_directories(args.get("save"));
+    if (!save.empty()) std::filesystem::create_directories(save);
     std::cerr << "tapping " << channel << " (" << type.name << ") of run '" << run_id << "'; Ctrl-C to stop\n";
-    const int max_count = args.get_int("count");
-    const double max_secs = args.get_double("duration");
     const auto t0 = std::chrono::steady_clock::now();
     std::deque<std::chrono::steady_clock::time_point> recent;
     int count = 0, rejected = 0;
@@ -99,7 +98,7 @@ int run_tap(const std::vector<std::string>& argv) {
         std::printf("episode %llu tick %u  %5.1f Hz  %8zu B  %s\n", static_cast<unsigned long long>(st.episode), st.tick,
                     double(recent.size()), size, type.summary(s.message.get()).c_str());
         std::fflush(stdout);
-        if (args.has("save")) save_png(type, s.message.get(), args.get("save"), st, topic_safe(channel));
+        if (!save.empty()) save_png(type, s.message.get(), save, st, topic_safe(channel));
         if (max_count > 0 && ++count >= max_count) return 0;
       }
       if (max_secs > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > max_secs)

@@ -1,7 +1,7 @@
 // `feudalnav validate GRAPH`: check a graph file without running it.
 #include <iostream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/framework/graph.hpp"
 #include "feudalnav/framework/registry.hpp"
@@ -10,14 +10,16 @@ namespace fn::tools {
 namespace {
 
 int run_validate(const std::vector<std::string>& argv) {
-  return guarded("validate", [&] {
-    Args args("feudalnav validate GRAPH [--list]",
-              "Checks a graph file against the actor classes (types, ports, parameters, clocks,\n"
-              "cycles, privileged channels, deploy groups) without running it. Exit 0 if valid,\n"
-              "1 with one line per problem (file:line:column: error: ... (fix: ...)) otherwise.");
-    args.positional("GRAPH", "graph YAML file", true).flag("list", "list the registered actor types and exit");
-    if (!args.parse(argv)) return 0;
-    if (args.flag_set("list")) {
+  std::string graph;
+  bool list = false;
+  auto app = cli::make_app("validate",
+                           "Checks a graph file against the actor classes (types, ports, parameters, clocks,\n"
+                           "cycles, privileged channels, deploy groups) without running it. Exit 0 if valid,\n"
+                           "1 with one line per problem (file:line:column: error: ... (fix: ...)) otherwise.");
+  app->add_option("GRAPH", graph, "graph YAML file");
+  app->add_flag("--list", list, "list the registered actor types and exit");
+  return cli::run("validate", *app, argv, [&] {
+    if (list) {
       auto& reg = ActorRegistry::instance();
       for (const auto& t : reg.types()) {
         auto actor = reg.find(t)->make();
@@ -32,11 +34,11 @@ int run_validate(const std::vector<std::string>& argv) {
       }
       return 0;
     }
-    if (!args.has("GRAPH")) throw UsageError("missing argument GRAPH (see --help)");
+    if (graph.empty()) throw UsageError("missing argument GRAPH (see --help)");
     try {
-      GraphSpec g = load_graph_file(args.get("GRAPH"));
+      GraphSpec g = load_graph_file(graph);
       validate_graph(g);
-      std::cout << args.get("GRAPH") << ": ok (" << g.actors.size() << " actors, " << g.connections.size()
+      std::cout << graph << ": ok (" << g.actors.size() << " actors, " << g.connections.size()
                 << " connections, mode " << g.mode << ", groups:";
       for (const auto& grp : g.groups()) std::cout << " " << grp;
       std::cout << ")\n";

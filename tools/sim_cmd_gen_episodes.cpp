@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/episodes.hpp"
 #include "feudalnav/sim/navigation.hpp"
@@ -21,36 +21,39 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 int run_gen_episodes(const std::vector<std::string>& argv) {
-  return fn::tools::guarded("gen-episodes", [&] {
-    fn::tools::Args args(
-        "feudalnav gen-episodes [options]",
-        "Generates image-goal test episodes with the NRNS protocol (REFERENCE.md) on every house of a\n"
-        "split and writes OUT/{straight,curved}_{easy,medium,hard}.json.gz in the NRNS/Habitat format.\n"
-        "--per-category is the total per category over all houses, shared evenly; what a house cannot\n"
-        "give (a small house has few long straight paths) is carried over to the next houses.\n"
-        "--protocol paper (default): straight if geodesic/euclid < 1.2 and heading change < 45 deg,\n"
-        "difficulty by euclidean distance [1.5,3), [3,5), [5,10) m. --protocol code: the NRNS code's\n"
-        "<= 35 deg and difficulty by geodesic distance < 3, [3,5), >= 5 m. Progress goes to stderr.");
-    args.option("split", "train, val or test (or a single scene spec with --scene)", "test")
-        .option("scene", "one scene spec or file instead of a split (e.g. gen:test/3, house.glb)")
-        .option("out", "output directory (default data/episodes/<split>)")
-        .option("per-category", "episodes per category over all houses", "1000")
-        .option("seed", "random seed", "0")
-        .option("protocol", "paper or code", "paper")
-        .option("houses", "use only the first N houses of the split")
-        .option("max-paths", "start/goal paths tried per house at most", "20000")
-        .option("cell", "navigation grid cell size, metres", "0.05");
-    if (!args.parse(argv)) return 0;
+  std::string split = "test", scene, out_arg, protocol_name = "paper";
+  int per_category = 1000, houses = 0, max_paths = 20000;
+  long long seed = 0;
+  double cell = 0.05;
+  namespace cli = fn::tools::cli;
+  auto app = cli::make_app(
+      "gen-episodes",
+      "Generates image-goal test episodes with the NRNS protocol (REFERENCE.md) on every house of a\n"
+      "split and writes OUT/{straight,curved}_{easy,medium,hard}.json.gz in the NRNS/Habitat format.\n"
+      "--per-category is the total per category over all houses, shared evenly; what a house cannot\n"
+      "give (a small house has few long straight paths) is carried over to the next houses.\n"
+      "--protocol paper (default): straight if geodesic/euclid < 1.2 and heading change < 45 deg,\n"
+      "difficulty by euclidean distance [1.5,3), [3,5), [5,10) m. --protocol code: the NRNS code's\n"
+      "<= 35 deg and difficulty by geodesic distance < 3, [3,5), >= 5 m. Progress goes to stderr.");
+  app->add_option("--split", split, "train, val or test (or a single scene spec with --scene)");
+  app->add_option("--scene", scene, "one scene spec or file instead of a split (e.g. gen:test/3, house.glb)");
+  cli::out(*app, out_arg, "output directory (default data/episodes/<split>)");
+  cli::integer(*app, "--per-category", per_category, "episodes per category over all houses");
+  app->add_option("--seed", seed, "random seed")->check(cli::Integer);
+  app->add_option("--protocol", protocol_name, "paper or code");
+  cli::integer(*app, "--houses", houses, "use only the first N houses of the split (0 = all)");
+  cli::integer(*app, "--max-paths", max_paths, "start/goal paths tried per house at most");
+  cli::number(*app, "--cell", cell, "navigation grid cell size, metres");
+  return cli::run("gen-episodes", *app, argv, [&] {
     fn::sim::EpisodeProtocol protocol;
     try {
-      protocol = fn::sim::EpisodeProtocol::from_name(args.get("protocol"));
+      protocol = fn::sim::EpisodeProtocol::from_name(protocol_name);
     } catch (const std::exception& e) {
       throw fn::tools::UsageError(e.what());
     }
     std::vector<std::string> specs;
-    const std::string split = args.get("split");
-    if (args.has("scene")) {
-      specs.push_back(args.get("scene"));
+    if (!scene.empty()) {
+      specs.push_back(scene);
     } else {
       try {
         specs = fn::sim::list_scene_specs(split);
@@ -58,19 +61,13 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
         throw fn::tools::UsageError(std::string("--split: ") + e.what());
       }
     }
-    if (args.has("houses")) {
-      const int n = args.get_int("houses");
-      if (n <= 0) throw fn::tools::UsageError("--houses must be positive");
-      if (static_cast<std::size_t>(n) < specs.size()) specs.resize(static_cast<std::size_t>(n));
-    }
-    const int per_category = args.get_int("per-category");
+    if (houses < 0) throw fn::tools::UsageError("--houses must be positive");
+    if (houses > 0 && static_cast<std::size_t>(houses) < specs.size()) specs.resize(static_cast<std::size_t>(houses));
     if (per_category <= 0) throw fn::tools::UsageError("--per-category must be positive");
-    const long long seed = std::stoll(args.get("seed"));
-    const int max_paths = args.get_int("max-paths");
     fn::sim::NavGridConfig grid_cfg;
-    grid_cfg.cell_size = static_cast<float>(args.get_double("cell"));
-    const std::filesystem::path out = args.has("out") ? std::filesystem::path(args.get("out"))
-                                                      : std::filesystem::path("data/episodes") / split;
+    grid_cfg.cell_size = static_cast<float>(cell);
+    const std::filesystem::path out = !out_arg.empty() ? std::filesystem::path(out_arg)
+                                                       : std::filesystem::path("data/episodes") / split;
     std::filesystem::create_directories(out);
 
     std::array<std::vector<fn::sim::Episode>, 6> by_cat;
@@ -113,7 +110,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       total += v.size();
       std::printf("%-15s %8zu  %s\n", c.name().c_str(), v.size(), path.c_str());
     }
-    std::printf("total           %8zu  (%s protocol, %zu houses, %.1f s)\n", total, args.get("protocol").c_str(),
+    std::printf("total           %8zu  (%s protocol, %zu houses, %.1f s)\n", total, protocol_name.c_str(),
                 specs.size(), seconds_since(t0));
     return 0;
   });

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/house_generator.hpp"
 #include "feudalnav/sim/scene_io.hpp"
@@ -11,34 +11,35 @@
 namespace {
 
 int run_gen_scenes(const std::vector<std::string>& argv) {
-  return fn::tools::guarded("gen-scenes", [&] {
-    fn::tools::Args args("feudalnav gen-scenes [options]",
-                         "Generates the procedural houses of a split and writes each as OUT/<split>_<i>.glb\n"
-                         "(binary glTF 2.0, Y up, metres, textures embedded), loadable as a scene file\n"
-                         "and in Blender/MeshLab. The same split and index always give the same house.");
-    args.option("split", "train, val or test", "test")
-        .option("out", "output directory", "scenes")
-        .option("first", "first house index", "0")
-        .option("count", "number of houses (default: the whole split from --first)")
-        .flag("obj", "also write OBJ + MTL + PNG textures")
-        .flag("list", "only print the split's scene specs");
-    if (!args.parse(argv)) return 0;
-    const std::string split = args.get("split");
+  std::string split = "test", out = "scenes";
+  int first = 0, count = -1;
+  bool obj = false, list = false;
+  namespace cli = fn::tools::cli;
+  auto app = cli::make_app("gen-scenes",
+                           "Generates the procedural houses of a split and writes each as OUT/<split>_<i>.glb\n"
+                           "(binary glTF 2.0, Y up, metres, textures embedded), loadable as a scene file\n"
+                           "and in Blender/MeshLab. The same split and index always give the same house.");
+  app->add_option("--split", split, "train, val or test");
+  cli::out(*app, out, "output directory");
+  cli::integer(*app, "--first", first, "first house index");
+  cli::integer(*app, "--count", count, "number of houses")->default_str("the whole split from --first");
+  app->add_flag("--obj", obj, "also write OBJ + MTL + PNG textures");
+  app->add_flag("--list", list, "only print the split's scene specs");
+  return cli::run("gen-scenes", *app, argv, [&] {
     int n = 0;
     try {
       n = fn::sim::split_size(split);
     } catch (const std::exception& e) {
       throw fn::tools::UsageError(e.what());
     }
-    if (args.flag_set("list")) {
+    if (list) {
       for (const auto& s : fn::sim::split_scene_specs(split)) std::cout << s << "\n";
       return 0;
     }
-    const int first = args.get_int("first");
-    const int count = args.has("count") ? args.get_int("count") : n - first;
+    if (count < 0) count = n - first;
     if (first < 0 || count < 0 || first + count > n)
       throw fn::tools::UsageError("--first/--count outside the split (it has " + std::to_string(n) + " houses)");
-    const std::filesystem::path dir = args.get("out");
+    const std::filesystem::path dir = out;
     std::filesystem::create_directories(dir);
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = first; i < first + count; ++i) {
@@ -46,7 +47,7 @@ int run_gen_scenes(const std::vector<std::string>& argv) {
       auto scene = fn::sim::load_scene(spec);
       const std::string base = (dir / (split + "_" + std::to_string(i))).string();
       fn::sim::export_glb(*scene, base + ".glb");
-      if (args.flag_set("obj")) fn::sim::export_obj(*scene, base + ".obj");
+      if (obj) fn::sim::export_obj(*scene, base + ".obj");
       float area = 0;
       for (const auto& r : scene->rooms) area += (r.max_xz - r.min_xz).prod();
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

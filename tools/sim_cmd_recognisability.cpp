@@ -1,7 +1,7 @@
 // `feudalnav sim-recognisability`: keypoint-match margin between same-room and different-room views.
 #include <iostream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/house_generator.hpp"
 #include "feudalnav/sim/recognisability.hpp"
@@ -9,28 +9,25 @@
 namespace {
 
 int run(const std::vector<std::string>& argv) {
-  return fn::tools::guarded("sim-recognisability", [&] {
-    fn::tools::Args args("feudalnav sim-recognisability [options] [SCENE]",
-                         "Renders pairs of views 0.5-1.5 m apart in the same room (headings within 30 deg)\n"
-                         "and views from other rooms of the same house, and counts ORB matches that pass\n"
-                         "Lowe's ratio test and fundamental-matrix RANSAC. Prints the same-room median,\n"
-                         "the different-room median, their ratio (goal >= 5) and how often an anchor view\n"
-                         "matches another room at least as well as its own. Default scenes: the test split.");
-    args.positional("SCENE", "one scene spec (default: every house of --split)", true)
-        .option("split", "split to measure when no SCENE is given", "test")
-        .option("anchors", "anchor views per room", "2")
-        .option("width", "image width", "640")
-        .option("height", "image height", "480")
-        .option("seed", "pose sampling seed", "1");
-    if (!args.parse(argv)) return 0;
+  std::string scene, split = "test";
+  fn::sim::RecognisabilityOptions o;  // its defaults are the options' defaults
+  namespace cli = fn::tools::cli;
+  auto app = cli::make_app("sim-recognisability",
+                           "Renders pairs of views 0.5-1.5 m apart in the same room (headings within 30 deg)\n"
+                           "and views from other rooms of the same house, and counts ORB matches that pass\n"
+                           "Lowe's ratio test and fundamental-matrix RANSAC. Prints the same-room median,\n"
+                           "the different-room median, their ratio (goal >= 5) and how often an anchor view\n"
+                           "matches another room at least as well as its own. Default scenes: the test split.");
+  app->add_option("SCENE", scene, "one scene spec (default: every house of --split)");
+  app->add_option("--split", split, "split to measure when no SCENE is given");
+  cli::integer(*app, "--anchors", o.anchors_per_room, "anchor views per room");
+  cli::integer(*app, "--width", o.width, "image width");
+  cli::integer(*app, "--height", o.height, "image height");
+  cli::seed(*app, o.seed, "pose sampling seed");
+  return cli::run("sim-recognisability", *app, argv, [&] {
     std::vector<std::string> specs;
-    if (args.has("SCENE")) specs.push_back(args.get("SCENE"));
-    else specs = fn::sim::split_scene_specs(args.get("split"));
-    fn::sim::RecognisabilityOptions o;
-    o.anchors_per_room = args.get_int("anchors");
-    o.width = args.get_int("width");
-    o.height = args.get_int("height");
-    o.seed = static_cast<std::uint64_t>(args.get_int("seed"));
+    if (!scene.empty()) specs.push_back(scene);
+    else specs = fn::sim::split_scene_specs(split);
     const auto rep = fn::sim::measure_recognisability(specs, o, [](int d, int n) {
       std::cerr << "\r  scenes " << d << "/" << n << std::flush;
     });

@@ -1,9 +1,10 @@
 // `feudalnav render SCENE`: one RGB-D view (and optionally a top-down map) to PNG.
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/image_io.hpp"
 #include "feudalnav/sim/navigation.hpp"
@@ -24,40 +25,45 @@ Eigen::Vector3f parse_vec3(const std::string& s, const char* what) {
 }
 
 int run_render(const std::vector<std::string>& argv) {
-  return fn::tools::guarded("render", [&] {
-    fn::tools::Args args("feudalnav render SCENE [options]",
-                         "Renders one RGB-D view of a scene to PREFIX_rgb.png and PREFIX_depth.png\n"
-                         "(and PREFIX_topdown.png with --topdown). SCENE is a scene spec: gen:test/3,\n"
-                         "gen:seed/42, a .glb/.gltf/.obj file or a ROS map .yaml. Without --position the\n"
-                         "agent stands at a free spot near the scene centre (or the first room's centre).");
-    args.positional("SCENE", "scene spec")
-        .option("position", "agent floor position x,y,z (Habitat frame, metres)")
-        .option("room", "stand at a free spot near this room's centre (generated houses)")
-        .option("yaw", "heading in degrees about +Y (0 looks down -Z, +90 toward -X); default: the most open view")
-        .option("out", "output prefix", "view")
-        .option("width", "image width", "640")
-        .option("height", "image height", "480")
-        .option("hfov", "horizontal field of view, degrees", "120")
-        .option("sensor-height", "camera height above the agent's position, metres", "1.25")
-        .option("max-depth", "depth clip, metres", "10")
-        .flag("depth16", "write depth as 16-bit millimetre PNG instead of a colourised preview")
-        .flag("topdown", "also write a top-down map with the agent's pose");
-    if (!args.parse(argv)) return 0;
-    fn::sim::CameraConfig cam;
-    cam.width = args.get_int("width");
-    cam.height = args.get_int("height");
-    cam.hfov_deg = static_cast<float>(args.get_double("hfov"));
-    cam.sensor_height = static_cast<float>(args.get_double("sensor-height"));
-    cam.max_depth = static_cast<float>(args.get_double("max-depth"));
+  std::string scene_spec, position, prefix = "view";
+  int room = -1;
+  double yaw = std::numeric_limits<double>::quiet_NaN();
+  bool depth16 = false, topdown = false;
+  fn::sim::CameraConfig cam;
+  double hfov = 120, sensor_height = 1.25, max_depth = 10;
+  namespace cli = fn::tools::cli;
+  auto app = cli::make_app("render",
+                           "Renders one RGB-D view of a scene to PREFIX_rgb.png and PREFIX_depth.png\n"
+                           "(and PREFIX_topdown.png with --topdown). SCENE is a scene spec: gen:test/3,\n"
+                           "gen:seed/42, a .glb/.gltf/.obj file or a ROS map .yaml. Without --position the\n"
+                           "agent stands at a free spot near the scene centre (or the first room's centre).");
+  app->add_option("SCENE", scene_spec, "scene spec")->required();
+  app->add_option("--position", position, "agent floor position x,y,z (Habitat frame, metres)");
+  auto* room_opt = cli::integer(*app, "--room", room, "stand at a free spot near this room's centre (generated houses)");
+  room_opt->default_str("");
+  auto* yaw_opt = cli::number(*app, "--yaw", yaw, "heading in degrees about +Y (0 looks down -Z, +90 toward -X)");
+  yaw_opt->default_str("the most open view");
+  cli::out(*app, prefix, "output prefix");
+  cli::integer(*app, "--width", cam.width, "image width");
+  cli::integer(*app, "--height", cam.height, "image height");
+  cli::number(*app, "--hfov", hfov, "horizontal field of view, degrees");
+  cli::number(*app, "--sensor-height", sensor_height, "camera height above the agent's position, metres");
+  cli::number(*app, "--max-depth", max_depth, "depth clip, metres");
+  app->add_flag("--depth16", depth16, "write depth as 16-bit millimetre PNG instead of a colourised preview");
+  app->add_flag("--topdown", topdown, "also write a top-down map with the agent's pose");
+  return cli::run("render", *app, argv, [&] {
+    cam.hfov_deg = static_cast<float>(hfov);
+    cam.sensor_height = static_cast<float>(sensor_height);
+    cam.max_depth = static_cast<float>(max_depth);
     if (cam.width <= 0 || cam.height <= 0 || cam.width > 8192 || cam.height > 8192)
       throw fn::tools::UsageError("--width/--height must be in 1..8192");
-    auto scene = fn::sim::load_scene(args.get("SCENE"));
+    auto scene = fn::sim::load_scene(scene_spec);
     auto rs = std::make_shared<fn::sim::RayScene>(scene);
     fn::sim::Pose pose;
-    if (args.has("position")) {
-      pose.position = parse_vec3(args.get("position"), "position");
-    } else if (args.has("room")) {
-      const int r = args.get_int("room");
+    if (!position.empty()) {
+      pose.position = parse_vec3(position, "position");
+    } else if (room_opt->count() > 0) {
+      const int r = room;
       if (r < 0 || r >= static_cast<int>(scene->rooms.size()))
         throw fn::tools::UsageError("--room " + std::to_string(r) + ": the scene has " +
                                     std::to_string(scene->rooms.size()) + " rooms");
@@ -68,20 +74,19 @@ int run_render(const std::vector<std::string>& argv) {
       pose.position = *spot;
     } else {
       auto spot = fn::sim::default_spot(*rs);
-      if (!spot) throw std::runtime_error(args.get("SCENE") + ": no free spot found for a default pose; give --position");
+      if (!spot) throw std::runtime_error(scene_spec + ": no free spot found for a default pose; give --position");
       pose.position = *spot;
     }
-    pose.yaw = args.has("yaw") ? static_cast<float>(args.get_double("yaw") * 3.14159265358979 / 180.0)
+    pose.yaw = yaw_opt->count() > 0 ? static_cast<float>(yaw * 3.14159265358979 / 180.0)
                                : fn::sim::most_open_yaw(*rs, pose.position);
     const fn::sim::Renderer renderer(rs, cam);
     const fn::sim::RgbdFrame f = renderer.render(pose);
-    const std::string prefix = args.get("out");
     fn::sim::write_png(prefix + "_rgb.png", fn::sim::frame_rgb(f));
-    if (args.flag_set("depth16")) fn::sim::write_depth_png16(prefix + "_depth.png", f);
+    if (depth16) fn::sim::write_depth_png16(prefix + "_depth.png", f);
     else fn::sim::write_png(prefix + "_depth.png", fn::sim::colorize_depth(f, cam.max_depth));
     std::cout << "pose " << pose.position.x() << "," << pose.position.y() << "," << pose.position.z() << " yaw "
               << pose.yaw * 180.0 / 3.14159265358979 << " deg\nwrote " << prefix << "_rgb.png, " << prefix << "_depth.png";
-    if (args.flag_set("topdown")) {
+    if (topdown) {
       const fn::sim::NavGrid grid = fn::sim::NavGrid::build(*rs);
       fn::sim::TopDownOverlay ov;
       ov.has_start = true;

@@ -12,5 +12,8 @@ if(FEUDALNAV_BUILD_SIM)
   endforeach()
 endif()
 
+add_test(NAME cli.usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage.sh $<TARGET_FILE:feudalnav>)
+set_tests_properties(cli.usage PROPERTIES LABELS cli TIMEOUT 60)
+
 add_test(NAME cli.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.find_package PROPERTIES LABELS cli TIMEOUT 300)
