@@ -51,6 +51,11 @@ int merge_shards(const std::vector<std::string>& dirs, const std::string& out_ar
     if (fs::exists(out) && fs::equivalent(fs::path(out), fs::path(d)))
       throw UsageError("--out " + out + " is one of the shards; merge into another directory");
 
+  BenchManifest existing;
+  if (read_manifest(out, existing) && !identity_difference(existing, first).empty())
+    throw std::runtime_error(out + " holds results of another benchmark (differs in: " +
+                             identity_difference(existing, first) + "); merge into another --out");
+
   // Every (graph, episode) of a shard must be there: a merge of unfinished shards is no table.
   const int total = 6 * first.per_category();
   std::vector<BenchRecord> all;

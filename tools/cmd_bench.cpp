@@ -225,6 +225,13 @@ int run_benchmark(const BenchOptions& o) {
         rec.numbers = r.numbers;
         rec.texts = r.texts;
         rec.wall_seconds = r.wall_seconds;
+        if (rec.status == "ok" && (!rec.numbers.count("success") || !rec.numbers.count("spl"))) {
+          rec.status = "failed";  // unscored: it must not pass for a finished episode
+          rec.error = "the judge reported no success/spl: the episode ended (" + rec.end_reason + ", tick " +
+                      std::to_string(rec.ticks) + ") before the simulator finished it" +
+                      (rec.end_reason == "max_ticks" ? "; raise the graph's max_ticks above the simulator's max_actions"
+                                                     : std::string());
+        }
         // The trajectory goes to its own file, before the result line that marks the episode done.
         if (const auto t = rec.texts.find("trajectory"); t != rec.texts.end()) {
           write_atomically(traj_dir / (episode_stem(rec.episode, rec.category) + ".txt"), t->second);

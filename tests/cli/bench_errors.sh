@@ -65,6 +65,18 @@ set +e
 set -e
 [ $rc -eq 1 ] && grep -q "2 to run, 10 done before" "$T/err" || { echo "failed episodes not retried"; cat "$T/err"; exit 1; }
 
+# A graph that stops before the simulator ends an episode leaves it unscored: a failure, said so.
+sed 's/max_ticks: 510/max_ticks: 5/' "$ROOT/graphs/baselines/oracle.yaml" > "$T/short.yaml"
+cat > "$T/short_bench.yaml" <<YAML
+episodes: {dir: ep, per_category: 1}
+graphs: [short.yaml]
+YAML
+set +e
+"$F" bench "$T/short_bench.yaml" --out "$T/shortout" --quiet > /dev/null 2> "$T/err"; rc=$?
+set -e
+[ $rc -eq 1 ] || { echo "unscored episodes gave exit $rc"; exit 1; }
+grep -q "FAILED oracle episode 0 (straight_easy): the judge reported no success/spl: the episode ended (max_ticks, tick 5).*raise the graph's max_ticks" "$T/err" || { cat "$T/err"; exit 1; }
+
 # Usage errors: exit 2 with a one-line reason.
 expect_usage() {  # MESSAGE ARGS...
   local msg=$1; shift
