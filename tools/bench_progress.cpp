@@ -42,10 +42,10 @@ std::string BenchProgress::scores() const {
   return out;
 }
 
-void BenchProgress::add(const BenchRecord& r) {
+void BenchProgress::add(const BenchRecord& r, bool score) {
   ++done_;
   if (r.status != "ok") ++failed_;
-  add_previous(r);
+  if (score) add_previous(r);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double eta = done_ ? elapsed / double(done_) * double(to_run_ - done_) : 0;
   if (interactive_) {

@@ -19,8 +19,9 @@ class BenchProgress {
   BenchProgress(std::vector<std::string> graphs, std::size_t to_run, bool interactive, bool quiet);
   /// A record that was already on disk (resumed): counts in the running scores.
   void add_previous(const BenchRecord& record);
-  /// A record that just finished.
-  void add(const BenchRecord& record);
+  /// A record that just finished; `score` = count it in the running scores
+  /// (false for an episode run again only to draw it).
+  void add(const BenchRecord& record, bool score);
   /// Prints a line that must not be lost under the bar (failures, notes).
   void note(const std::string& line);
   /// Ends the bar with a newline.

@@ -97,8 +97,15 @@ class OutputLock {
   int fd_ = -1;
 };
 
-std::string episode_stem(std::uint64_t episode, const std::string& category) {
-  return "episode-" + std::to_string(episode) + "-" + category;
+/// Where the trajectory, map and video of one graph's episode go.
+struct EpisodeFiles {
+  fs::path trajectory, map, video;
+};
+EpisodeFiles episode_files(const std::string& out, const std::string& graph, std::uint64_t episode,
+                           const std::string& category) {
+  const std::string stem = "episode-" + std::to_string(episode) + "-" + category;
+  return {fs::path(out) / "trajectories" / graph / (stem + ".txt"), fs::path(out) / "maps" / graph / (stem + ".png"),
+          fs::path(out) / "videos" / graph / (stem + ".mp4")};
 }
 
 /// Writes a file whole or not at all (tmp + rename), so a kill leaves no torn trajectory.
@@ -172,19 +179,31 @@ int run_benchmark(const BenchOptions& o) {
   const int total = 6 * cfg.per_category;
   std::vector<EpisodeInfo> all = make_episodes(total, cfg.seed);
   for (auto& e : all) e.spec = std::to_string(e.id);
+  auto category_of = [&](std::uint64_t e) {
+    const auto& c = (*episodes)[std::size_t(e)].category;
+    return c ? c->name() : std::string("unknown");
+  };
+  // A map or video wanted now, of an episode that ran without the trajectory logger.
+  auto needs_trajectory = [&](const std::string& graph, std::uint64_t e) {
+    if (e >= std::uint64_t(draw_below)) return false;
+    const EpisodeFiles f = episode_files(out, graph, e, category_of(e));
+    const bool want = (e < std::uint64_t(cfg.map_episodes) && !fs::exists(f.map)) ||
+                      (e < std::uint64_t(cfg.video_episodes) && !fs::exists(f.video));
+    return want && !fs::exists(f.trajectory);
+  };
   std::vector<std::vector<EpisodeInfo>> pending(graphs.size());
-  std::size_t to_run = 0, resumed = 0;
+  std::size_t to_run = 0, resumed = 0, redraws = 0;
   std::vector<std::string> names;
   for (const auto& g : cfg.graphs) names.push_back(g.name);
   for (std::size_t gi = 0; gi < graphs.size(); ++gi)
     for (const auto& e : all) {
       if (!shard.owns(e.id)) continue;
       const auto it = latest.find({names[gi], e.id});
-      if (it != latest.end() && it->second.status == "ok") {
-        ++resumed;
-        continue;
-      }
-      pending[gi].push_back(e);  // never run, or failed last time: run it (again)
+      const bool done = it != latest.end() && it->second.status == "ok";
+      if (done) ++resumed;
+      // Never run, failed last time, or run again (same result) for its trajectory.
+      if (!done) pending[gi].push_back(e);
+      else if (needs_trajectory(names[gi], e.id)) pending[gi].push_back(e), ++redraws;
     }
   for (const auto& p : pending) to_run += p.size();
 
@@ -193,7 +212,9 @@ int run_benchmark(const BenchOptions& o) {
             << (shard.count > 1 ? ", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + " (" +
                                       shard.source + ")"
                                 : std::string())
-            << "; " << to_run << " to run" << (resumed ? ", " + std::to_string(resumed) + " done before" : std::string())
+            << "; " << to_run << " to run"
+            << (redraws ? " (" + std::to_string(redraws) + " again, to draw them)" : std::string())
+            << (resumed ? ", " + std::to_string(resumed) + " done before" : std::string())
             << "; results in " << results_path << "\n";
 
   BenchProgress progress(names, to_run, ::isatty(STDERR_FILENO) == 1, o.quiet);
@@ -205,7 +226,6 @@ int run_benchmark(const BenchOptions& o) {
 
   for (std::size_t gi = 0; gi < graphs.size(); ++gi) {
     const std::string& name = names[gi];
-    const fs::path traj_dir = fs::path(out) / "trajectories" / name;
     if (!pending[gi].empty()) {
       ExecutorOptions eo;
       eo.threads = cfg.threads;
@@ -215,8 +235,7 @@ int run_benchmark(const BenchOptions& o) {
         BenchRecord rec;
         rec.graph = name;
         rec.episode = r.episode.id;
-        const auto& cat = (*episodes)[std::size_t(r.episode.id)].category;
-        rec.category = cat ? cat->name() : "unknown";
+        rec.category = category_of(r.episode.id);
         rec.seed = r.episode.seed;
         rec.status = r.status;
         rec.error = r.error;
@@ -234,12 +253,17 @@ int run_benchmark(const BenchOptions& o) {
         }
         // The trajectory goes to its own file, before the result line that marks the episode done.
         if (const auto t = rec.texts.find("trajectory"); t != rec.texts.end()) {
-          write_atomically(traj_dir / (episode_stem(rec.episode, rec.category) + ".txt"), t->second);
+          write_atomically(episode_files(out, name, rec.episode, rec.category).trajectory, t->second);
           rec.texts.erase(t);
+        }
+        const auto before = latest.find({name, rec.episode});
+        if (before != latest.end() && before->second.status == "ok") {
+          progress.add(rec, false);  // re-run only for its trajectory: its result is on disk already
+          return;
         }
         appender.append(rec);
         latest[{name, rec.episode}] = rec;
-        progress.add(rec);
+        progress.add(rec, true);
         if (rec.status != "ok") {
           ++failed_now;
           progress.note("bench: FAILED " + name + " episode " + std::to_string(rec.episode) + " (" + rec.category +
@@ -252,10 +276,8 @@ int run_benchmark(const BenchOptions& o) {
     for (std::uint64_t e = 0; e < std::uint64_t(std::min(draw_below, total)); ++e) {
       if (!shard.owns(e)) continue;
       const auto& ep = (*episodes)[std::size_t(e)];
-      const std::string stem = episode_stem(e, ep.category ? ep.category->name() : "unknown");
-      const fs::path traj = traj_dir / (stem + ".txt");
-      const fs::path png = fs::path(out) / "maps" / name / (stem + ".png");
-      const fs::path mp4 = fs::path(out) / "videos" / name / (stem + ".mp4");
+      const EpisodeFiles f = episode_files(out, name, e, category_of(e));
+      const fs::path &traj = f.trajectory, &png = f.map, &mp4 = f.video;
       const bool want_map = int(e) < cfg.map_episodes && !fs::exists(png);
       const bool want_video = int(e) < cfg.video_episodes && !fs::exists(mp4);
       if (!want_map && !want_video) continue;
@@ -270,7 +292,7 @@ int run_benchmark(const BenchOptions& o) {
         }
         if (want_video) {
           fs::create_directories(mp4.parent_path());
-          const fs::path tmp = mp4.parent_path() / (stem + ".tmp.mp4");
+          const fs::path tmp = mp4.parent_path() / (mp4.stem().string() + ".tmp.mp4");
           drawer.video(ep, poses, tmp.string());
           fs::rename(tmp, mp4);
         }

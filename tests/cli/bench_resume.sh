@@ -35,6 +35,15 @@ same_tables "$T/full" "$T/part"
 grep -q "0 to run, $TOTAL done before" "$T/again.log" || { cat "$T/again.log"; exit 1; }
 same_tables "$T/full" "$T/part"
 
+# Maps asked for after the run: those episodes run again to draw them; their results stay as they were.
+"$F" bench "$T/bench.yaml" --out "$T/part" --maps 2 > /dev/null 2> "$T/maps.log"
+grep -q "4 to run (4 again, to draw them), $TOTAL done before" "$T/maps.log" || { cat "$T/maps.log"; exit 1; }
+[ "$(wc -l < "$T/part/results.jsonl")" -eq $TOTAL ] || { echo "drawing added result lines"; exit 1; }
+for g in oracle explorer; do
+  [ -s "$T/part/maps/$g/episode-1-straight_medium.png" ] || { echo "no map of $g episode 1"; exit 1; }
+done
+same_tables "$T/full" "$T/part"
+
 # A changed benchmark does not resume into old results.
 sed -i 's/seed: 7/seed: 8/' "$T/bench.yaml"
 if "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/err"; then echo "resumed another benchmark"; exit 1; fi
