@@ -40,11 +40,11 @@ struct BenchOptions {
   bool quiet = false;
 };
 
-/// The actor of `type` in the graph; throws naming the graph when it has none.
-ActorSpec& actor_of_type(GraphSpec& g, const std::string& type, const std::string& why) {
+/// The actor of `type` in the graph; throws at the config's graph entry when it has none.
+ActorSpec& actor_of_type(GraphSpec& g, const BenchGraph& entry, const std::string& type, const std::string& why) {
   for (auto& a : g.actors)
     if (a.type == type) return a;
-  throw std::runtime_error("graph " + g.file + " has no " + type + " actor (" + why + ")");
+  throw GraphError({{entry.where, "graph " + entry.file + " has no " + type + " actor", why}});
 }
 
 /// A graph of the benchmark as it runs: the config's overrides applied, the
@@ -54,14 +54,17 @@ GraphSpec load_bench_graph(const BenchGraph& entry, const std::string& episodes,
   GraphSpec g = load_graph_file(entry.file);
   for (const auto& [key, value] : entry.set) {
     const auto dot = key.find('.');
-    set_param(g, key.substr(0, dot), key.substr(dot + 1), value, entry.where.str() + ": set " + key);
+    if (!g.find_actor(key.substr(0, dot)))
+      throw GraphError({{value.where, "'set' names actor '" + key.substr(0, dot) + "', which " + entry.file + " does not have",
+                         "name one of the graph's actors"}});
+    set_param(g, key.substr(0, dot), key.substr(dot + 1), value, key);
   }
-  ActorSpec& sim = actor_of_type(g, "ImageGoalSim", "bench runs NRNS episodes through it");
+  ActorSpec& sim = actor_of_type(g, entry, "ImageGoalSim", "bench runs NRNS episodes through the simulator");
   ParamValue ep;
   ep.scalar = episodes;
   ep.where = entry.where;
   sim.params["episodes"] = ep;
-  actor_of_type(g, "ImageGoalJudge", "it scores success and SPL");
+  actor_of_type(g, entry, "ImageGoalJudge", "bench needs the judge's success and SPL");
   if (draw_below > 0) {
     ActorSpec log;
     log.name = kTrajectoryActor;

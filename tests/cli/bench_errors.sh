@@ -41,6 +41,14 @@ graphs:
   - {file: $ROOT/graphs/baselines/oracle.yaml, set: {sim.widht: 3}}
 YAML
 expect_config_error param "param.yaml:3:74: error: actor 'sim' (ImageGoalSim) has no parameter 'widht' (fix: did you mean 'width'?)"
+cat > "$T/actors.yaml" <<YAML
+episodes: {dir: ep, per_category: 1}
+graphs:
+  - {file: graphs/baselines/oracle.yaml, set: {simulator.width: 3}}
+  - graphs/examples/counter_chain.yaml
+YAML
+expect_config_error actors "actors.yaml:3:65: error: 'set' names actor 'simulator', which graphs/baselines/oracle.yaml does not have"
+expect_config_error actors "actors.yaml:4:5: error: graph graphs/examples/counter_chain.yaml has no ImageGoalSim actor"
 cat > "$T/many.yaml" <<YAML
 episodes: {dir: $T/ep, per_category: 5}
 graphs: [$ROOT/graphs/baselines/oracle.yaml]
