@@ -85,6 +85,14 @@ set -e
 [ $rc -eq 1 ] || { echo "unscored episodes gave exit $rc"; exit 1; }
 grep -q "FAILED oracle episode 0 (straight_easy): the judge reported no success/spl: the episode ended (max_ticks, tick 5).*raise the graph's max_ticks" "$T/err" || { cat "$T/err"; exit 1; }
 
+# Two benches never append to one results file: the second is refused while the first holds OUT/.lock.
+mkdir -p "$T/busy"; exec 9> "$T/busy/.lock"; flock 9  # this shell stands in for the first bench
+set +e
+"$F" bench "$T/bench.yaml" --out "$T/busy" > /dev/null 2> "$T/err"; rc=$?
+set -e
+exec 9>&-
+[ $rc -eq 1 ] && grep -q "another feudalnav bench is writing $T/busy" "$T/err" || { echo "second bench not refused ($rc)"; cat "$T/err"; exit 1; }
+
 # Usage errors: exit 2 with a one-line reason.
 expect_usage() {  # MESSAGE ARGS...
   local msg=$1; shift
