@@ -12,9 +12,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(feudalnav PRIVATE feudalnav_framework feudalnav_example_actors ${OpenCV_LIBS} CLI11::CLI11)
 target_include_directories(feudalnav PRIVATE ${OpenCV_INCLUDE_DIRS})
 if(FEUDALNAV_BUILD_SIM)
-  target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES} cmd_bench.cpp ${FEUDALNAV_BENCH_SOURCES})
+  target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES} cmd_bench.cpp gnuplot.cpp ${FEUDALNAV_BENCH_SOURCES})
   target_link_libraries(feudalnav PRIVATE feudalnav_sim feudalnav_actors yaml-cpp nlohmann_json::nlohmann_json)
-  # bench reads episode sets through the simulator actor's own code (actors/src/sim_assets.hpp).
+  # bench reads episode sets through the simulator actor's own code (actors/src/sim/sim_assets.hpp).
   target_include_directories(feudalnav PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)
 endif()
 target_include_directories(feudalnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

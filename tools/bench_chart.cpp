@@ -1,38 +1,20 @@
 #include "bench_chart.hpp"
 
+#include "gnuplot.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
-#include <sys/wait.h>
 
 namespace fn::tools {
 namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 /// A data block: one line per column, then (value, lo, hi) per graph.
 void data_block(std::ofstream& out, const std::string& name, const BenchTable& table, bool success) {
   out << "$" << name << " << EOD\n";
   for (std::size_t c = 0; c < table_columns().size(); ++c) {
-    out << quoted(table_columns()[c].title);
+    out << gnuplot_quoted(table_columns()[c].title);
     for (const auto& row : table.rows) {
       const Interval& i = success ? row.cells[c].success : row.cells[c].spl;
       char buf[96];
@@ -45,11 +27,11 @@ void data_block(std::ofstream& out, const std::string& name, const BenchTable& t
 }
 
 void panel(std::ofstream& out, const std::string& block, const std::string& ylabel, const BenchTable& table) {
-  out << "set ylabel " << quoted(ylabel) << "\nplot ";
+  out << "set ylabel " << gnuplot_quoted(ylabel) << "\nplot ";
   for (std::size_t g = 0; g < table.rows.size(); ++g) {
     const std::size_t col = 2 + 3 * g;
     out << (g ? ", \\\n     " : "") << "$" << block << " using " << col << ":" << col + 1 << ":" << col + 2
-        << " title " << quoted(table.rows[g].graph);
+        << " title " << gnuplot_quoted(table.rows[g].graph);
   }
   out << "\n";
 }
@@ -62,10 +44,10 @@ std::string write_chart(const BenchTable& table, const std::string& script, cons
     if (!out) throw std::runtime_error("cannot write " + script);
     out << "# gnuplot script of the benchmark chart; redraw with: gnuplot " << script << "\n"
         << "set terminal pngcairo size 1400,900 font 'sans,11' noenhanced\n"
-        << "set output " << quoted(png) << "\n";
+        << "set output " << gnuplot_quoted(png) << "\n";
     data_block(out, "SUCC", table, true);
     data_block(out, "SPL", table, false);
-    out << "set multiplot layout 2,1 title " << quoted(table.name + ": " + std::to_string(table.per_category) +
+    out << "set multiplot layout 2,1 title " << gnuplot_quoted(table.name + ": " + std::to_string(table.per_category) +
                                                         " episodes per category, bars = 95 % intervals")
         << "\nset style data histograms\nset style histogram errorbars gap 2 lw 1\n"
         << "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset yrange [0:105]\nset grid ytics\nset bmargin 4\n"
@@ -74,7 +56,7 @@ std::string write_chart(const BenchTable& table, const std::string& script, cons
     for (std::size_t c = 0; c < table_columns().size(); ++c) {
       std::string title = table_columns()[c].title;
       if (const auto sp = title.find(' '); sp != std::string::npos) title[sp] = '\n';
-      out << (c ? ", " : "") << quoted(title) << " " << c;
+      out << (c ? ", " : "") << gnuplot_quoted(title) << " " << c;
     }
     out << ")\n";
     panel(out, "SUCC", "Success (%)", table);
@@ -82,18 +64,7 @@ std::string write_chart(const BenchTable& table, const std::string& script, cons
     panel(out, "SPL", "SPL (%)", table);
     out << "unset multiplot\n";
   }
-  const std::string command = "gnuplot " + shell_quoted(script) + " 2>&1";
-  FILE* p = ::popen(command.c_str(), "r");
-  if (!p) return "cannot start gnuplot";
-  std::string output;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, p)) output += buf;
-  const int status = ::pclose(p);
-  if (status != 0)
-    return output.find("not found") != std::string::npos || WEXITSTATUS(status) == 127
-               ? "gnuplot is not installed (Debian: apt-get install gnuplot-nox)"
-               : "gnuplot failed on " + script + ": " + output;
-  return "";
+  return run_gnuplot(script);
 }
 
 }  // namespace fn::tools
