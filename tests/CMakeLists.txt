@@ -45,6 +45,11 @@ if(FEUDALNAV_BUILD_SIM)
   endif()
 endif()
 
+# Unit tests of the command-line tools' helpers.
+if(FEUDALNAV_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+
 # CLI tests (scripts run against the built binary) are registered in cli/.
 if(FEUDALNAV_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
