@@ -140,12 +140,9 @@ int run_benchmark(const BenchOptions& o) {
   if (o.out.empty() && shard.count > 1)
     out += "/shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
 
-  ensure_episode_set(cfg.episodes_dir, cfg.episodes_make);
-  Resources episode_resources;
-  const auto episodes = load_episode_set(episode_resources, cfg.episodes_dir, cfg.per_category);
   const int draw_below = std::max(cfg.map_episodes, cfg.video_episodes);
 
-  // Every graph loads and validates before anything runs.
+  // Every graph loads and validates before anything runs (or an episode set is made).
   std::vector<GraphSpec> graphs;
   std::vector<Diagnostic> problems;
   for (const auto& entry : cfg.graphs) {
@@ -159,6 +156,10 @@ int run_benchmark(const BenchOptions& o) {
     std::cerr << GraphError(problems).what() << "\n";
     return 1;
   }
+
+  ensure_episode_set(cfg.episodes_dir, cfg.episodes_make);
+  Resources episode_resources;
+  const auto episodes = load_episode_set(episode_resources, cfg.episodes_dir, cfg.per_category);
 
   fs::create_directories(out);
   OutputLock lock(out);
