@@ -3,6 +3,8 @@
 // view" on train-house episodes (actors/src/calibration/matcher_calibration.hpp),
 // the curve as a PNG, the chosen beta as JSON, and optionally written into
 // graph files' GoalMatcher parameters.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -88,10 +90,13 @@ int run_calibrate(const std::vector<std::string>& argv) {
   app->add_option("--write-graphs", graphs, "graph files whose GoalMatcher beta to set")->delimiter(',');
   return cli::run("calibrate-matcher", *app, argv, [&] {
     std::filesystem::create_directories(out);
-    const auto cal = calibration::calibrate_matcher(c, [](int done, int total) {
-      std::cerr << "\rcalibrate-matcher: episode " << done << "/" << total << std::flush;
+    const bool tty = ::isatty(2);
+    const auto cal = calibration::calibrate_matcher(c, [tty](int done, int total) {
+      if (tty) std::cerr << "\rcalibrate-matcher: episode " << done << "/" << total << std::flush;
+      else if (done % std::max(1, total / 10) == 0 || done == total)
+        std::cerr << "calibrate-matcher: episode " << done << "/" << total << "\n";
     });
-    std::cerr << "\n";
+    if (tty) std::cerr << "\n";
     if (cal.positives == 0) throw std::runtime_error("no view had the goal within 1 m and in view: use more episodes");
     int near_depth = 0, seen_positives = 0;
     for (const auto& s : cal.samples)
