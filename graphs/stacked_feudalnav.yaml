@@ -6,7 +6,7 @@ name: stacked_feudalnav
 max_ticks: 510
 actors:
   sim:     {type: ImageGoalSim, params: {episodes: data/episodes/test-14}}
-  matcher: {type: GoalMatcher, params: {detector: orb, beta: 0.7}}
+  matcher: {type: GoalMatcher, params: {detector: orb, beta: 0.71}}
   hlm:     {type: MemoryProxyMap, clock: {every: 2}, params: {encoder: models/hlm-encoder.pt, alpha: 300}}
   mlm:     {type: WayNet, clock: {every: 2}, params: {model: models/waynet-rgbd-mpm3.pt, variant: rgbd_mpm3}}
   worker:  {type: Worker, params: {epsilon: 0.1}}

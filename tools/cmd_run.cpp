@@ -23,7 +23,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   double peer_timeout = 30, duration = 5;
   std::vector<std::string> sets;
-  bool digest = false, tap = false, quiet = false;
+  bool digest = false, tap = false, quiet = false, profile = false;
 };
 
 std::vector<EpisodeInfo> episodes_from(const RunOptions& o) {
@@ -102,6 +102,7 @@ int run_run(const std::vector<std::string>& argv) {
   cli::domain(*app, o.domain);
   cli::sets(*app, o.sets);
   app->add_flag("--digest", o.digest, "add per-channel digests of all messages (bit-identity checks)");
+  app->add_flag("--profile", o.profile, "report each actor's CPU seconds per episode (cpu_seconds.<actor>) and the episode's");
   app->add_flag("--tap", o.tap, "publish every channel for `feudalnav tap` (written only while a tap listens)");
   cli::quiet(*app, o.quiet);
   return cli::run("run", *app, argv, [&] {
@@ -130,6 +131,7 @@ int run_run(const std::vector<std::string>& argv) {
     eo.group = o.group;
     eo.run_id = o.run_id;
     eo.digest = o.digest;
+    eo.profile = o.profile;
     eo.taps = o.tap;
     eo.record_path = o.record;
     eo.replay_path = o.replay;

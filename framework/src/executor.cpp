@@ -68,6 +68,7 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   po.group = options_.group;
   po.run_id = run_id;
   po.digest = options_.digest;
+  po.profile = options_.profile;
   po.taps = options_.taps;
   po.peer_timeout = options_.peer_timeout;
   po.recorder = shared_->recorder.get();

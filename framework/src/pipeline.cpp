@@ -1,5 +1,7 @@
 #include "feudalnav/framework/pipeline.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <functional>
@@ -13,6 +15,17 @@
 #include "feudalnav/framework/registry.hpp"
 
 namespace fn {
+
+namespace {
+/// CPU time of the calling thread: what an actor's firing cost, excluding
+/// time spent waiting (for a core, a batch, or a peer).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+}  // namespace
+
 
 namespace {
 
@@ -405,6 +418,7 @@ struct Pipeline::Impl {
     result.episode = ep;
     result.group = options.group;
     const auto t0 = std::chrono::steady_clock::now();
+    const double episode_cpu0 = options.profile ? thread_cpu_seconds() : 0.0;
     current_episode = ep.id;
     in_episode = true;
     done.clear();
@@ -468,7 +482,9 @@ struct Pipeline::Impl {
               n.actor->current_stamp.tick = k;
               n.actor->outputs_written = 0;
               FireContext ctx(ep, k, n.rng);
+              const double cpu0 = options.profile ? thread_cpu_seconds() : 0.0;
               n.actor->fire(ctx);
+              if (options.profile) result.numbers["cpu_seconds." + n.spec->name] += thread_cpu_seconds() - cpu0;
               bits = n.actor->outputs_written;
               for (const auto& [key, v] : ctx.numbers()) result.numbers[key] = v;
               for (const auto& [key, v] : ctx.texts()) result.texts[key] = v;
@@ -521,6 +537,7 @@ struct Pipeline::Impl {
     result.digests = digests;
     result.message_counts = counts;
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (options.profile) result.numbers["cpu_seconds.episode"] = thread_cpu_seconds() - episode_cpu0;
     return result;
   }
 };

@@ -5,7 +5,7 @@ name: waynet_rgb
 max_ticks: 510
 actors:
   sim:     {type: ImageGoalSim, params: {episodes: data/episodes/test-14}}
-  matcher: {type: GoalMatcher, params: {detector: orb, beta: 0.7}}
+  matcher: {type: GoalMatcher, params: {detector: orb, beta: 0.71}}
   mlm:     {type: WayNet, clock: {every: 2}, params: {model: models/waynet-rgb.pt, variant: rgb}}
   worker:  {type: Worker, params: {epsilon: 0.1}}
   judge:   {type: ImageGoalJudge}

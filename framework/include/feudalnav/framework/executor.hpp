@@ -26,6 +26,7 @@ struct ExecutorOptions {
   std::string group;  ///< deploy group of this process; "" = the whole graph
   std::string run_id; ///< shared by the processes of one run; "" = graph name
   bool digest = false;
+  bool profile = false;  ///< per-actor CPU seconds in each result (PipelineOptions::profile)
   bool taps = false;
   int dds_domain = 0;
   std::chrono::milliseconds peer_timeout{30000};

@@ -53,6 +53,9 @@ struct PipelineOptions {
   std::string group;                 ///< deploy group to run; "" = every actor
   std::string run_id;                ///< shared by the processes of a run
   bool digest = false;               ///< compute per-channel digests
+  /// Report each actor's CPU seconds ("cpu_seconds.<actor>") and the
+  /// episode thread's ("cpu_seconds.episode": actors + framework) in the result.
+  bool profile = false;
   bool taps = false;                 ///< publish outputs on tap topics when a tap listens
   std::chrono::milliseconds peer_timeout{30000};
   Recorder* recorder = nullptr;      ///< records every local output when set
