@@ -81,18 +81,23 @@ void BM_NetInput(benchmark::State& st) {
 BENCHMARK(BM_NetInput)->Unit(benchmark::kMillisecond);
 
 void BM_Net(benchmark::State& st, const char* kind, const char* variant, int outputs) {
-  nets::set_torch_threads(1);
+  nets::set_torch_threads(int(st.range(1)));
   nets::NetSpec s;
   s.kind = kind, s.variant = variant, s.outputs = outputs;
   const nets::Net net(s, 1);
   const int batch = int(st.range(0));
   std::vector<float> in(std::size_t(batch) * std::size_t(s.input_channels()) * 96 * 128, 0.5f), out(std::size_t(batch * outputs));
   for (auto _ : st) net.forward(in.data(), batch, out.data());
-  st.counters["ms_per_sample"] = benchmark::Counter(double(batch) * 1e-3, benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  nets::set_torch_threads(1);
+  // Wall time per sample (a 2-thread run's CPU time counts both threads).
+  st.counters["per_sample"] = benchmark::Counter(double(batch), benchmark::Counter::kIsIterationInvariantRate |
+                                                                    benchmark::Counter::kInvert);
 }
-BENCHMARK_CAPTURE(BM_Net, waynet_rgbd_mpm, "waynet", "rgbd_mpm", 2)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Net, encoder_rgb, "encoder", "rgb", 128)->Arg(1)->Unit(benchmark::kMillisecond);
+// Args: batch, intra-op threads (2 = a batch run while every other pipeline waits).
+BENCHMARK_CAPTURE(BM_Net, waynet_rgbd_mpm, "waynet", "rgbd_mpm", 2)
+    ->Args({1, 1})->Args({2, 1})->Args({4, 1})->Args({8, 1})->Args({2, 2})->Args({4, 2})->Args({8, 2})
+    ->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Net, encoder_rgb, "encoder", "rgb", 128)->Args({1, 1})->Unit(benchmark::kMillisecond);
 
 void BM_MpmUpdateAndDraw(benchmark::State& st) {
   agent::MpmConfig c;

@@ -24,7 +24,8 @@ class MemoryProxyMapActor : public Actor {
   Param<int> map_height{this, "map_height", 96, "map image height", Range{16, 2048}};
   Param<int> max_clusters{this, "max_clusters", 360, "at most this many clusters; then features join the nearest (colours are unique up to 360)", Range{1, 360}};
 
-  Param<bool> batched{this, "batched", true, "join other pipelines' samples into one forward pass (same results)"};
+  // Off by default: on 2 cores a batch runs on one core while the other waits (docs/BENCHMARKS.md).
+  Param<bool> batched{this, "batched", false, "join other pipelines' samples into one forward pass (same results)"};
 
   Input<fn_Image> rgb{this, "rgb"};
   Input<fn_Image> depth{this, "depth", Optional{}};

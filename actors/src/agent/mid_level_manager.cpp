@@ -21,7 +21,8 @@ class WayNet : public Actor {
   Param<std::string> model{this, "model", Required{}, "WayNet model file (kind waynet)"};
   Param<std::string> variant{this, "variant", "", "expected input variant (checked against the model file; empty = any)"};
 
-  Param<bool> batched{this, "batched", true, "join other pipelines' samples into one forward pass (same results)"};
+  // Off by default: on 2 cores a batch runs on one core while the other waits (docs/BENCHMARKS.md).
+  Param<bool> batched{this, "batched", false, "join other pipelines' samples into one forward pass (same results)"};
 
   Input<fn_Image> rgb{this, "rgb"};
   Input<fn_Image> depth{this, "depth", Optional{}};
