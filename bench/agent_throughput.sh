@@ -3,7 +3,8 @@
 # (untrained: a forward pass costs the same whatever the weights):
 #  - steps/s with 1 and 2 threads, and each actor's CPU ms per step with the
 #    framework's share (episode thread CPU minus the actors');
-#  - batched against unbatched inference at K = 1, 2, 4, 8 pipelines on 2 threads.
+#  - batched against unbatched inference at K = 1, 2, 4, 8 pipelines on 2 threads;
+#  - the HLM-rate ablation (memory proxy map every k = 1, 2, 4 ticks) on 2 threads.
 # Usage: bench/agent_throughput.sh [EPISODES (default 8)] [ACTIONS per episode (default 100)]
 # Figures go to docs/BENCHMARKS.md. Needs python3 to sum the results files.
 set -euo pipefail
@@ -15,10 +16,10 @@ EP=data/episodes/test-14
 [ -f "$EP/curved_hard.json.gz" ] || "$F" gen-episodes --split test --per-category 14 --out "$EP" > /dev/null
 "$F" init-model --kind encoder --variant rgb --out "$T/enc.pt" > /dev/null
 "$F" init-model --kind waynet --variant rgbd_mpm --out "$T/waynet.pt" > /dev/null
-run() {  # label threads pipelines batched
+run() {  # label threads pipelines batched [graph]
   local out="$T/$1.jsonl" t0 t1
   t0=$(date +%s.%N)
-  "$F" run graphs/feudalnav.yaml --episodes "$N" --threads "$2" --pipelines "$3" --profile --quiet --out "$out" \
+  "$F" run "${5:-graphs/feudalnav.yaml}" --episodes "$N" --threads "$2" --pipelines "$3" --profile --quiet --out "$out" \
     --set sim.episodes=$EP --set sim.max_actions="$A" --set hlm.encoder="$T/enc.pt" --set mlm.model="$T/waynet.pt" \
     --set hlm.batched="$4" --set mlm.batched="$4" > /dev/null 2>&1
   t1=$(date +%s.%N)
@@ -45,4 +46,7 @@ run "2 threads, K=2" 2 2 true
 for k in 1 2 4 8; do
   run "2 threads, K=$k, unbatched" 2 "$k" false
   run "2 threads, K=$k, batched" 2 "$k" true
+done
+for g in graphs/ablations/hlm_every_1.yaml graphs/feudalnav.yaml graphs/ablations/hlm_every_4.yaml; do
+  run "2 threads, K=2, $(basename "$g" .yaml)" 2 2 false "$g"
 done
