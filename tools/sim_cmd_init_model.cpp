@@ -26,8 +26,9 @@ int run_init_model(const std::vector<std::string>& argv) {
   cli::integer(*app, "--input-height", spec.input_height, "input height, pixels")->capture_default_str();
   cli::integer(*app, "--outputs", spec.outputs, "outputs (2 for a WayNet; feature dimension for an encoder)");
   cli::seed(*app, seed, "weight initialisation seed");
-  cli::out(*app, out, "model file to write")->required();
+  cli::out(*app, out, "model file to write (required)");
   return cli::run("init-model", *app, argv, [&] {
+    if (out.empty()) throw UsageError("--out is required: the model file to write");
     if (spec.kind == "encoder" && app->count("--outputs") == 0) spec.outputs = 128;
     try {
       spec.check();

@@ -40,7 +40,8 @@ episodes: {dir: $T/ep, per_category: 1}
 graphs:
   - {file: $ROOT/graphs/baselines/oracle.yaml, set: {sim.widht: 3}}
 YAML
-expect_config_error param "param.yaml:3:74: error: actor 'sim' (ImageGoalSim) has no parameter 'widht' (fix: did you mean 'width'?)"
+col=$(( 60 + ${#ROOT} ))  # the value's column moves with the repository's path
+expect_config_error param "param.yaml:3:$col: error: actor 'sim' (ImageGoalSim) has no parameter 'widht' (fix: did you mean 'width'?)"
 cat > "$T/actors.yaml" <<YAML
 episodes: {dir: ep, per_category: 1}
 graphs:
