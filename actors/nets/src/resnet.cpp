@@ -49,9 +49,10 @@ torch::Tensor backbone(ResNet18Impl& m, const torch::Tensor& x) {
 torch::Tensor ResNet18Impl::forward(const torch::Tensor& x) { return head(backbone(*this, x)); }
 
 torch::Tensor ResNet18Impl::forward_per_sample_exact(const torch::Tensor& x) {
-  // The convolutions compute each sample on its own (im2col + GEMM per
-  // sample); the head's GEMM over the batch may sum in another order, so it
-  // runs row by row.
+  // With oneDNN off the convolutions compute each sample on its own (im2col +
+  // GEMM per sample). The head runs row by row so that it cannot depend on
+  // the batch either; whether a batched GEMM of that size would differ was not
+  // measured apart (oneDNN alone made the batched test fail).
   const torch::Tensor f = backbone(*this, x);
   std::vector<torch::Tensor> rows;
   for (long i = 0; i < f.size(0); ++i) rows.push_back(head(f.narrow(0, i, 1)));

@@ -34,16 +34,16 @@ class GoalMatcher : public Actor {
   void configure(Resources&) override {
     matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, *ratio);
   }
-  void reset(const EpisodeInfo&) override { goal_seen_msg_ = nullptr; }
+  void reset(const EpisodeInfo&) override { described_goal_ = nullptr; }
 
   void fire(FireContext&) override {
     const auto g = goal.latest();
     const auto obs = rgb.latest();
     const auto d = depth.latest();
     if (!g || !obs || !d) throw std::runtime_error(name() + ": needs rgb, depth and goal at the first tick");
-    if (g.get() != goal_seen_msg_) {  // a new episode's goal: describe it once
+    if (g.get() != described_goal_) {  // a new episode's goal: describe it once
       goal_features_ = matcher_->detect(vision::rgb_view(*g, name() + ".goal"));
-      goal_seen_msg_ = g.get();
+      described_goal_ = g.get();
     }
     const vision::Features here = matcher_->detect(vision::rgb_view(*obs, name() + ".rgb"));
     const vision::MatchResult r = matcher_->match(goal_features_, here, vision::Geometry::Fundamental);
@@ -62,7 +62,7 @@ class GoalMatcher : public Actor {
  private:
   std::unique_ptr<vision::KeypointMatcher> matcher_;
   vision::Features goal_features_;
-  const void* goal_seen_msg_ = nullptr;
+  const void* described_goal_ = nullptr;
 };
 
 }  // namespace
