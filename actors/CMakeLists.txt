@@ -5,7 +5,8 @@
 #   src/vision/     keypoint matching shared by the agent actors
 #   nets/           the learned networks (libtorch), behind a header with no libtorch in it
 find_package(CycloneDDS REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc features2d calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(nlohmann_json REQUIRED)
 find_package(Torch REQUIRED)
 idlc_generate(TARGET feudalnav_nav_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/nav.idl
   INCLUDES ${PROJECT_SOURCE_DIR}/framework/idl WARNINGS no-implicit-extensibility)
@@ -24,5 +25,5 @@ file(GLOB_RECURSE FEUDALNAV_ACTOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOUR
 add_library(feudalnav_actors OBJECT ${FEUDALNAV_ACTOR_SOURCES} ${FEUDALNAV_NAV_IDL_SOURCES})
 target_include_directories(feudalnav_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(feudalnav_actors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(feudalnav_actors PUBLIC feudalnav_framework feudalnav_sim feudalnav_nets ${OpenCV_LIBS})
+target_link_libraries(feudalnav_actors PUBLIC feudalnav_framework feudalnav_sim feudalnav_nets ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 target_include_directories(feudalnav_actors PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -3,6 +3,8 @@ file(GLOB FEUDALNAV_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 file(GLOB FEUDALNAV_SIM_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_cmd_*.cpp)
 # `bench` runs the simulator's episodes: it and its helpers build with the simulator only.
 list(REMOVE_ITEM FEUDALNAV_COMMAND_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_bench.cpp)
+# The learning commands (collect, teleop, cluster, train) and their helpers: tools/learn_*.cpp.
+file(GLOB FEUDALNAV_LEARN_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learn_*.cpp)
 file(GLOB FEUDALNAV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -12,7 +14,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(feudalnav PRIVATE feudalnav_framework feudalnav_example_actors ${OpenCV_LIBS} CLI11::CLI11)
 target_include_directories(feudalnav PRIVATE ${OpenCV_INCLUDE_DIRS})
 if(FEUDALNAV_BUILD_SIM)
-  target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES} cmd_bench.cpp gnuplot.cpp ${FEUDALNAV_BENCH_SOURCES})
+  target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES} cmd_bench.cpp gnuplot.cpp progress.cpp
+                 ${FEUDALNAV_BENCH_SOURCES} ${FEUDALNAV_LEARN_COMMAND_SOURCES})
   target_link_libraries(feudalnav PRIVATE feudalnav_sim feudalnav_actors yaml-cpp nlohmann_json::nlohmann_json)
   # bench reads episode sets through the simulator actor's own code (actors/src/sim/sim_assets.hpp).
   target_include_directories(feudalnav PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)

@@ -9,6 +9,7 @@ namespace fn::sim {
 
 namespace {
 constexpr float kPi = 3.14159265358979323846f;
+}  // namespace
 
 bool line_of_sight(const NavGrid& g, const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
   const float len = (b - a).norm();
@@ -20,7 +21,6 @@ bool line_of_sight(const NavGrid& g, const Eigen::Vector2f& a, const Eigen::Vect
   return true;
 }
 
-/// Look-ahead target on the steepest-descent path from p.
 Eigen::Vector2f aim_point(const GeodesicField& f, const Eigen::Vector3f& p, float lookahead) {
   const NavGrid& g = f.grid();
   const float h = 0.5f * g.cell_size();
@@ -43,6 +43,8 @@ Eigen::Vector2f aim_point(const GeodesicField& f, const Eigen::Vector3f& p, floa
   }
   return best;
 }
+
+namespace {
 
 /// The next actions: {stop}, one turn, one forward, or, when a forward step is
 /// blocked (a corner), a short recovery: k turns to one side then forward, the

@@ -35,10 +35,13 @@ TORCH_MODULE(ResNet18);
 struct Net::Impl {
   explicit Impl(const NetSpec& spec) : model(spec) {}
   ResNet18 model;
-  /// What forward() returns for this kind: sigmoid for WayNet, raw for an encoder.
+  /// What forward() returns for this kind: sigmoid for WayNet; for an encoder
+  /// the features scaled to length sqrt(D), so that the MSE of two is 2 - 2 cos.
   torch::Tensor outputs(const torch::Tensor& x, const NetSpec& spec, bool exact = false) {
     torch::Tensor y = exact ? model->forward_per_sample_exact(x) : model->forward(x);
-    return spec.kind == "waynet" ? torch::sigmoid(y) : y;
+    if (spec.kind == "waynet") return torch::sigmoid(y);
+    return torch::nn::functional::normalize(y, torch::nn::functional::NormalizeFuncOptions().dim(1)) *
+           std::sqrt(double(spec.outputs));
   }
 };
 

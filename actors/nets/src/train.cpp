@@ -1,6 +1,6 @@
 #include "feudalnav/nets/train.hpp"
 
-#include <random>
+#include <filesystem>
 #include <stdexcept>
 
 #include "resnet.hpp"
@@ -8,37 +8,83 @@
 namespace fn::nets {
 
 namespace {
+namespace F = torch::nn::functional;
+
 std::size_t sample_size(const NetSpec& s) {
   return std::size_t(s.input_channels()) * std::size_t(s.input_height) * std::size_t(s.input_width);
 }
 
-torch::Tensor gather(const std::vector<float>& inputs, const std::vector<int>& rows, const NetSpec& s) {
-  const std::size_t n = sample_size(s);
+torch::Tensor batch_of(const BatchFill& fill, const std::vector<int>& rows, const NetSpec& s) {
   torch::Tensor t = torch::empty({long(rows.size()), s.input_channels(), s.input_height, s.input_width});
-  float* dst = t.data_ptr<float>();
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    std::copy(inputs.begin() + long(std::size_t(rows[i]) * n), inputs.begin() + long((std::size_t(rows[i]) + 1) * n), dst + i * n);
+  fill(rows, t.data_ptr<float>());
   return t;
 }
 
-/// Runs the optimisation loop shared by both trainers; `loss_of` gives a batch's loss.
-double optimise(Net& net, int count, const TrainOptions& o, const std::function<torch::Tensor(const std::vector<int>&)>& loss_of) {
+torch::Tensor unit(const torch::Tensor& x) { return F::normalize(x, F::NormalizeFuncOptions().dim(1)); }
+
+/// What a trainer keeps besides the net and the optimiser (momentum encoder, groups, queue).
+struct Extra {
+  std::function<void(torch::serialize::OutputArchive&)> save;
+  std::function<void(torch::serialize::InputArchive&)> load;
+};
+
+void write_checkpoint(const std::string& path, Net& net, torch::optim::Adam& adam, int step, const Extra& extra) {
+  torch::serialize::OutputArchive a, model, optim;
+  net.impl().model->save(model);
+  adam.save(optim);
+  a.write("model", model);
+  a.write("optimiser", optim);
+  a.write("step", c10::IValue(std::int64_t(step)));
+  if (extra.save) extra.save(a);
+  const std::string tmp = path + ".tmp";
+  a.save_to(tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+/// Loads a checkpoint if there is one; returns the step it was taken after (0 = none).
+int read_checkpoint(const std::string& path, Net& net, torch::optim::Adam& adam, const Extra& extra) {
+  if (path.empty() || !std::filesystem::exists(path)) return 0;
+  try {
+    torch::serialize::InputArchive a, model, optim;
+    a.load_from(path);
+    a.read("model", model);
+    a.read("optimiser", optim);
+    net.impl().model->load(model);
+    adam.load(optim);
+    c10::IValue step;
+    a.read("step", step);
+    if (extra.load) extra.load(a);
+    return int(step.toInt());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("checkpoint " + path + " cannot be resumed (" + std::string(e.what()).substr(0, 160) +
+                             "); delete it to start again");
+  }
+}
+
+/// The optimisation loop shared by the trainers: `loss_of(rows, step)` gives a
+/// batch's loss; `after_step()` runs after each optimiser step (momentum updates).
+double optimise(Net& net, int count, const std::vector<int>& pool, const TrainOptions& o,
+                const std::function<torch::Tensor(const std::vector<int>&, std::mt19937_64&)>& loss_of,
+                const std::function<void()>& after_step = {}, const Extra& extra = {}) {
   if (count < 2) throw std::invalid_argument("training needs at least 2 samples");
-  torch::manual_seed(o.seed);
+  if (!pool.empty() && pool.size() < 2) throw std::invalid_argument("training needs at least 2 rows to draw from");
   auto& model = net.impl().model;
   model->train();
-  torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(o.learning_rate));
-  std::mt19937_64 rng(o.seed);
-  std::uniform_int_distribution<int> pick(0, count - 1);
+  torch::optim::Adam adam(model->parameters(),
+                          torch::optim::AdamOptions(o.learning_rate).weight_decay(o.weight_decay));
+  const int first = read_checkpoint(o.checkpoint, net, adam, extra) + 1;
   double window = 0, last = 0;
   int in_window = 0;
-  for (int step = 1; step <= o.steps; ++step) {
+  for (int step = first; step <= o.steps; ++step) {
+    std::mt19937_64 rng = step_generator(o.seed, step);
+    std::uniform_int_distribution<std::size_t> pick(0, pool.empty() ? std::size_t(count - 1) : pool.size() - 1);
     std::vector<int> rows(std::size_t(std::max(2, o.batch)));
-    for (auto& r : rows) r = pick(rng);
+    for (auto& r : rows) r = pool.empty() ? int(pick(rng)) : pool[pick(rng)];
     adam.zero_grad();
-    torch::Tensor loss = loss_of(rows);
+    torch::Tensor loss = loss_of(rows, rng);
     loss.backward();
     adam.step();
+    if (after_step) after_step();
     window += loss.item<double>();
     ++in_window;
     if (step % std::max(1, o.report_every) == 0 || step == o.steps) {
@@ -47,46 +93,200 @@ double optimise(Net& net, int count, const TrainOptions& o, const std::function<
       window = 0;
       in_window = 0;
     }
+    if (!o.checkpoint.empty() && (step % std::max(1, o.checkpoint_every) == 0 || step == o.steps))
+      write_checkpoint(o.checkpoint, net, adam, step, extra);
   }
   model->eval();
   return last;
 }
+
+/// The momentum ("key") encoder: a copy of the net's weights that trails them.
+class MomentumEncoder {
+ public:
+  explicit MomentumEncoder(Net& net) : spec_(net.spec()), key_(spec_, 0) {
+    copy_from(net, 0.0);
+    key_.impl().model->train();  // batch statistics, as the query encoder's
+  }
+  void copy_from(Net& net, double m) {
+    torch::NoGradGuard no_grad;
+    auto q = net.impl().model->parameters(), k = key_.impl().model->parameters();
+    for (std::size_t i = 0; i < q.size(); ++i) k[i].mul_(m).add_(q[i].detach(), 1.0 - m);
+    auto qb = net.impl().model->buffers(), kb = key_.impl().model->buffers();
+    for (std::size_t i = 0; i < qb.size(); ++i) kb[i].copy_(qb[i]);
+  }
+  torch::Tensor keys(const torch::Tensor& x) {
+    torch::NoGradGuard no_grad;
+    return unit(key_.impl().model->forward(x));
+  }
+  void save(torch::serialize::OutputArchive& a) {
+    torch::serialize::OutputArchive k;
+    key_.impl().model->save(k);
+    a.write("key_encoder", k);
+  }
+  void load(torch::serialize::InputArchive& a) {
+    torch::serialize::InputArchive k;
+    a.read("key_encoder", k);
+    key_.impl().model->load(k);
+  }
+
+ private:
+  NetSpec spec_;
+  Net key_;
+};
+
 }  // namespace
 
-double train_waynet(Net& net, const std::vector<float>& inputs, const std::vector<float>& targets, const TrainOptions& o) {
+std::mt19937_64 step_generator(std::uint64_t seed, int step) {
+  std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(step), 0x9e3779b9u};
+  return std::mt19937_64(seq);
+}
+
+double train_waynet(Net& net, int count, const BatchFill& fill, const std::vector<float>& targets, const TrainOptions& o,
+                    const std::vector<int>& rows) {
   const NetSpec& s = net.spec();
   if (s.kind != "waynet") throw std::invalid_argument("train_waynet needs a waynet, got a " + s.kind);
-  const std::size_t n = sample_size(s);
-  if (inputs.size() % n != 0 || targets.size() != 2 * (inputs.size() / n))
-    throw std::invalid_argument("train_waynet: " + std::to_string(inputs.size()) + " input floats and " +
-                                std::to_string(targets.size()) + " targets do not describe whole samples");
-  return optimise(net, int(inputs.size() / n), o, [&](const std::vector<int>& rows) {
-    torch::Tensor y = torch::empty({long(rows.size()), 2});
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      for (int k = 0; k < 2; ++k) y[long(i)][k] = targets[std::size_t(rows[i]) * 2 + std::size_t(k)];
-    return torch::mse_loss(net.impl().outputs(gather(inputs, rows, s), s), y);
+  if (targets.size() != 2 * std::size_t(count))
+    throw std::invalid_argument("train_waynet: " + std::to_string(targets.size()) + " target floats for " +
+                                std::to_string(count) + " samples (2 each expected)");
+  torch::manual_seed(o.seed);
+  return optimise(net, count, rows, o, [&](const std::vector<int>& batch, std::mt19937_64&) {
+    torch::Tensor y = torch::empty({long(batch.size()), 2});
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      for (int k = 0; k < 2; ++k) y[long(i)][k] = targets[std::size_t(batch[i]) * 2 + std::size_t(k)];
+    return torch::mse_loss(net.impl().outputs(batch_of(fill, batch, s), s), y);
   });
+}
+
+double train_waynet(Net& net, const std::vector<float>& inputs, const std::vector<float>& targets, const TrainOptions& o) {
+  const std::size_t n = sample_size(net.spec());
+  if (inputs.size() % n != 0)
+    throw std::invalid_argument("train_waynet: " + std::to_string(inputs.size()) + " input floats are not whole samples");
+  const BatchFill fill = [&](const std::vector<int>& rows, float* out) {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      std::copy_n(inputs.begin() + long(std::size_t(rows[i]) * n), n, out + i * n);
+  };
+  return train_waynet(net, int(inputs.size() / n), fill, targets, o);
+}
+
+double train_encoder(Net& net, int count, const BatchFill& fill, const std::function<int(int, std::mt19937_64&)>& positive,
+                     const TrainOptions& o, const ContrastiveOptions& c, const std::vector<int>& anchors) {
+  const NetSpec& s = net.spec();
+  if (s.kind != "encoder") throw std::invalid_argument("train_encoder needs an encoder, got a " + s.kind);
+  if (c.method != "smog" && c.method != "moco" && c.method != "simple")
+    throw std::invalid_argument("contrastive method must be smog, moco or simple, got '" + c.method + "'");
+  torch::manual_seed(o.seed);
+  const double tau = c.temperature;
+  auto positives = [&](const std::vector<int>& rows, std::mt19937_64& rng) {
+    std::vector<int> pos(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      pos[i] = positive(rows[i], rng);
+      if (pos[i] < 0 || pos[i] >= count) throw std::invalid_argument("train_encoder: positive index out of range");
+    }
+    return pos;
+  };
+  auto raw = [&](const torch::Tensor& x) { return net.impl().model->forward(x); };
+  if (c.method == "simple") {
+    return optimise(net, count, anchors, o, [&](const std::vector<int>& rows, std::mt19937_64& rng) {
+      const torch::Tensor a = unit(raw(batch_of(fill, rows, s))), b = unit(raw(batch_of(fill, positives(rows, rng), s)));
+      return F::cross_entropy(torch::matmul(a, b.t()) / tau, torch::arange(long(rows.size())));
+    });
+  }
+  MomentumEncoder key(net);
+  Extra extra;
+  if (c.method == "moco") {
+    // Queue of past keys (negatives); filled with the first batches' keys as they come.
+    torch::Tensor queue = torch::zeros({std::max(1, c.queue), s.outputs});
+    long filled = 0, head = 0;
+    extra.save = [&](torch::serialize::OutputArchive& a) {
+      key.save(a);
+      a.write("queue", queue);
+      a.write("queue_filled", c10::IValue(std::int64_t(filled)));
+      a.write("queue_head", c10::IValue(std::int64_t(head)));
+    };
+    extra.load = [&](torch::serialize::InputArchive& a) {
+      key.load(a);
+      a.read("queue", queue);
+      c10::IValue v;
+      a.read("queue_filled", v), filled = v.toInt();
+      a.read("queue_head", v), head = v.toInt();
+    };
+    return optimise(
+        net, count, anchors, o,
+        [&](const std::vector<int>& rows, std::mt19937_64& rng) {
+          const torch::Tensor q = unit(raw(batch_of(fill, rows, s)));
+          const torch::Tensor k = key.keys(batch_of(fill, positives(rows, rng), s));
+          const torch::Tensor pos = (q * k).sum(1, true);
+          torch::Tensor logits = filled > 0 ? torch::cat({pos, torch::matmul(q, queue.narrow(0, 0, filled).t())}, 1) : pos;
+          // With an empty queue, the batch's other keys stand in as negatives.
+          if (filled == 0) logits = torch::matmul(q, k.t());
+          const torch::Tensor target = filled == 0 ? torch::arange(long(rows.size())) : torch::zeros({long(rows.size())}, torch::kLong);
+          const torch::Tensor loss = F::cross_entropy(logits / tau, target);
+          for (long i = 0; i < k.size(0); ++i) {  // enqueue
+            queue[head].copy_(k[i]);
+            head = (head + 1) % queue.size(0);
+            filled = std::min<long>(filled + 1, queue.size(0));
+          }
+          return loss;
+        },
+        [&] { key.copy_from(net, c.momentum); }, extra);
+  }
+  // SMoG: groups initialised from the first batch's keys, updated by momentum from the keys assigned to them.
+  torch::Tensor groups = torch::zeros({std::max(1, c.groups), s.outputs});
+  bool groups_ready = false;
+  extra.save = [&](torch::serialize::OutputArchive& a) {
+    key.save(a);
+    a.write("groups", groups);
+    a.write("groups_ready", c10::IValue(groups_ready));
+  };
+  extra.load = [&](torch::serialize::InputArchive& a) {
+    key.load(a);
+    a.read("groups", groups);
+    c10::IValue v;
+    a.read("groups_ready", v), groups_ready = v.toBool();
+  };
+  return optimise(
+      net, count, anchors, o,
+      [&](const std::vector<int>& rows, std::mt19937_64& rng) {
+        const torch::Tensor q = unit(raw(batch_of(fill, rows, s)));
+        const torch::Tensor k = key.keys(batch_of(fill, positives(rows, rng), s));
+        if (!groups_ready) {
+          // Seed every group with a key (cycling through the batch, slightly perturbed so that they differ).
+          torch::NoGradGuard no_grad;
+          for (long g = 0; g < groups.size(0); ++g) groups[g].copy_(k[g % k.size(0)] + 0.01 * torch::randn({s.outputs}));
+          groups = unit(groups);
+          groups_ready = true;
+        }
+        const torch::Tensor assigned = torch::matmul(k, groups.t()).argmax(1);
+        const torch::Tensor instance = F::cross_entropy(torch::matmul(q, k.t()) / tau, torch::arange(long(rows.size())));
+        const torch::Tensor group = F::cross_entropy(torch::matmul(q, groups.t()) / tau, assigned);
+        {
+          torch::NoGradGuard no_grad;
+          const torch::Tensor sums = torch::zeros_like(groups).index_add_(0, assigned, k);
+          const torch::Tensor hits = torch::zeros({groups.size(0)}).index_add_(0, assigned, torch::ones({k.size(0)}));
+          const torch::Tensor used = hits > 0;
+          const torch::Tensor means = sums / hits.clamp_min(1).unsqueeze(1);
+          const torch::Tensor moved = unit(c.group_momentum * groups + (1 - c.group_momentum) * means);
+          groups = torch::where(used.unsqueeze(1), moved, groups);
+        }
+        return c.group_weight * group + (1 - c.group_weight) * instance;
+      },
+      [&] { key.copy_from(net, c.momentum); }, extra);
 }
 
 double train_encoder(Net& net, const std::vector<float>& inputs, const std::vector<int>& positive, const TrainOptions& o,
                      double temperature) {
-  const NetSpec& s = net.spec();
-  if (s.kind != "encoder") throw std::invalid_argument("train_encoder needs an encoder, got a " + s.kind);
-  const std::size_t n = sample_size(s);
+  const std::size_t n = sample_size(net.spec());
   if (inputs.size() % n != 0 || positive.size() != inputs.size() / n)
     throw std::invalid_argument("train_encoder: one positive index per sample expected");
-  for (int p : positive)
-    if (p < 0 || std::size_t(p) >= positive.size()) throw std::invalid_argument("train_encoder: positive index out of range");
-  return optimise(net, int(positive.size()), o, [&](const std::vector<int>& rows) {
-    std::vector<int> pos(rows.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) pos[i] = positive[std::size_t(rows[i])];
-    const torch::Tensor a = torch::nn::functional::normalize(net.impl().outputs(gather(inputs, rows, s), s),
-                                                             torch::nn::functional::NormalizeFuncOptions().dim(1));
-    const torch::Tensor b = torch::nn::functional::normalize(net.impl().outputs(gather(inputs, pos, s), s),
-                                                             torch::nn::functional::NormalizeFuncOptions().dim(1));
-    const torch::Tensor logits = torch::matmul(a, b.t()) / temperature;
-    return torch::nn::functional::cross_entropy(logits, torch::arange(long(rows.size())));
-  });
+  const BatchFill fill = [&](const std::vector<int>& rows, float* out) {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      std::copy_n(inputs.begin() + long(std::size_t(rows[i]) * n), n, out + i * n);
+  };
+  ContrastiveOptions c;
+  c.method = "simple";
+  c.temperature = temperature;
+  return train_encoder(net, int(positive.size()), fill, [&](int row, std::mt19937_64&) { return positive[std::size_t(row)]; },
+                       o, c);
 }
 
 }  // namespace fn::nets

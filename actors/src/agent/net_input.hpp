@@ -17,4 +17,9 @@ constexpr float kDepthScale = 10.0f;
 void append_frame(const fn_Image& rgb, const fn_Image* depth, const fn_Image* map, int frame_channels, int width,
                   int height, std::vector<float>& out);
 
+/// The same from raw buffers (the training data's path, so that it matches the
+/// agent's exactly): `rgb` w x h x 3, `depth` w x h metres, `map` map_w x map_h x 3.
+void append_frame(const std::uint8_t* rgb, const float* depth, int w, int h, const std::uint8_t* map, int map_w,
+                  int map_h, int frame_channels, int width, int height, std::vector<float>& out);
+
 }  // namespace fn::agent

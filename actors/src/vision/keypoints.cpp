@@ -70,7 +70,8 @@ Features KeypointMatcher::detect(const cv::Mat& image, const cv::Mat& mask) cons
   return f;
 }
 
-MatchResult KeypointMatcher::match(const Features& query, const Features& train, Geometry geometry) const {
+MatchResult KeypointMatcher::match(const Features& query, const Features& train, Geometry geometry,
+                                   int min_inliers) const {
   MatchResult r;
   if (query.keypoints.size() < 2 || train.keypoints.size() < 2) return r;
   std::vector<std::vector<cv::DMatch>> knn;
@@ -83,7 +84,8 @@ MatchResult KeypointMatcher::match(const Features& query, const Features& train,
     }
   r.tentative = int(a.size());
   const std::size_t needed = geometry == Geometry::Fundamental ? 8 : 4;
-  if (a.size() < needed) return r;
+  // Too few tentative matches to reach min_inliers: RANSAC cannot change the verdict.
+  if (a.size() < std::max(needed, std::size_t(std::max(0, min_inliers)))) return r;
   std::vector<unsigned char> inlier;
   cv::Mat model = geometry == Geometry::Fundamental ? cv::findFundamentalMat(a, b, cv::FM_RANSAC, 3.0, 0.99, inlier)
                                                     : cv::findHomography(a, b, cv::RANSAC, 5.0, inlier);

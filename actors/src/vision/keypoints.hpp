@@ -45,8 +45,11 @@ class KeypointMatcher {
 
   /// Keypoints and descriptors of an 8-bit image (gray or RGB), inside `mask` if given.
   Features detect(const cv::Mat& image, const cv::Mat& mask = cv::Mat()) const;
-  /// Matches `query` into `train` and verifies them with RANSAC.
-  MatchResult match(const Features& query, const Features& train, Geometry geometry) const;
+  /// Matches `query` into `train` and verifies them with RANSAC. With
+  /// `min_inliers` > 0, RANSAC is skipped (inliers = 0) when fewer tentative
+  /// matches than that passed the ratio test: a caller that only wants
+  /// results above a threshold saves the cost.
+  MatchResult match(const Features& query, const Features& train, Geometry geometry, int min_inliers = 0) const;
 
  private:
   struct Impl;

@@ -28,6 +28,14 @@ struct FollowerResult {
   std::vector<AgentState> poses;    ///< poses[0] = start, poses[k] = after actions[k-1]
 };
 
+/// True when the straight segment a -> b (world x, z) stays on navigable cells.
+bool line_of_sight(const NavGrid& grid, const Eigen::Vector2f& a, const Eigen::Vector2f& b);
+
+/// The look-ahead point (world x, z) the follower aims at from p: the farthest
+/// point up to `lookahead` metres along the field's steepest-descent path that
+/// is in straight-line sight of p.
+Eigen::Vector2f aim_point(const GeodesicField& to_goal, const Eigen::Vector3f& p, float lookahead);
+
 /// The next action toward the field's goal from `state` (stop when arrived or
 /// when the goal is unreachable).
 Action next_action(const GeodesicField& to_goal, const AgentState& state, const FollowerConfig& config = {});

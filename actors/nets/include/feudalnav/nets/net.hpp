@@ -54,7 +54,9 @@ class Net {
 
   const NetSpec& spec() const { return spec_; }
   /// `batch` inputs, each input_channels() x input_height x input_width floats
-  /// (channel-major), to `batch` x outputs floats. WayNet outputs are in [0, 1].
+  /// (channel-major), to `batch` x outputs floats. WayNet outputs are in [0, 1];
+  /// encoder features have length sqrt(outputs), so the MSE of two features is
+  /// 2 - 2 cos(angle) whatever the dimension (alpha is on that scale).
   void forward(const float* input, int batch, float* output) const;
 
   /// libtorch internals, for the training code only (nets/src).

@@ -1,0 +1,197 @@
+#include "learning/demonstrator.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "agent/worker_grid.hpp"
+#include "feudalnav/sim/agent.hpp"
+#include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/follower.hpp"
+#include "feudalnav/sim/geodesic.hpp"
+#include "feudalnav/sim/navigation.hpp"
+#include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/renderer.hpp"
+#include "feudalnav/sim/scene_io.hpp"
+
+namespace fn::learning {
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+struct RoomGoal {
+  int room = -1;
+  Eigen::Vector3f target;                       ///< the navigable cell nearest the room's centre
+  std::unique_ptr<sim::GeodesicField> field;    ///< distances to target, built when first needed
+  bool visited = false;
+};
+
+bool inside(const sim::Room& r, const Eigen::Vector2f& p, float margin) {
+  const Eigen::Vector2f size = r.max_xz - r.min_xz;
+  const float mx = std::min(margin, 0.25f * size.x()), mz = std::min(margin, 0.25f * size.y());
+  return p.x() >= r.min_xz.x() + mx && p.x() <= r.max_xz.x() - mx && p.y() >= r.min_xz.y() + mz &&
+         p.y() <= r.max_xz.y() - mz;
+}
+
+int room_at(const std::vector<sim::Room>& rooms, const Eigen::Vector2f& p) {
+  for (std::size_t i = 0; i < rooms.size(); ++i)
+    if (inside(rooms[i], p, 0.0f)) return int(i);
+  return -1;
+}
+
+/// Same worker-grid cell (hence the same actions) for two clicks.
+bool same_cell(float x0, float y0, float x1, float y1, int w, int h) {
+  return agent::grid_actions(x0, y0, w, h) == agent::grid_actions(x1, y1, w, h);
+}
+
+}  // namespace
+
+DemonstrationSummary demonstrate(const std::string& scene_spec, const std::string& dir, std::uint64_t seed,
+                                 const DemonstratorConfig& c) {
+  const auto scene = sim::load_scene(scene_spec);
+  const auto& rooms = scene->rooms;
+  if (rooms.empty()) throw std::runtime_error(scene_spec + ": the demonstrator needs a generated house (one with rooms)");
+  const auto rays = std::make_shared<const sim::RayScene>(scene);
+  const sim::NavGrid grid = sim::NavGrid::build(*rays);
+  sim::CameraConfig cam;
+  cam.width = c.width, cam.height = c.height, cam.hfov_deg = float(c.hfov_deg);
+  const sim::Renderer renderer(rays, cam);
+  const int W = c.width, H = c.height;
+  std::mt19937_64 rng(seed);
+
+  // Start anywhere on the house's largest island (where every room is).
+  int island = 0;
+  for (int i = 1; i < grid.island_count(); ++i)
+    if (grid.island_cell_count(i) > grid.island_cell_count(island)) island = i;
+  sim::AgentState s;
+  bool found = false;
+  for (int tries = 0; tries < 1000 && !found; ++tries)
+    if (const auto p = grid.sample_navigable(rng, 1.5f); p && grid.island_of(p->x(), p->z()) == island)
+      s.position = *p, found = true;
+  if (!found) throw std::runtime_error(scene_spec + ": no navigable start on the house's largest island");
+  s.yaw = std::uniform_real_distribution<float>(-kPi, kPi)(rng);
+
+  std::vector<RoomGoal> goals;
+  for (std::size_t r = 0; r < rooms.size(); ++r) {
+    const Eigen::Vector2f centre = 0.5f * (rooms[r].min_xz + rooms[r].max_xz);
+    float best = INFINITY;
+    RoomGoal g;
+    g.room = int(r);
+    for (int j = 0; j < grid.height(); ++j)
+      for (int i = 0; i < grid.width(); ++i) {
+        if (!grid.navigable_cell(i, j) || grid.island_of_cell(i, j) != island) continue;
+        const Eigen::Vector3f p = grid.cell_center(i, j);
+        if (!inside(rooms[r], {p.x(), p.z()}, c.room_margin)) continue;
+        const float d = (Eigen::Vector2f(p.x(), p.z()) - centre).squaredNorm();
+        if (d < best) best = d, g.target = p;
+      }
+    if (std::isfinite(best)) goals.push_back(std::move(g));
+  }
+
+  LavnTrajectory t;
+  t.env_name = sim::scene_id_for(scene_spec);
+  t.start_location = s.position;
+  t.directory = dir;
+  std::filesystem::create_directories(dir);
+  DemonstrationSummary sum;
+  sum.rooms = int(goals.size());
+  sim::AgentConfig body;
+  RoomGoal* target = nullptr;
+  std::normal_distribution<float> jitter(0.0f, c.click_jitter_px);
+  sim::RgbdFrame obs;
+  int stuck = 0;
+
+  while (int(t.actions.size()) < c.max_actions) {
+    const Eigen::Vector2f here(s.position.x(), s.position.z());
+    std::vector<int> entered;
+    for (auto& g : goals)
+      if (!g.visited && inside(rooms[std::size_t(g.room)], here, c.room_margin) &&
+          (here - Eigen::Vector2f(g.target.x(), g.target.z())).norm() <= c.visit_radius)
+        g.visited = true, entered.push_back(g.room);
+    if (target && target->visited) target = nullptr;
+    if (!target) {
+      // The nearest room not yet visited, by walking distance.
+      const sim::GeodesicField from_here(grid, s.position);
+      float best = INFINITY;
+      for (auto& g : goals) {
+        if (g.visited) continue;
+        const float d = from_here.distance(g.target);
+        if (d < best) best = d, target = &g;
+      }
+      if (!target) break;  // every reachable room visited: the whole space is explored
+      if (!target->field) target->field = std::make_unique<sim::GeodesicField>(grid, target->target);
+    }
+
+    renderer.render(sim::Pose{s.position, s.yaw}, obs);
+    LavnFrame f;
+    f.id = int(t.frames.size()) + 1;
+    f.location = s.position;
+    f.orientation = s.yaw;
+    write_frame_images(dir, f, W, H, obs.rgb.data(), obs.depth.data(), c.jpeg_quality);
+    for (int r : entered) {
+      // Right click on the room: its centre at about table height, where a person would point.
+      const Eigen::Vector2f mid = 0.5f * (rooms[std::size_t(r)].min_xz + rooms[std::size_t(r)].max_xz);
+      Eigen::Vector2f px;
+      if (renderer.project(sim::Pose{s.position, s.yaw}, {mid.x(), s.position.y() + 1.0f, mid.y()}, px) && px.x() >= 0 &&
+          px.x() < W && px.y() >= 0 && px.y() < H)
+        t.landmarks.push_back({px.x(), px.y(), f.id});
+    }
+
+    Eigen::Vector2f aim = sim::aim_point(*target->field, s.position, c.lookahead);
+    if ((aim - here).norm() < 1e-3f) {
+      const Eigen::Vector2f d = target->field->descent_direction(s.position);
+      aim = here + (d.squaredNorm() > 0.5f ? d : Eigen::Vector2f(-std::sin(s.yaw), -std::cos(s.yaw)));
+    }
+    const Eigen::Vector2f to = aim - here;
+    const float err = sim::wrap_angle(std::atan2(-to.x(), -to.y()) - s.yaw);
+    const std::string& goal_type = rooms[std::size_t(target->room)].type;
+    const int here_room = room_at(rooms, here), aim_room = room_at(rooms, aim);
+    float cx, cy;
+    if (std::abs(err) > c.turn_in_place_deg * kPi / 180.0f || stuck >= 2) {
+      // The way on is behind: the lower left or right cell turns on the spot.
+      const bool left = stuck >= 2 ? (f.id / 4) % 2 == 0 : err > 0;
+      cx = left ? 0.2f * W : 0.8f * W;
+      cy = 0.9f * H;
+      f.reason = stuck >= 2 ? "turn away from the obstacle" : "turn toward the " + goal_type;
+    } else {
+      const float reach = std::max(to.norm(), c.min_click_distance);
+      const Eigen::Vector2f p = here + to.normalized() * reach;
+      Eigen::Vector2f px;
+      if (!renderer.project(sim::Pose{s.position, s.yaw}, {p.x(), s.position.y(), p.y()}, px)) px = {0.5f * W, 0.7f * H};
+      cx = std::clamp(px.x(), 1.0f, W - 2.0f);
+      cy = std::clamp(px.y(), 0.45f * H, 0.78f * H);
+      if (aim_room >= 0 && aim_room != here_room) f.reason = "doorway into the " + rooms[std::size_t(aim_room)].type;
+      else if (target->room == here_room) f.reason = "into the " + goal_type;
+      else if (to.norm() < 0.8f * c.lookahead && target->field->distance({aim.x(), s.position.y(), aim.y()}) > 0.3f)
+        f.reason = "around an obstacle toward the " + goal_type;
+      else f.reason = "end of the hallway toward the " + goal_type;
+    }
+    const float jx = cx + jitter(rng), jy = cy + jitter(rng);
+    if (jx >= 0 && jx < W && jy >= 0 && jy < H && same_cell(cx, cy, jx, jy, W, H)) cx = jx, cy = jy;
+    f.click_x = cx;
+    f.click_y = cy;
+    t.frames.push_back(f);
+
+    bool moved = false;
+    for (std::uint8_t code : agent::grid_actions(cx, cy, W, H)) {
+      if (int(t.actions.size()) >= c.max_actions) break;
+      const auto a = static_cast<sim::Action>(code);
+      const sim::StepResult r = sim::step(grid, s, a, body);
+      s = r.state;
+      sum.path_length += r.distance_moved;
+      moved |= a == sim::Action::move_forward && r.distance_moved > 0.05f;
+      t.actions.emplace_back(sim::action_name(a));
+    }
+    const bool wanted_forward = cy < 0.8f * H;
+    stuck = wanted_forward && !moved ? stuck + 1 : (stuck >= 2 ? stuck - 1 : 0);
+  }
+  write_worker_graph(t, dir);
+  sum.frames = int(t.frames.size());
+  sum.actions = int(t.actions.size());
+  for (const auto& g : goals) sum.rooms_visited += g.visited;
+  return sum;
+}
+
+}  // namespace fn::learning

@@ -1,0 +1,237 @@
+#include "learning/lavn.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "feudalnav/sim/agent.hpp"
+
+namespace fn::learning {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) {
+  throw std::runtime_error(file + ": " + what);
+}
+
+Eigen::Vector3f vec3(const json& j, const std::string& file, const std::string& where) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
+    fail(file, where + " must be an array of 3 numbers");
+  return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
+}
+
+const json& field(const json& obj, const char* name, const std::string& file, const std::string& where) {
+  const auto it = obj.find(name);
+  if (it == obj.end()) fail(file, where + " has no \"" + name + "\"");
+  return *it;
+}
+
+std::string resolve(const LavnTrajectory& t, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_relative()) return (fs::path(t.directory) / p).string();
+  if (fs::exists(p)) return path;
+  return (fs::path(t.directory) / p.filename()).string();
+}
+
+std::string padded(int id) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%05d", id);
+  return name;
+}
+
+}  // namespace
+
+std::string trajectory_dir_name(const std::string& scene) {
+  std::string s = scene;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  return "traj_" + s;
+}
+
+LavnTrajectory read_trajectory(const std::string& dir) {
+  const std::string file = (fs::path(dir) / "worker_graph.json").string();
+  std::ifstream in(file);
+  if (!in) fail(file, "cannot open (no worker_graph.json in " + dir + ")");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    fail(file, std::string("not valid JSON (truncated or corrupt): ") + e.what());
+  }
+  if (!j.is_object()) fail(file, "must hold one JSON object");
+  LavnTrajectory t;
+  t.directory = dir;
+  const json& env = field(j, "env_name", file, "the file");
+  if (!env.is_string()) fail(file, "\"env_name\" must be a string");
+  t.env_name = env.get<std::string>();
+  t.start_location = vec3(field(j, "start_location", file, "the file"), file, "\"start_location\"");
+  if (auto g = j.find("goal_location"); g != j.end() && !g->is_null()) t.goal_location = vec3(*g, file, "\"goal_location\"");
+  for (const auto& [key, node] : j.items()) {
+    if (key.rfind("node", 0) != 0) continue;
+    const std::string where = "\"" + key + "\"";
+    LavnFrame f;
+    try {
+      std::size_t used = 0;
+      f.id = std::stoi(key.substr(4), &used);
+      if (used != key.size() - 4) throw std::invalid_argument(key);
+    } catch (const std::exception&) {
+      fail(file, where + " is not node<N> with a number N");
+    }
+    if (!node.is_object()) fail(file, where + " must be an object");
+    const json& img = field(node, "img_path", file, where);
+    const json& depth = field(node, "depth_path", file, where);
+    if (!img.is_string() || !depth.is_string()) fail(file, where + ": img_path and depth_path must be strings");
+    f.rgb_path = img.get<std::string>();
+    f.depth_path = depth.get<std::string>();
+    f.location = vec3(field(node, "location", file, where), file, where + ".location");
+    const json& yaw = field(node, "orientation", file, where);
+    if (!yaw.is_number()) fail(file, where + ".orientation must be a number (yaw, radians)");
+    f.orientation = yaw.get<float>();
+    const json& click = field(node, "click_point", file, where);
+    if (!click.is_array() || click.size() != 2 || !click[0].is_number() || !click[1].is_number())
+      fail(file, where + ".click_point must be [px, py]");
+    f.click_x = click[0].get<float>();
+    f.click_y = click[1].get<float>();
+    if (auto r = node.find("reason"); r != node.end() && r->is_string()) f.reason = r->get<std::string>();
+    t.frames.push_back(std::move(f));
+  }
+  if (t.frames.empty()) fail(file, "has no node<N> frames");
+  std::sort(t.frames.begin(), t.frames.end(), [](const LavnFrame& a, const LavnFrame& b) { return a.id < b.id; });
+  for (std::size_t i = 1; i < t.frames.size(); ++i)
+    if (t.frames[i].id == t.frames[i - 1].id) fail(file, "node" + std::to_string(t.frames[i].id) + " appears twice");
+  if (auto a = j.find("actions"); a != j.end()) {
+    if (!a->is_array()) fail(file, "\"actions\" must be an array of action names");
+    for (const auto& x : *a) {
+      if (!x.is_string() || !sim::action_from_name(x.get<std::string>()))
+        fail(file, "\"actions\" holds " + x.dump() + ", not one of stop, move_forward, turn_left, turn_right");
+      t.actions.push_back(x.get<std::string>());
+    }
+  }
+  if (auto l = j.find("landmarks"); l != j.end() && !l->is_null()) {
+    if (!l->is_array()) fail(file, "\"landmarks\" must be an array of [[px, py], frame_id]");
+    for (const auto& x : *l) {
+      if (!x.is_array() || x.size() != 2 || !x[0].is_array() || x[0].size() != 2 || !x[0][0].is_number() ||
+          !x[0][1].is_number() || !x[1].is_number_integer())
+        fail(file, "landmark " + x.dump() + " is not [[px, py], frame_id]");
+      LavnLandmark m{x[0][0].get<float>(), x[0][1].get<float>(), x[1].get<int>()};
+      const bool known = std::any_of(t.frames.begin(), t.frames.end(), [&](const LavnFrame& f) { return f.id == m.frame; });
+      if (!known) fail(file, "landmark on frame " + std::to_string(m.frame) + ", which has no node");
+      t.landmarks.push_back(m);
+    }
+  }
+  for (const auto& f : t.frames) {
+    if (!fs::exists(frame_rgb_file(t, f))) fail(file, "node" + std::to_string(f.id) + "'s image " + frame_rgb_file(t, f) + " is missing");
+    if (!fs::exists(frame_depth_file(t, f)))
+      fail(file, "node" + std::to_string(f.id) + "'s depth image " + frame_depth_file(t, f) + " is missing");
+  }
+  return t;
+}
+
+void write_worker_graph(const LavnTrajectory& t, const std::string& dir) {
+  json j = json::object();
+  for (const auto& f : t.frames)
+    j["node" + std::to_string(f.id)] = {{"img_path", f.rgb_path},
+                                        {"depth_path", f.depth_path},
+                                        {"location", {f.location.x(), f.location.y(), f.location.z()}},
+                                        {"orientation", f.orientation},
+                                        {"click_point", {f.click_x, f.click_y}},
+                                        {"reason", f.reason}};
+  j["start_location"] = {t.start_location.x(), t.start_location.y(), t.start_location.z()};
+  j["goal_location"] = t.goal_location ? json{t.goal_location->x(), t.goal_location->y(), t.goal_location->z()} : json();
+  json marks = json::array();
+  for (const auto& m : t.landmarks) marks.push_back({{m.x, m.y}, m.frame});
+  j["landmarks"] = marks;
+  j["actions"] = t.actions;
+  j["env_name"] = t.env_name;
+  fs::create_directories(dir);
+  const fs::path final_path = fs::path(dir) / "worker_graph.json";
+  const fs::path tmp = fs::path(dir) / "worker_graph.json.tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) fail(tmp.string(), "cannot write");
+    out << j.dump(1) << "\n";
+    if (!out) fail(tmp.string(), "write failed (disk full?)");
+  }
+  fs::rename(tmp, final_path);
+}
+
+std::vector<std::string> find_trajectories(const std::string& root) {
+  std::vector<std::string> out;
+  if (!fs::is_directory(root)) throw std::runtime_error(root + ": no such directory of trajectories");
+  auto scan = [&](const fs::path& d) {
+    if (!fs::is_directory(d)) return;
+    for (const auto& e : fs::directory_iterator(d))
+      if (e.is_directory() && e.path().filename().string().rfind("traj_", 0) == 0 && fs::exists(e.path() / "worker_graph.json"))
+        out.push_back(e.path().string());
+  };
+  if (fs::exists(fs::path(root) / "worker_graph.json")) return {root};
+  // Virtual/Gibson and Virtual/Matterport in the published set; Virtual/FeudalNav for ours.
+  if (fs::is_directory(fs::path(root) / "Virtual"))
+    for (const auto& e : fs::directory_iterator(fs::path(root) / "Virtual")) scan(e.path());
+  scan(root);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string frame_rgb_file(const LavnTrajectory& t, const LavnFrame& f) { return resolve(t, f.rgb_path); }
+std::string frame_depth_file(const LavnTrajectory& t, const LavnFrame& f) { return resolve(t, f.depth_path); }
+
+LavnImages load_frame(const LavnTrajectory& t, std::size_t index) {
+  if (index >= t.frames.size()) throw std::out_of_range("frame index past the trajectory's end");
+  const LavnFrame& f = t.frames[index];
+  const std::string rgb_file = frame_rgb_file(t, f), depth_file = frame_depth_file(t, f);
+  const cv::Mat bgr = cv::imread(rgb_file, cv::IMREAD_COLOR);
+  if (bgr.empty()) fail(rgb_file, "cannot decode (missing, truncated or not an image)");
+  const cv::Mat d = cv::imread(depth_file, cv::IMREAD_UNCHANGED);
+  if (d.empty()) fail(depth_file, "cannot decode (missing, truncated or not an image)");
+  if (d.cols != bgr.cols || d.rows != bgr.rows)
+    fail(depth_file, "is " + std::to_string(d.cols) + "x" + std::to_string(d.rows) + ", its RGB image " +
+                         std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows));
+  LavnImages im;
+  im.width = bgr.cols;
+  im.height = bgr.rows;
+  im.rgb.resize(std::size_t(im.width) * im.height * 3);
+  im.depth.resize(std::size_t(im.width) * im.height);
+  for (int y = 0; y < im.height; ++y) {
+    const auto* row = bgr.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < im.width; ++x) {
+      std::uint8_t* p = &im.rgb[(std::size_t(y) * im.width + x) * 3];
+      p[0] = row[x][2], p[1] = row[x][1], p[2] = row[x][0];
+    }
+  }
+  cv::Mat gray = d;
+  if (d.channels() == 3) cv::extractChannel(d, gray, 0);
+  const bool millimetres = gray.depth() == CV_16U;
+  if (!millimetres && gray.depth() != CV_8U) fail(depth_file, "depth must be 8-bit or 16-bit");
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      im.depth[std::size_t(y) * im.width + x] =
+          millimetres ? gray.at<std::uint16_t>(y, x) * 0.001f : gray.at<std::uint8_t>(y, x) / 255.0f * kLavnDepthRange;
+  return im;
+}
+
+void write_frame_images(const std::string& dir, LavnFrame& f, int width, int height, const std::uint8_t* rgb,
+                        const float* depth, int quality) {
+  const std::string stem = padded(f.id);
+  f.rgb_path = "rgb_" + stem + ".jpg";
+  f.depth_path = "depth_" + stem + ".png";
+  cv::Mat bgr(height, width, CV_8UC3);
+  for (int i = 0; i < width * height; ++i) {
+    auto& p = bgr.at<cv::Vec3b>(i / width, i % width);
+    p = cv::Vec3b(rgb[3 * i + 2], rgb[3 * i + 1], rgb[3 * i]);
+  }
+  cv::Mat mm(height, width, CV_16UC1);
+  for (int i = 0; i < width * height; ++i)
+    mm.at<std::uint16_t>(i / width, i % width) = std::uint16_t(std::clamp(std::lround(depth[i] * 1000.0f), 0L, 65535L));
+  const std::string rgb_file = (fs::path(dir) / f.rgb_path).string(), depth_file = (fs::path(dir) / f.depth_path).string();
+  if (!cv::imwrite(rgb_file, bgr, {cv::IMWRITE_JPEG_QUALITY, quality})) fail(rgb_file, "cannot write");
+  if (!cv::imwrite(depth_file, mm, {cv::IMWRITE_PNG_COMPRESSION, 1})) fail(depth_file, "cannot write");
+}
+
+}  // namespace fn::learning

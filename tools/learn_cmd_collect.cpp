@@ -1,0 +1,104 @@
+// `feudalnav collect`: the scripted demonstrator (actors/src/learning/
+// demonstrator.hpp) over a split's houses, in parallel, into the LAVN layout:
+// OUT/Virtual/FeudalNav/traj_<house>[_<pass>]/. Resumes: a trajectory whose
+// worker_graph.json exists is kept; an interrupted one is recorded again.
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "cli.hpp"
+#include "command.hpp"
+#include "feudalnav/sim/house_generator.hpp"
+#include "learning/demonstrator.hpp"
+#include "progress.hpp"
+
+namespace fn::tools {
+namespace {
+
+int run_collect(const std::vector<std::string>& argv) {
+  learning::DemonstratorConfig c;
+  std::string split = "train", out = "data/demos";
+  int trajectories = 120, threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  std::uint64_t seed = 1;
+  auto app = cli::make_app("collect",
+                           "Records demonstrations with the scripted demonstrator: on each house of the split it\n"
+                           "visits as many rooms as it can within the action budget, clicking where a person would\n"
+                           "(worker-grid clicks) and marking a landmark in each new room. Writes the LAVN layout:\n"
+                           "OUT/Virtual/FeudalNav/traj_<house>/{worker_graph.json, rgb_NNNNN.jpg, depth_NNNNN.png}.\n"
+                           "Trajectory k is on house k mod (split size). Finished trajectories are kept on a rerun.");
+  app->add_option("--split", split, "house split (train, val, test)")->capture_default_str();
+  cli::integer(*app, "--trajectories", trajectories, "trajectories to record")->capture_default_str();
+  cli::integer(*app, "--max-actions", c.max_actions, "actions per trajectory")->capture_default_str();
+  cli::integer(*app, "--width", c.width, "image width")->capture_default_str();
+  cli::integer(*app, "--height", c.height, "image height")->capture_default_str();
+  cli::threads(*app, threads);
+  cli::seed(*app, seed, "fixes every trajectory's start, route and clicks");
+  cli::out(*app, out, "dataset root");
+  return cli::run("collect", *app, argv, [&] {
+    if (trajectories < 1) throw UsageError("--trajectories must be at least 1");
+    if (c.max_actions < 1) throw UsageError("--max-actions must be at least 1");
+    const int houses = sim::split_size(split);
+    const std::string root = out + "/Virtual/FeudalNav";
+    std::filesystem::create_directories(root);
+    struct Job {
+      std::string spec, dir;
+      std::uint64_t seed;
+    };
+    std::vector<Job> jobs;
+    int kept = 0;
+    for (int k = 0; k < trajectories; ++k) {
+      const int house = k % houses, pass = k / houses;
+      char name[64];
+      std::snprintf(name, sizeof name, "%s_%03d", split.c_str(), house);
+      std::string dir = root + "/" + learning::trajectory_dir_name(name) + (pass ? "_" + std::to_string(pass + 1) : "");
+      if (std::filesystem::exists(dir + "/worker_graph.json")) {
+        ++kept;
+        continue;
+      }
+      jobs.push_back({"gen:" + split + "/" + std::to_string(house), dir, seed * 1000003ULL + std::uint64_t(k)});
+    }
+    if (kept) std::cerr << "collect: " << kept << " trajectories already recorded in " << root << ", kept\n";
+    Progress progress("collect", long(jobs.size()) * c.max_actions, "actions");
+    std::atomic<std::size_t> next{0};
+    std::atomic<long> frames{0}, actions{0}, rooms{0}, visited{0};
+    std::atomic<int> failures{0};
+    std::mutex log_mutex;
+    std::ofstream log(out + "/collect.log", std::ios::app);
+    auto worker = [&] {
+      for (std::size_t j; (j = next++) < jobs.size();) {
+        try {
+          std::filesystem::remove_all(jobs[j].dir);  // an interrupted trajectory starts again
+          const auto s = learning::demonstrate(jobs[j].spec, jobs[j].dir, jobs[j].seed, c);
+          frames += s.frames, actions += s.actions, rooms += s.rooms, visited += s.rooms_visited;
+          char line[256];
+          std::snprintf(line, sizeof line, "%s: %d frames, %d actions, %d/%d rooms, %.1f m", jobs[j].dir.c_str(), s.frames,
+                        s.actions, s.rooms_visited, s.rooms, s.path_length);
+          {
+            std::lock_guard<std::mutex> lock(log_mutex);
+            log << line << "\n" << std::flush;
+          }
+          progress.advance(c.max_actions, std::to_string(frames.load()) + " frames, rooms " + std::to_string(visited.load()) +
+                                              "/" + std::to_string(rooms.load()));
+        } catch (const std::exception& e) {
+          ++failures;
+          progress.print(std::string("collect: ") + jobs[j].spec + ": " + e.what());
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int i = 0; i < std::max(1, threads); ++i) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    progress.finish();
+    const double secs = progress.elapsed_seconds();
+    std::printf("collect: %zu trajectories, %ld frames, %ld actions, rooms visited %ld of %ld, %.1f frames/s (%d threads) -> %s\n",
+                jobs.size() - std::size_t(failures.load()), frames.load(), actions.load(), visited.load(), rooms.load(),
+                secs > 0 ? frames.load() / secs : 0.0, threads, root.c_str());
+    return failures ? 1 : 0;
+  });
+}
+
+}  // namespace
+FEUDALNAV_COMMAND("collect", "record demonstrations with the scripted demonstrator (LAVN layout)", run_collect);
+}  // namespace fn::tools
