@@ -128,6 +128,22 @@ int run_eval_encoders(const std::vector<std::string>& argv) {
       std::printf("chosen alpha %.2f: %.1f clusters per trajectory against %.1f keypoint clusters\n", best_alpha, best_count,
                   keypoint_clusters);
       j["alpha"] = {{"model", models[0]}, {"alpha", best_alpha}, {"mpm_clusters", best_count}, {"keypoint_clusters", keypoint_clusters}, {"psi", psi}};
+      // The model's record carries its alpha, where `train waynet` and the manifest read it.
+      const std::string record_file = models[0] + ".json";
+      nlohmann::json record = nlohmann::json::object();
+      if (std::ifstream in(record_file); in) {
+        try {
+          record = nlohmann::json::parse(in);
+        } catch (const std::exception& e) {
+          throw std::runtime_error(record_file + ": not valid JSON (" + e.what() + ")");
+        }
+      }
+      record["alpha"] = best_alpha;
+      record["alpha_calibration"] = j["alpha"];
+      record["spearman_val"] = j["spearman"];
+      std::ofstream(record_file + ".tmp") << record.dump(2) << "\n";
+      std::filesystem::rename(record_file + ".tmp", record_file);
+      std::printf("wrote alpha %.2f into %s\n", best_alpha, record_file.c_str());
     } else {
       std::printf("no clusters.json under %s: run `feudalnav cluster %s` to calibrate alpha\n", val.c_str(), val.c_str());
     }

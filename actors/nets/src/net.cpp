@@ -1,4 +1,5 @@
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include <filesystem>
 #include <mutex>
@@ -136,7 +137,19 @@ void Net::forward(const float* input, int batch, float* output) const {
   std::memcpy(output, y.data_ptr<float>(), sizeof(float) * std::size_t(batch) * std::size_t(spec_.outputs));
 }
 
+void keep_freed_memory() {
+  // libtorch frees and re-allocates every activation each pass; glibc returns
+  // blocks above its mmap threshold to the kernel, so each pass page-faults
+  // them in again (measured: 3x the time of a training step). Keep them.
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  });
+}
+
 void set_torch_threads(int threads) {
+  keep_freed_memory();
   torch::set_num_threads(std::max(1, threads));
   // oneDNN picks its convolution algorithm by batch size, so a sample's
   // numbers would depend on the batch it ran in; the native convolution

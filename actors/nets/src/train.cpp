@@ -68,6 +68,13 @@ double optimise(Net& net, int count, const std::vector<int>& pool, const TrainOp
                 const std::function<void()>& after_step = {}, const Extra& extra = {}) {
   if (count < 2) throw std::invalid_argument("training needs at least 2 samples");
   if (!pool.empty() && pool.size() < 2) throw std::invalid_argument("training needs at least 2 rows to draw from");
+  keep_freed_memory();
+  // oneDNN is off for inference (its kernels depend on the batch's make-up,
+  // net.cpp); training has no such constraint and gains from it.
+  struct OneDnn {
+    OneDnn() { at::globalContext().setUserEnabledMkldnn(true); }
+    ~OneDnn() { at::globalContext().setUserEnabledMkldnn(false); }
+  } onednn;
   auto& model = net.impl().model;
   model->train();
   torch::optim::Adam adam(model->parameters(),
@@ -216,7 +223,7 @@ double train_encoder(Net& net, int count, const BatchFill& fill, const std::func
           const torch::Tensor q = unit(raw(batch_of(fill, rows, s)));
           const torch::Tensor k = key.keys(batch_of(fill, positives(rows, rng), s));
           const torch::Tensor pos = (q * k).sum(1, true);
-          torch::Tensor logits = filled > 0 ? torch::cat({pos, torch::matmul(q, queue.narrow(0, 0, filled).t())}, 1) : pos;
+          torch::Tensor logits = filled > 0 ? torch::cat({pos, torch::matmul(q, queue.narrow(0, 0, filled).clone().t())}, 1) : pos;  // a copy: the queue changes below
           // With an empty queue, the batch's other keys stand in as negatives.
           if (filled == 0) logits = torch::matmul(q, k.t());
           const torch::Tensor target = filled == 0 ? torch::arange(long(rows.size())) : torch::zeros({long(rows.size())}, torch::kLong);

@@ -69,6 +69,12 @@ class Net {
 };
 
 /// Threads libtorch may use inside one forward pass (the executor's budget).
+/// Also calls keep_freed_memory().
 void set_torch_threads(int threads);
+
+/// Tells the C allocator to keep freed blocks instead of unmapping them
+/// (process-wide, idempotent): libtorch's per-pass tensors otherwise
+/// page-fault in on every pass. Called by set_torch_threads and the trainers.
+void keep_freed_memory();
 
 }  // namespace fn::nets

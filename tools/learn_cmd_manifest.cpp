@@ -1,0 +1,87 @@
+// `feudalnav manifest DIR`: the manifest of trained models, made from the
+// record each training command leaves beside its model (MODEL.pt.json): how
+// it was made (command, data, seed), what it scored, how long it took and
+// how big it is. Writes DIR/manifest.json and DIR/MANIFEST.md.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "command.hpp"
+
+namespace fn::tools {
+namespace {
+
+std::string score_of(const nlohmann::json& r) {
+  char s[256] = "";
+  if (r.contains("val") && r["val"].contains("click_error_mean_px"))
+    std::snprintf(s, sizeof s, "held-out click error %.0f px (median %.0f), %.0f %% in the demonstrated cell",
+                  r["val"]["click_error_mean_px"].get<double>(), r["val"]["click_error_median_px"].get<double>(),
+                  100 * r["val"]["same_cell"].get<double>());
+  else if (r.contains("spearman_val")) {
+    std::string out = "Spearman vs geodesic (held out):";
+    for (const auto& [name, v] : r["spearman_val"].items()) {
+      std::snprintf(s, sizeof s, " %s %.3f", name.c_str(), v["mean"].get<double>());
+      out += s;
+    }
+    if (r.contains("alpha")) std::snprintf(s, sizeof s, "; alpha %.2f", r["alpha"].get<double>()), out += s;
+    return out;
+  } else if (r.contains("val_accuracy"))
+    std::snprintf(s, sizeof s, "held-out action accuracy %.1f %%", 100 * r["val_accuracy"].get<double>());
+  return s;
+}
+
+int run_manifest(const std::vector<std::string>& argv) {
+  std::string dir = "models";
+  auto app = cli::make_app("manifest", "Writes DIR/manifest.json and DIR/MANIFEST.md from the models' training records.");
+  app->add_option("dir", dir, "models directory")->capture_default_str();
+  return cli::run("manifest", *app, argv, [&] {
+    if (!std::filesystem::is_directory(dir)) throw std::runtime_error(dir + ": no such directory");
+    std::vector<std::filesystem::path> records;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".json" && e.path().stem().extension() == ".pt") records.push_back(e.path());
+    std::sort(records.begin(), records.end());
+    if (records.empty()) throw std::runtime_error(dir + ": no MODEL.pt.json training records");
+    nlohmann::json all = nlohmann::json::object();
+    std::string md =
+        "# Trained models\n\nMade by `bash tools/train_all.sh` (the whole chain) or the command in each row; regenerate this file\n"
+        "with `feudalnav manifest models`. Data: demonstrations by `feudalnav collect` (generated datasets stay out of git).\n\n"
+        "| model | kind | command | data | seed | scores | training | size |\n|---|---|---|---|---|---|---|---|\n";
+    double total_bytes = 0;
+    for (const auto& p : records) {
+      std::ifstream in(p);
+      nlohmann::json r;
+      try {
+        r = nlohmann::json::parse(in);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(p.string() + ": not valid JSON (" + e.what() + ")");
+      }
+      const std::string model = p.stem().string();
+      const double bytes = std::filesystem::exists(p.parent_path() / model) ? double(std::filesystem::file_size(p.parent_path() / model)) : 0;
+      total_bytes += bytes;
+      all[model] = r;
+      char row[2048];
+      const double secs = r.value("training_seconds", 0.0);
+      std::snprintf(row, sizeof row, "| `%s` | %s%s | `%s` | %s (%d trajectories, %d frames) | %llu | %s | %dm%02ds | %.1f MB |\n",
+                    model.c_str(), r.value("kind", std::string("?")).c_str(),
+                    r.contains("method") ? (" " + r["method"].get<std::string>()).c_str()
+                    : r.contains("variant") ? (" " + r["variant"].get<std::string>()).c_str() : "",
+                    r.value("command", std::string("?")).c_str(), r.value("data", std::string("?")).c_str(), r.value("trajectories", 0),
+                    r.value("frames", 0), (unsigned long long)r.value("seed", 0ULL), score_of(r).c_str(), int(secs) / 60,
+                    int(secs) % 60, bytes / 1e6);
+      md += row;
+    }
+    char total[96];
+    std::snprintf(total, sizeof total, "\n%zu models, %.1f MB in all.\n", records.size(), total_bytes / 1e6);
+    md += total;
+    std::ofstream(dir + "/manifest.json") << all.dump(2) << "\n";
+    std::ofstream(dir + "/MANIFEST.md") << md;
+    std::cout << md;
+    return 0;
+  });
+}
+
+}  // namespace
+FEUDALNAV_COMMAND("manifest", "write models/MANIFEST.md and manifest.json from the training records", run_manifest);
+}  // namespace fn::tools

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The whole learning chain from nothing, on 2 cores: demonstrations, keypoint
+# clusters, the high-level manager's encoder (SMoG-style, and MoCo-style as
+# the baseline), its evaluation and alpha, every WayNet variant, and the
+# manifest of models/. Every step keeps what is already done (collect and
+# cluster keep finished trajectories; a model that exists is not retrained;
+# an interrupted training resumes from its checkpoint), so running it again
+# after a stop continues. FORCE=1 retrains the models.
+#   TRAJECTORIES (default 360) train trajectories; VAL (default 40) held-out ones;
+#   CLUSTERED (default 160) train trajectories clustered for the encoder;
+#   SEED (default 1); BUILD_DIR (default build).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+FN="${BUILD_DIR:-build}/tools/feudalnav"
+SEED=${SEED:-1}
+start=$(date +%s)
+step() { echo "== train_all: $* ($(( $(date +%s) - start )) s)"; }
+need() { [ "${FORCE:-0}" = 1 ] || [ ! -f "$1" ]; }
+
+step "demonstrations"
+"$FN" collect --split train --trajectories "${TRAJECTORIES:-360}" --out data/demos --seed "$SEED"
+"$FN" collect --split val --trajectories "${VAL:-40}" --out data/demos-val --seed "$SEED"
+
+step "keypoint clusters (psi)"
+mkdir -p docs/learning
+"$FN" cluster data/demos --trajectories "${CLUSTERED:-160}" --report docs/learning/clusters-train.md
+"$FN" cluster data/demos-val --report docs/learning/clusters-val.md
+
+step "encoders"
+need models/hlm-encoder.pt && "$FN" train encoder --method smog --data data/demos --seed "$SEED" --out models/hlm-encoder.pt
+need models/hlm-encoder-moco.pt && "$FN" train encoder --method moco --data data/demos --seed "$SEED" --out models/hlm-encoder-moco.pt
+"$FN" eval-encoders models/hlm-encoder.pt models/hlm-encoder-moco.pt --val data/demos-val --seed "$SEED" --out docs/learning
+
+step "WayNet, every input variant"
+for v in rgbd_mpm rgbd_mpm3 rgb rgbd rgbd3; do
+  need "models/waynet-$v.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" \
+    --encoder models/hlm-encoder.pt --out "models/waynet-$v.pt"
+done
+
+step "manifest"
+"$FN" manifest models
+step "done"
