@@ -5,6 +5,7 @@
 // (the encoder and alpha given). With --val it scores held-out frames: click
 // error in pixels and the share in the demonstrator's worker-grid cell, and
 // draws predicted against demonstrated clicks (the paper's qualitative figure).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -67,7 +68,11 @@ int run_train_waynet(const std::vector<std::string>& argv) {
   add_train_options(*app, run, "");
   return cli::run("train waynet", *app, argv, [&] {
     spec.check();
-    if (run.out.empty()) run.out = "models/waynet-" + spec.variant + ".pt";
+    if (run.out.empty()) {  // models/waynet-rgbd-mpm.pt for rgbd_mpm: the graphs' names
+      std::string name = spec.variant;
+      std::replace(name.begin(), name.end(), '_', '-');
+      run.out = "models/waynet-" + name + ".pt";
+    }
     const bool maps = nets::variant_has_map(spec.variant);
     std::shared_ptr<nets::Net> enc;
     if (maps) {

@@ -15,6 +15,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   graphviz iproute2
   libcli11-dev gnuplot-nox                 # command line (tools/cli.hpp); bench charts
+  xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
 )
 
 SUDO=""

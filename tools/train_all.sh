@@ -33,8 +33,8 @@ need models/hlm-encoder-moco.pt && "$FN" train encoder --method moco --data data
 
 step "WayNet, every input variant"
 for v in rgbd_mpm rgbd_mpm3 rgb rgbd rgbd3; do
-  need "models/waynet-$v.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" \
-    --encoder models/hlm-encoder.pt --out "models/waynet-$v.pt"
+  need "models/waynet-${v//_/-}.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" \
+    --encoder models/hlm-encoder.pt --out "models/waynet-${v//_/-}.pt"
 done
 
 step "manifest"

@@ -12,6 +12,14 @@ if(FEUDALNAV_BUILD_SIM)
   endforeach()
 endif()
 
+# The learning commands: teleop in a window on a virtual display; the chain on a tiny dataset.
+if(FEUDALNAV_BUILD_SIM)
+  add_test(NAME cli.teleop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/teleop.sh $<TARGET_FILE:feudalnav>)
+  set_tests_properties(cli.teleop PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+  add_test(NAME cli.learning_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/learning_chain.sh $<TARGET_FILE:feudalnav>)
+  set_tests_properties(cli.learning_chain PROPERTIES LABELS cli TIMEOUT 600)
+endif()
+
 add_test(NAME cli.usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage.sh $<TARGET_FILE:feudalnav>)
 set_tests_properties(cli.usage PROPERTIES LABELS cli TIMEOUT 60)
 

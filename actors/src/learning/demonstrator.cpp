@@ -1,5 +1,7 @@
 #include "learning/demonstrator.hpp"
 
+#include "learning/house_view.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -12,9 +14,7 @@
 #include "feudalnav/sim/follower.hpp"
 #include "feudalnav/sim/geodesic.hpp"
 #include "feudalnav/sim/navigation.hpp"
-#include "feudalnav/sim/raycast.hpp"
 #include "feudalnav/sim/renderer.hpp"
-#include "feudalnav/sim/scene_io.hpp"
 
 namespace fn::learning {
 namespace {
@@ -50,28 +50,14 @@ bool same_cell(float x0, float y0, float x1, float y1, int w, int h) {
 
 DemonstrationSummary demonstrate(const std::string& scene_spec, const std::string& dir, std::uint64_t seed,
                                  const DemonstratorConfig& c) {
-  const auto scene = sim::load_scene(scene_spec);
-  const auto& rooms = scene->rooms;
+  const HouseView house(scene_spec, c.width, c.height, c.hfov_deg);
+  const auto& rooms = house.scene->rooms;
   if (rooms.empty()) throw std::runtime_error(scene_spec + ": the demonstrator needs a generated house (one with rooms)");
-  const auto rays = std::make_shared<const sim::RayScene>(scene);
-  const sim::NavGrid grid = sim::NavGrid::build(*rays);
-  sim::CameraConfig cam;
-  cam.width = c.width, cam.height = c.height, cam.hfov_deg = float(c.hfov_deg);
-  const sim::Renderer renderer(rays, cam);
-  const int W = c.width, H = c.height;
+  const sim::NavGrid& grid = house.grid;
+  const sim::Renderer& renderer = *house.renderer;
+  const int W = c.width, H = c.height, island = house.island;
   std::mt19937_64 rng(seed);
-
-  // Start anywhere on the house's largest island (where every room is).
-  int island = 0;
-  for (int i = 1; i < grid.island_count(); ++i)
-    if (grid.island_cell_count(i) > grid.island_cell_count(island)) island = i;
-  sim::AgentState s;
-  bool found = false;
-  for (int tries = 0; tries < 1000 && !found; ++tries)
-    if (const auto p = grid.sample_navigable(rng, 1.5f); p && grid.island_of(p->x(), p->z()) == island)
-      s.position = *p, found = true;
-  if (!found) throw std::runtime_error(scene_spec + ": no navigable start on the house's largest island");
-  s.yaw = std::uniform_real_distribution<float>(-kPi, kPi)(rng);
+  sim::AgentState s = house.random_start(rng);
 
   std::vector<RoomGoal> goals;
   for (std::size_t r = 0; r < rooms.size(); ++r) {

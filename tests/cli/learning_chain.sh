@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The learning chain from the command line on a tiny dataset: collect (train
+# and held-out trajectories), cluster, train both encoders, score them and
+# calibrate alpha, train a map WayNet and a plain one, write the manifest; an
+# interrupted training resumes; bad input is refused by name.
+set -euo pipefail
+F=$1; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+small=(--width 160 --height 120 --max-actions 120)
+"$F" collect --trajectories 3 --out "$T/demos" "${small[@]}" > "$T/collect.out" 2> /dev/null
+grep -q "collect: 3 trajectories" "$T/collect.out" || { cat "$T/collect.out"; exit 1; }
+test "$(ls -d "$T"/demos/Virtual/FeudalNav/traj_train_* | wc -l)" = 3
+"$F" collect --trajectories 3 --out "$T/demos" "${small[@]}" > "$T/again" 2>&1
+grep -q "3 trajectories already recorded" "$T/again"  # kept, not recorded again
+"$F" collect --split val --trajectories 2 --out "$T/val" "${small[@]}" > /dev/null 2>&1
+"$F" cluster "$T/demos" --report "$T/clusters.md" > /dev/null 2>&1
+grep -q "all 3 houses" "$T/clusters.md"
+"$F" cluster "$T/val" > /dev/null 2>&1
+tiny=(--width 4 --input-width 32 --input-height 24 --batch 8 --threads 1)
+"$F" train encoder --data "$T/demos" --steps 20 --features 16 --groups 8 "${tiny[@]}" --out "$T/m/enc.pt" > "$T/enc.out" 2> /dev/null
+grep -q "train encoder: smog" "$T/enc.out"
+"$F" train encoder --method moco --data "$T/demos" --steps 20 --features 16 "${tiny[@]}" --out "$T/m/moco.pt" > /dev/null 2>&1
+"$F" eval-encoders "$T/m/enc.pt" "$T/m/moco.pt" --val "$T/val" --out "$T/eval" > "$T/eval.out" 2> /dev/null
+grep -q "| untrained |" "$T/eval.out" && grep -q "chosen alpha" "$T/eval.out" && test -s "$T/eval/encoder_distances.png"
+grep -q '"alpha"' "$T/m/enc.pt.json"
+"$F" train waynet --variant rgbd_mpm --data "$T/demos" --val "$T/val" --encoder "$T/m/enc.pt" --steps 20 "${tiny[@]}" \
+  --figure-dir "$T/fig" --out "$T/m/waynet-rgbd-mpm.pt" > "$T/wn.out" 2> /dev/null
+grep -q "held out" "$T/wn.out" && test -s "$T/fig/waynet-rgbd_mpm.png"
+# Interrupted at step 10 (a checkpoint exists), resumed to 20: the same weights as one run of 20.
+"$F" train waynet --variant rgb --data "$T/demos" --val "" --steps 20 "${tiny[@]}" --out "$T/m/a.pt" > /dev/null 2>&1
+"$F" train waynet --variant rgb --data "$T/demos" --val "" --steps 10 "${tiny[@]}" --out "$T/m/b.pt" > /dev/null 2>&1
+"$F" train waynet --variant rgb --data "$T/demos" --val "" --steps 20 "${tiny[@]}" --out "$T/m/b.pt" > "$T/resume" 2>&1
+grep -q "resuming from" "$T/resume"
+grep "^step 20 " "$T/m/a.pt.log" > "$T/a20"; grep "^step 20 " "$T/m/b.pt.log" > "$T/b20"; cmp "$T/a20" "$T/b20"
+"$F" manifest "$T/m" > /dev/null
+grep -q "waynet-rgbd-mpm.pt" "$T/m/MANIFEST.md"
+# Refusals name what is wrong.
+if "$F" train waynet --variant rgbd_mpm --data "$T/demos" --encoder "$T/nope.pt" --alpha 1 > /dev/null 2> "$T/err"; then exit 1; fi
+grep -q "nope.pt does not exist" "$T/err" || { cat "$T/err"; exit 1; }
+if "$F" train encoder --data "$T/val/nothing" > /dev/null 2> "$T/err"; then exit 1; fi
+grep -q "no such directory" "$T/err" || { cat "$T/err"; exit 1; }
+if "$F" train frobnicate > /dev/null 2> "$T/err"; then exit 1; fi
+grep -q "unknown subcommand 'frobnicate'" "$T/err"
+echo "learning chain: ok"
