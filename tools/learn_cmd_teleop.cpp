@@ -35,10 +35,13 @@ cv::Mat draw(const Window& w) {
   cv::line(view, {x0, 0}, {x0, o.height}, grid, 1, cv::LINE_AA);
   cv::line(view, {x1, 0}, {x1, o.height}, grid, 1, cv::LINE_AA);
   cv::line(view, {0, y0}, {o.width, y0}, grid, 1, cv::LINE_AA);
+  for (const auto& m : s.pending_landmarks())
+    cv::drawMarker(view, {int(m.x), int(m.y)}, {0, 220, 255}, cv::MARKER_STAR, 18, 2, cv::LINE_AA);
   const auto& t = s.trajectory();
   char status[200];
-  std::snprintf(status, sizeof status, "frames %zu  actions %zu (%d left)  landmarks %zu%s", t.frames.size(), t.actions.size(),
-                s.actions_left(), t.landmarks.size(), s.finished() ? "  FINISHED: q to save and quit" : "");
+  std::snprintf(status, sizeof status, "frames %zu  actions %zu (%d left)  landmarks %zu (+%zu on this view)%s", t.frames.size(),
+                t.actions.size(), s.actions_left(), t.landmarks.size(), s.pending_landmarks().size(),
+                s.finished() ? "  FINISHED: q to save and quit" : "");
   cv::putText(canvas, status, {8, o.height + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {230, 230, 230}, 1, cv::LINE_AA);
   cv::putText(canvas, "left click: go there   right click: landmark   s: stop   u: undo   q: save and quit   " + w.last,
               {8, o.height + 44}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {170, 200, 255}, 1, cv::LINE_AA);

@@ -24,6 +24,8 @@ class TeleopSession {
 
   const sim::RgbdFrame& observation() const { return obs_; }
   const LavnTrajectory& trajectory() const { return t_; }
+  /// Landmarks marked on the current frame (recorded with the next click).
+  const std::vector<LavnLandmark>& pending_landmarks() const { return pending_; }
   int width() const { return width_; }
   int height() const { return height_; }
   int actions_left() const { return max_actions_ - int(t_.actions.size()); }
