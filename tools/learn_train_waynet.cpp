@@ -68,6 +68,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
   add_train_options(*app, run, "");
   return cli::run("train waynet", *app, argv, [&] {
     spec.check();
+    nets::set_torch_threads(std::max(1, run.threads));  // before the maps' encoder passes, too
     if (run.out.empty()) {  // models/waynet-rgbd-mpm.pt for rgbd_mpm: the graphs' names
       std::string name = spec.variant;
       std::replace(name.begin(), name.end(), '_', '-');
