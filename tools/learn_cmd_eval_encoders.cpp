@@ -97,7 +97,7 @@ int run_eval_encoders(const std::vector<std::string>& argv) {
     // Alpha: match the keypoint clusters' count per trajectory.
     learning::ClusterConfig cc;
     cc.psi = psi;
-    double keypoint_clusters = 0;
+    double keypoint_clusters = 0, alpha_found = -1;
     int clustered = 0;
     for (const auto& t : any.trajectories)
       if (std::filesystem::exists(t.directory + "/clusters.json"))
@@ -128,8 +128,15 @@ int run_eval_encoders(const std::vector<std::string>& argv) {
       std::printf("chosen alpha %.2f: %.1f clusters per trajectory against %.1f keypoint clusters\n", best_alpha, best_count,
                   keypoint_clusters);
       j["alpha"] = {{"model", models[0]}, {"alpha", best_alpha}, {"mpm_clusters", best_count}, {"keypoint_clusters", keypoint_clusters}, {"psi", psi}};
-      // The model's record carries its alpha, where `train waynet` and the manifest read it.
-      const std::string record_file = models[0] + ".json";
+      alpha_found = best_alpha;
+      std::printf("alpha %.2f goes into %s.json\n", best_alpha, models[0].c_str());
+    } else {
+      std::printf("no clusters.json under %s: run `feudalnav cluster %s` to calibrate alpha\n", val.c_str(), val.c_str());
+    }
+    // Each model's record carries its score (and the first its alpha), where `train waynet` and
+    // the manifest read them.
+    for (std::size_t k = 0; k < models.size(); ++k) {
+      const std::string record_file = models[k] + ".json";
       nlohmann::json record = nlohmann::json::object();
       if (std::ifstream in(record_file); in) {
         try {
@@ -138,14 +145,11 @@ int run_eval_encoders(const std::vector<std::string>& argv) {
           throw std::runtime_error(record_file + ": not valid JSON (" + e.what() + ")");
         }
       }
-      record["alpha"] = best_alpha;
-      record["alpha_calibration"] = j["alpha"];
       record["spearman_val"] = j["spearman"];
+      record["spearman_val_model"] = names[k];
+      if (k == 0 && alpha_found >= 0) record["alpha"] = alpha_found, record["alpha_calibration"] = j["alpha"];
       std::ofstream(record_file + ".tmp") << record.dump(2) << "\n";
       std::filesystem::rename(record_file + ".tmp", record_file);
-      std::printf("wrote alpha %.2f into %s\n", best_alpha, record_file.c_str());
-    } else {
-      std::printf("no clusters.json under %s: run `feudalnav cluster %s` to calibrate alpha\n", val.c_str(), val.c_str());
     }
     std::ofstream(out + "/encoders.json") << j.dump(2) << "\n";
     std::printf("wrote %s/encoders.json and %s/encoder_distances.png\n", out.c_str(), out.c_str());

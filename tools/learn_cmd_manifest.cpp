@@ -20,11 +20,20 @@ std::string score_of(const nlohmann::json& r) {
                   r["val"]["click_error_mean_px"].get<double>(), r["val"]["click_error_median_px"].get<double>(),
                   100 * r["val"]["same_cell"].get<double>());
   else if (r.contains("spearman_val")) {
-    std::string out = "Spearman vs geodesic (held out):";
-    for (const auto& [name, v] : r["spearman_val"].items()) {
-      std::snprintf(s, sizeof s, " %s %.3f", name.c_str(), v["mean"].get<double>());
+    const std::string self = r.value("spearman_val_model", std::string());
+    std::string out = "held-out Spearman vs geodesic distance";
+    if (r["spearman_val"].contains(self)) {
+      std::snprintf(s, sizeof s, " %.3f", r["spearman_val"][self]["mean"].get<double>());
       out += s;
     }
+    out += " (";
+    bool first = true;
+    for (const auto& [name, v] : r["spearman_val"].items()) {
+      if (name == self) continue;
+      std::snprintf(s, sizeof s, "%s%s %.3f", first ? "" : ", ", name.c_str(), v["mean"].get<double>());
+      out += s, first = false;
+    }
+    out += ")";
     if (r.contains("alpha")) std::snprintf(s, sizeof s, "; alpha %.2f", r["alpha"].get<double>()), out += s;
     return out;
   } else if (r.contains("val_accuracy"))
