@@ -53,7 +53,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
   std::string data = "data/demos", val = "data/demos-val", encoder = "models/hlm-encoder.pt", figure_dir = "docs/learning";
   double alpha = -1;
   int figure_frames = 8;
-  run.options.steps = 4000, run.options.batch = 32, run.options.learning_rate = 1e-3;
+  run.options.steps = 3000, run.options.batch = 32, run.options.learning_rate = 1e-3;
   auto app = cli::make_app("train waynet", "Trains WayNet on the demonstrations' clicks for one input variant.");
   app->add_option("--variant", spec.variant, "rgb, rgbd, rgbd3, rgbd_mpm or rgbd_mpm3")
       ->capture_default_str()->check(CLI::IsMember(nets::variant_names()));

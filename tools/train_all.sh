@@ -27,13 +27,13 @@ mkdir -p docs/learning
 "$FN" cluster data/demos-val --report docs/learning/clusters-val.md
 
 step "encoders"
-need models/hlm-encoder.pt && "$FN" train encoder --method smog --data data/demos --seed "$SEED" --out models/hlm-encoder.pt
-need models/hlm-encoder-moco.pt && "$FN" train encoder --method moco --data data/demos --seed "$SEED" --out models/hlm-encoder-moco.pt
+need models/hlm-encoder.pt && "$FN" train encoder --method smog --data data/demos --seed "$SEED" --threads 2 --out models/hlm-encoder.pt
+need models/hlm-encoder-moco.pt && "$FN" train encoder --method moco --data data/demos --seed "$SEED" --threads 1 --out models/hlm-encoder-moco.pt
 "$FN" eval-encoders models/hlm-encoder.pt models/hlm-encoder-moco.pt --val data/demos-val --seed "$SEED" --out docs/learning
 
 step "WayNet, every input variant"
 for v in rgbd_mpm rgbd_mpm3 rgb rgbd rgbd3; do
-  need "models/waynet-${v//_/-}.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" \
+  need "models/waynet-${v//_/-}.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" --steps 3000 --threads 1 \
     --encoder models/hlm-encoder.pt --out "models/waynet-${v//_/-}.pt"
 done
 
