@@ -64,8 +64,8 @@ std::string write_published_sample(const std::string& root, int frames) {
     cv::Mat depth(48, 64, CV_8UC1, cv::Scalar(51 * (i % 5)));  // 51 / 255 * 10 m = 2 m steps
     cv::imwrite(dir + "/rgb_" + name + ".jpg", rgb);
     cv::imwrite(dir + "/depth_" + name + ".jpg", depth);
-    j["node" + std::to_string(i)] = {{"img_path", "/home/someone/lavn/traj_Copemish/rgb_" + std::string(name) + ".jpg"},
-                                     {"depth_path", "/home/someone/lavn/traj_Copemish/depth_" + std::string(name) + ".jpg"},
+    j["node" + std::to_string(i)] = {{"img_path", "/datasets/lavn-authors/traj_Copemish/rgb_" + std::string(name) + ".jpg"},
+                                     {"depth_path", "/datasets/lavn-authors/traj_Copemish/depth_" + std::string(name) + ".jpg"},
                                      {"location", {0.25 * i, 0.0, -1.0}},
                                      {"orientation", 0.1 * i},
                                      {"click_point", {32, 20}},
