@@ -35,7 +35,11 @@ int run_train(const std::vector<std::string>& argv) {
   }
   const auto it = subcommands().find(argv[0]);
   if (it == subcommands().end()) {
-    std::cerr << "train: unknown subcommand '" << argv[0] << "'\n" << usage();
+    std::string names, got;
+    for (const auto& [name, e] : subcommands()) names += (names.empty() ? "" : ", ") + name;
+    for (const auto& a : argv) got += " " + a;
+    std::cerr << "feudalnav train: unknown subcommand '" << argv[0] << "' (one of " << names << "); got:" << got << "\n"
+              << usage();
     return 2;
   }
   return it->second.run({argv.begin() + 1, argv.end()});
