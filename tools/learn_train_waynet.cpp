@@ -50,6 +50,8 @@ int run_train_waynet(const std::vector<std::string>& argv) {
   run.argv.insert(run.argv.end(), argv.begin(), argv.end());
   nets::NetSpec spec;
   spec.kind = "waynet", spec.variant = "rgbd_mpm", spec.width = 16, spec.input_width = 96, spec.input_height = 72;
+  spec.bins_x = 16, spec.bins_y = 12;
+  std::string head = "heatmap";
   std::string data = "data/demos", val = "data/demos-val", encoder = "models/hlm-encoder.pt", figure_dir = "docs/learning";
   double alpha = -1;
   int figure_frames = 8;
@@ -61,12 +63,17 @@ int run_train_waynet(const std::vector<std::string>& argv) {
   app->add_option("--val", val, "held-out dataset root to score on ('' = none)")->capture_default_str();
   app->add_option("--encoder", encoder, "the high-level manager's encoder (map variants)")->capture_default_str();
   cli::number(*app, "--alpha", alpha, "memory proxy map alpha (default: the encoder's calibrated alpha, ENCODER.json)");
+  app->add_option("--head", head, "heatmap (a mode over bins) or regress (the paper's regression, MSE)")
+      ->capture_default_str()->check(CLI::IsMember({"heatmap", "regress"}));
+  cli::integer(*app, "--bins-x", spec.bins_x, "heatmap bins across the image")->capture_default_str();
+  cli::integer(*app, "--bins-y", spec.bins_y, "heatmap bins down the image")->capture_default_str();
   cli::integer(*app, "--width", spec.width, "ResNet-18 first-stage channels")->capture_default_str();
   cli::integer(*app, "--input-width", spec.input_width, "input width, pixels")->capture_default_str();
   cli::integer(*app, "--input-height", spec.input_height, "input height, pixels")->capture_default_str();
   app->add_option("--figure-dir", figure_dir, "where the held-out figure goes (waynet-VARIANT.png)")->capture_default_str();
   add_train_options(*app, run, "");
   return cli::run("train waynet", *app, argv, [&] {
+    if (head == "regress") spec.bins_x = spec.bins_y = 0;
     spec.check();
     nets::set_torch_threads(std::max(1, run.threads));  // before the maps' encoder passes, too
     if (run.out.empty()) {  // models/waynet-rgbd-mpm.pt for rgbd_mpm: the graphs' names
@@ -103,7 +110,8 @@ int run_train_waynet(const std::vector<std::string>& argv) {
                              {"frames", set.size()},
                              {"final_loss", loss},
                              {"samples_per_second", run.options.steps * double(run.options.batch) / std::max(1e-9, seconds)},
-                             {"spec", {{"width", spec.width}, {"input", {spec.input_width, spec.input_height}}}}};
+                             {"spec", {{"width", spec.width}, {"input", {spec.input_width, spec.input_height}}, {"head", head},
+                                       {"bins", {spec.bins_x, spec.bins_y}}}}};
     if (maps) record["encoder"] = encoder, record["alpha"] = alpha;
     std::printf("train waynet: %s -> %s, final loss %.5f, %.0f s\n", spec.variant.c_str(), run.out.c_str(), loss, seconds);
     if (!val.empty()) {

@@ -39,14 +39,21 @@ std::string validate_goal_match(const void* sample) {
   if (!(m->confidence >= 0.0f && m->confidence <= 1.0f)) return "confidence outside [0, 1]";
   if (!std::isfinite(m->x) || !std::isfinite(m->y) || !(m->depth >= 0.0f) || !std::isfinite(m->depth))
     return "non-finite or negative match pixel or depth";
+  if (!std::isfinite(m->goal_forward) || !std::isfinite(m->goal_right) || !std::isfinite(m->aim_x) ||
+      !std::isfinite(m->aim_y))
+    return "non-finite goal position or aim pixel";
+  if (m->located && !m->seen) return "goal located but not seen";
   return "";
 }
 
 std::string summarize_goal_match(const void* sample) {
   const auto* m = static_cast<const fn_GoalMatch*>(sample);
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "confidence %.2f%s, %u inliers at (%.0f, %.0f), depth %.2f m", m->confidence,
-                m->seen ? " (seen)" : "", m->inliers, m->x, m->y, m->depth);
+  char buf[200];
+  int n = std::snprintf(buf, sizeof buf, "confidence %.2f%s, %u inliers at (%.0f, %.0f), depth %.2f m", m->confidence,
+                        m->seen ? " (seen)" : "", m->inliers, m->x, m->y, m->depth);
+  if (m->located && n > 0 && std::size_t(n) < sizeof buf)
+    std::snprintf(buf + n, sizeof buf - std::size_t(n), "; goal %.2f m ahead, %.2f m right", m->goal_forward,
+                  m->goal_right);
   return buf;
 }
 

@@ -5,9 +5,9 @@ name: feudal_depth_twin
 max_ticks: 510
 actors:
   sim:     {type: ImageGoalSim, params: {episodes: data/episodes/test-14}}
-  matcher: {type: GoalMatcher, params: {detector: orb, beta: 0.71}}
+  matcher: {type: GoalMatcher, params: {detector: orb, beta: 0.71, locate: true}}
   mlm:     {type: DepthWaypoint, clock: {every: 2}}
-  worker:  {type: Worker, params: {epsilon: 0.1}}
+  worker:  {type: Worker, params: {epsilon: 0.1, stop_rule: position}}
   judge:   {type: ImageGoalJudge}
 connect:
   - sim.rgb -> [matcher.rgb, worker.rgb]

@@ -12,6 +12,7 @@
 #include "agent/worker_grid.hpp"
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
+#include "vision/goal_position.hpp"
 #include "vision/keypoints.hpp"
 #include "agent_test_support.hpp"
 #include "feudalnav/sim/agent.hpp"
@@ -64,6 +65,13 @@ TEST(GoalOverride, OnlyAFreshSeenMatchReplacesTheWaypoint) {
   EXPECT_EQ(w.x, 12);
   EXPECT_EQ(w.y, 34);
   EXPECT_EQ(w.source, 1);
+  // A located goal: the pixel aimed at its position, not the keypoints' mean (what it looks at).
+  m.located = true;
+  m.aim_x = 500;
+  m.aim_y = 240;
+  ASSERT_TRUE(goal_override(&m, 7, w));
+  EXPECT_EQ(w.x, 500);
+  EXPECT_EQ(w.y, 240);
 }
 
 Eigen::VectorXf feature(std::initializer_list<float> v) {
@@ -264,6 +272,58 @@ TEST(KeypointMatching, TheGoalMatchersConfidenceIsHighForTheGoalViewAndLowFacing
     EXPECT_GT(turned, behind) << "detector " << int(d);
     EXPECT_LT(behind, 0.5f) << "detector " << int(d);
   }
+}
+
+TEST(GoalPosition, PnPFromTheMatchesFindsWhereTheGoalViewWasTaken) {
+  HouseViews h;
+  fn::vision::KeypointMatcher m(fn::vision::Detector::Orb, 1000, 0.8);
+  // The goal view looks down the deepest direction from the episode's start, as NRNS goal views
+  // look along a path.
+  fn::sim::Pose goal = h.start;
+  float deepest = 0;
+  for (int k = 0; k < 24; ++k) {
+    fn::sim::Pose p = h.start;
+    p.yaw += float(k) * float(M_PI) / 12;
+    std::vector<float> d;
+    h.view(p, &d);
+    const float centre = d[std::size_t(h.kH / 2) * h.kW + h.kW / 2];
+    if (std::isfinite(centre) && centre > deepest) deepest = centre, goal = p;
+  }
+  ASSERT_GT(deepest, 2.0f) << "no open view from the test start";
+  const cv::Mat goal_image = h.view(goal);
+  const auto camera = fn::vision::Pinhole::from_hfov(h.kW, h.kH, h.camera.hfov_deg);
+  // The agent stands ahead of the goal pose (so it sees part of what the goal image shows), off to
+  // one side, turned: the goal camera is behind it.
+  for (const auto& [ahead, left, turn] : std::vector<std::array<float, 3>>{{0.5f, 0.0f, 0.0f}, {0.5f, 0.25f, 0.17f}}) {
+    fn::sim::Pose obs = goal;
+    const Eigen::Vector3f fwd(-std::sin(goal.yaw), 0, -std::cos(goal.yaw)), right(std::cos(goal.yaw), 0, -std::sin(goal.yaw));
+    obs.position += fwd * ahead - right * left;
+    obs.yaw += turn;
+    std::vector<float> depth;
+    const cv::Mat view = h.view(obs, &depth);
+    const cv::Mat z(h.kH, h.kW, CV_32FC1, depth.data());
+    const auto r = m.match(m.detect(goal_image), m.detect(view), fn::vision::Geometry::Fundamental);
+    ASSERT_GE(r.inliers, 20) << "too few matches to test the estimate";
+    const auto g = fn::vision::estimate_goal_position(r.points, r.query_points, z, camera, 12);
+    ASSERT_TRUE(g.has_value());
+    // The truth in the agent's frame.
+    const Eigen::Vector3f delta = goal.position - obs.position;
+    const Eigen::Vector3f of(-std::sin(obs.yaw), 0, -std::cos(obs.yaw)), orr(std::cos(obs.yaw), 0, -std::sin(obs.yaw));
+    EXPECT_NEAR(g->forward, delta.dot(of), 0.12) << "case ahead " << ahead << " left " << left;
+    EXPECT_NEAR(g->right, delta.dot(orr), 0.12) << "case ahead " << ahead << " left " << left;
+  }
+  // Matches whose pairs are shuffled agree on no pose.
+  const auto r = m.match(m.detect(goal_image), m.detect(goal_image), fn::vision::Geometry::Fundamental);
+  std::vector<float> depth;
+  h.view(goal, &depth);
+  const cv::Mat z(h.kH, h.kW, CV_32FC1, depth.data());
+  std::vector<cv::Point2f> shuffled = r.query_points;
+  std::reverse(shuffled.begin(), shuffled.end());
+  EXPECT_FALSE(fn::vision::estimate_goal_position(r.points, shuffled, z, camera, 12).has_value());
+  // The goal view itself: the goal is where the agent stands.
+  const auto here = fn::vision::estimate_goal_position(r.points, r.query_points, z, camera, 12);
+  ASSERT_TRUE(here.has_value());
+  EXPECT_LT(here->distance(), 0.05);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The worker as an actor, driven by scripted inputs: the grid's action pairs
 // span ticks, a new waypoint replaces what is left of a plan, the stop rule
-// needs both a seen goal and a near depth, epsilon randomises, and the
+// needs both a seen goal and a near depth (or, by position, a located goal
+// within the radius), epsilon randomises, and the
 // bottom-middle cell turns.
 #include <gtest/gtest.h>
 
@@ -41,6 +42,7 @@ class ScriptedGoal : public Actor {
  public:
   Param<int> seen_from{this, "seen_from", 1000, "tick"};
   Param<double> depth{this, "depth", 0.8, "metres"};
+  Param<double> ahead{this, "ahead", -1, "located goal metres ahead (< 0: not located)"};
   Output<fn_GoalMatch> match{this, "match"};
   void fire(FireContext& ctx) override {
     auto m = match.make();
@@ -48,6 +50,8 @@ class ScriptedGoal : public Actor {
     m->confidence = m->seen ? 0.9f : 0.1f;
     m->inliers = m->seen ? 100 : 2;
     m->x = 80, m->y = 30, m->depth = float(*depth);
+    m->located = m->seen && *ahead >= 0;
+    if (m->located) m->goal_forward = float(*ahead), m->goal_right = 0.1f, m->aim_x = 80, m->aim_y = 60;
     match.write(m);
   }
 };
@@ -110,6 +114,23 @@ TEST(Worker, StopsOnlyWhenTheGoalIsSeenAndNear) {
   EXPECT_EQ(actions("{epsilon: 0}", "{x: 80, y: 30}", "{seen_from: 5, depth: 1.5}"), "FFFFFFFFFFFF");
   EXPECT_EQ(actions("{epsilon: 0, stop_distance: 2}", "{x: 80, y: 30}", "{seen_from: 5, depth: 1.5}"), "FFFFFS");
   EXPECT_EQ(actions("{epsilon: 0}", "{x: 80, y: 30}", "{seen_from: 5, depth: 0}"), "FFFFFFFFFFFF");  // unknown depth
+}
+
+TEST(Worker, ThePositionRuleStopsOnlyWithinTheRadiusOfTheLocatedGoal) {
+  const std::string rule = "{epsilon: 0, stop_rule: position, stop_radius: 0.5}";
+  EXPECT_EQ(actions(rule, "{x: 80, y: 30}", "{seen_from: 5, depth: 3, ahead: 0.3}"), "FFFFFS");
+  EXPECT_EQ(actions(rule, "{x: 80, y: 30}", "{seen_from: 5, depth: 0.5, ahead: 0.6}"), "FFFFFFFFFFFF");
+  EXPECT_EQ(actions(rule, "{x: 80, y: 30}", "{seen_from: 5, depth: 0.5}"), "FFFFFFFFFFFF");  // seen, not located
+}
+
+TEST(Worker, AnUnknownStopRuleIsRefusedByName) {
+  try {
+    actions("{stop_rule: nearby}");
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("stop_rule must be 'depth' or 'position', not 'nearby'"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Worker, EpsilonOneActsAtRandomAndTheBottomMiddleCellTurns) {

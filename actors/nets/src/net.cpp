@@ -57,6 +57,10 @@ void NetSpec::check() const {
                                 std::to_string(input_height));
   if (outputs < 1 || outputs > 4096) throw std::invalid_argument("outputs must be in [1, 4096], got " + std::to_string(outputs));
   if (kind == "waynet" && outputs != 2) throw std::invalid_argument("a WayNet has 2 outputs (the click pixel)");
+  if (bins_x < 0 || bins_y < 0 || (bins_x > 0) != (bins_y > 0) || bins_x * bins_y > 4096)
+    throw std::invalid_argument("heatmap bins must both be positive (at most 4096 in all) or both 0, got " +
+                                std::to_string(bins_x) + "x" + std::to_string(bins_y));
+  if (heatmap() && kind != "waynet") throw std::invalid_argument("only a WayNet has a heatmap head");
 }
 
 Net::Net(const NetSpec& spec, std::uint64_t seed) : spec_(spec) {
@@ -79,6 +83,8 @@ void Net::save(const std::string& path) const {
   archive.write("feudalnav.input_height", c10::IValue(std::int64_t(spec_.input_height)));
   archive.write("feudalnav.input_width", c10::IValue(std::int64_t(spec_.input_width)));
   archive.write("feudalnav.outputs", c10::IValue(std::int64_t(spec_.outputs)));
+  archive.write("feudalnav.bins_x", c10::IValue(std::int64_t(spec_.bins_x)));
+  archive.write("feudalnav.bins_y", c10::IValue(std::int64_t(spec_.bins_y)));
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
   std::filesystem::rename(tmp, path);
@@ -113,6 +119,9 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
   spec.input_height = number("feudalnav.input_height");
   spec.input_width = number("feudalnav.input_width");
   spec.outputs = number("feudalnav.outputs");
+  c10::IValue bins;  // absent in regression WayNets made before the heatmap head
+  if (archive.try_read("feudalnav.bins_x", bins) && bins.isInt()) spec.bins_x = int(bins.toInt());
+  if (archive.try_read("feudalnav.bins_y", bins) && bins.isInt()) spec.bins_y = int(bins.toInt());
   try {
     spec.check();
   } catch (const std::exception& e) {

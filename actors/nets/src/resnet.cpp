@@ -34,7 +34,7 @@ ResNet18Impl::ResNet18Impl(const NetSpec& spec) {
     in = out;
   }
   stages = register_module("stages", s);
-  head = register_module("head", nn::Linear(in, spec.outputs));
+  head = register_module("head", nn::Linear(in, spec.head_size()));
 }
 
 namespace {
@@ -57,6 +57,27 @@ torch::Tensor ResNet18Impl::forward_per_sample_exact(const torch::Tensor& x) {
   std::vector<torch::Tensor> rows;
   for (long i = 0; i < f.size(0); ++i) rows.push_back(head(f.narrow(0, i, 1)));
   return torch::cat(rows, 0);
+}
+
+torch::Tensor heatmap_click(const torch::Tensor& logits, const NetSpec& spec) {
+  const torch::Tensor p = torch::softmax(logits.detach().to(torch::kFloat), 1).contiguous();
+  const long n = p.size(0), bx = spec.bins_x, by = spec.bins_y;
+  torch::Tensor out = torch::empty({n, 2});
+  const float* pp = p.data_ptr<float>();
+  for (long i = 0; i < n; ++i) {
+    const float* row = pp + i * bx * by;
+    const long best = long(std::max_element(row, row + bx * by) - row);  // first maximum: deterministic
+    const long cx = best % bx, cy = best / bx;
+    double sum = 0, sx = 0, sy = 0;
+    for (long y = std::max(0L, cy - 1); y <= std::min(by - 1, cy + 1); ++y)
+      for (long x = std::max(0L, cx - 1); x <= std::min(bx - 1, cx + 1); ++x) {
+        const double w = row[y * bx + x];
+        sum += w, sx += w * (double(x) + 0.5), sy += w * (double(y) + 0.5);
+      }
+    out[i][0] = float(sx / sum / double(bx));
+    out[i][1] = float(sy / sum / double(by));
+  }
+  return out;
 }
 
 }  // namespace fn::nets

@@ -32,13 +32,20 @@ struct ResNet18Impl : torch::nn::Module {
 };
 TORCH_MODULE(ResNet18);
 
+/// A heatmap head's click: the most likely bin, moved to the probability-
+/// weighted mean of the bins in its 3 x 3 neighbourhood, as fractions of the
+/// image (bin centres at (i + 0.5) / bins). `logits` is batch x (bins_x * bins_y), row-major.
+torch::Tensor heatmap_click(const torch::Tensor& logits, const NetSpec& spec);
+
 struct Net::Impl {
   explicit Impl(const NetSpec& spec) : model(spec) {}
   ResNet18 model;
-  /// What forward() returns for this kind: sigmoid for WayNet; for an encoder
+  /// What forward() returns for this kind: for WayNet the click as fractions
+  /// of the image (sigmoid of a regression; a heatmap's mode); for an encoder
   /// the features scaled to length sqrt(D), so that the MSE of two is 2 - 2 cos.
   torch::Tensor outputs(const torch::Tensor& x, const NetSpec& spec, bool exact = false) {
     torch::Tensor y = exact ? model->forward_per_sample_exact(x) : model->forward(x);
+    if (spec.heatmap()) return heatmap_click(y, spec);
     if (spec.kind == "waynet") return torch::sigmoid(y);
     return torch::nn::functional::normalize(y, torch::nn::functional::NormalizeFuncOptions().dim(1)) *
            std::sqrt(double(spec.outputs));

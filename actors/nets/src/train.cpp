@@ -143,6 +143,21 @@ class MomentumEncoder {
 
 }  // namespace
 
+// Cross-entropy against a Gaussian over the bins around each click (sigma
+// 0.75 bin): neighbouring bins share the credit, so a click on a bin's edge
+// does not teach that the bin next to it is wrong.
+static torch::Tensor heatmap_loss(const torch::Tensor& logits, const torch::Tensor& clicks, const NetSpec& s) {
+  const long n = clicks.size(0), bx = s.bins_x, by = s.bins_y;
+  const torch::Tensor xs = (torch::arange(bx, torch::kFloat) + 0.5) / double(bx);  // bin centres, fractions
+  const torch::Tensor ys = (torch::arange(by, torch::kFloat) + 0.5) / double(by);
+  const double sigma_x = 0.75 / double(bx), sigma_y = 0.75 / double(by);
+  const torch::Tensor dx = (xs.view({1, 1, bx}) - clicks.select(1, 0).view({n, 1, 1})) / sigma_x;
+  const torch::Tensor dy = (ys.view({1, by, 1}) - clicks.select(1, 1).view({n, 1, 1})) / sigma_y;
+  torch::Tensor q = torch::exp(-0.5 * (dx * dx + dy * dy)).view({n, bx * by});
+  q = q / q.sum(1, true);
+  return -(q * torch::log_softmax(logits, 1)).sum(1).mean();
+}
+
 std::mt19937_64 step_generator(std::uint64_t seed, int step) {
   std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(step), 0x9e3779b9u};
   return std::mt19937_64(seq);
@@ -160,6 +175,7 @@ double train_waynet(Net& net, int count, const BatchFill& fill, const std::vecto
     torch::Tensor y = torch::empty({long(batch.size()), 2});
     for (std::size_t i = 0; i < batch.size(); ++i)
       for (int k = 0; k < 2; ++k) y[long(i)][k] = targets[std::size_t(batch[i]) * 2 + std::size_t(k)];
+    if (s.heatmap()) return heatmap_loss(net.impl().model->forward(batch_of(fill, batch, s)), y, s);
     return torch::mse_loss(net.impl().outputs(batch_of(fill, batch, s), s), y);
   });
 }

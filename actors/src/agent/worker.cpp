@@ -10,8 +10,11 @@
 // With probability epsilon the tick's action is a random one. The bottom-
 // middle cell means "no action": since the next observation, and hence the
 // next waypoint, would be the same, the worker spends the tick on a random
-// turn instead (docs/AGENT.md). Stop: the matcher sees the goal (confidence >
-// beta) and the depth at the matched centre is <= stop_distance.
+// turn instead (docs/AGENT.md). Stop (`stop_rule`): "depth", the paper's, when
+// the matcher sees the goal (confidence > beta) and the depth at the matched
+// centre is <= stop_distance; "position" when the matcher located the goal
+// camera (GoalMatcher.locate) within stop_radius.
+#include <cmath>
 #include <random>
 
 #include "agent/worker_grid.hpp"
@@ -30,6 +33,11 @@ class Worker : public Actor {
   Param<double> epsilon{this, "epsilon", 0.1, "probability of a random action", Range{0, 1}};
   Param<double> stop_distance{this, "stop_distance", 1.0, "stop when the seen goal's depth is at most this, metres",
                               Range{0, 100}};
+  Param<std::string> stop_rule{this, "stop_rule", "depth",
+                               "depth: the paper's (seen, depth at the match <= stop_distance); position: the "
+                               "located goal within stop_radius"};
+  Param<double> stop_radius{this, "stop_radius", 0.5, "stop_rule position: metres from the located goal",
+                            Range{0, 100}};
   Param<int> crop{this, "crop", 48, "half-size of the crop around a waypoint, pixels", Range{4, 1024}};
   Param<std::string> detector{this, "detector", "orb", "keypoint detector for re-finding the waypoint: orb, akaze, sift"};
   Param<int> max_features{this, "max_features", 500, "keypoints per observation when re-finding", Range{16, 20000}};
@@ -44,6 +52,8 @@ class Worker : public Actor {
   bool is_agent() const override { return true; }
 
   void configure(Resources&) override {
+    if (*stop_rule != "depth" && *stop_rule != "position")
+      throw std::runtime_error(name() + ": stop_rule must be 'depth' or 'position', not '" + *stop_rule + "'");
     matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, 0.8);
   }
   void reset(const EpisodeInfo&) override {
@@ -61,7 +71,7 @@ class Worker : public Actor {
     const std::uint8_t random_turn = std::uint8_t(2 + std::uniform_int_distribution<int>(0, 1)(ctx.rng()));
 
     const auto g = goal.latest();
-    if (g && g->stamp.tick == ctx.tick() && g->seen && g->depth > 0 && g->depth <= *stop_distance) {
+    if (g && g->stamp.tick == ctx.tick() && should_stop(*g)) {
       emit(kStop);
       return;
     }
@@ -89,6 +99,11 @@ class Worker : public Actor {
   }
 
  private:
+  bool should_stop(const fn_GoalMatch& g) const {
+    if (*stop_rule == "position")
+      return g.located && std::hypot(double(g.goal_forward), double(g.goal_right)) <= *stop_radius;
+    return g.seen && g.depth > 0 && g.depth <= *stop_distance;
+  }
   void emit(std::uint8_t code) {
     auto a = action.make();
     a->code = code;

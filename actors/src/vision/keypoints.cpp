@@ -93,6 +93,7 @@ MatchResult KeypointMatcher::match(const Features& query, const Features& train,
   for (std::size_t i = 0; i < b.size(); ++i)
     if (inlier[i]) {
       r.points.push_back(b[i]);
+      r.query_points.push_back(a[i]);
       r.mean += b[i];
     }
   r.inliers = int(r.points.size());

@@ -32,6 +32,7 @@ struct MatchResult {
   int tentative = 0;                ///< matches that passed the ratio test
   int inliers = 0;                  ///< of those, consistent with one RANSAC model
   std::vector<cv::Point2f> points;  ///< inlier keypoints in the *train* image
+  std::vector<cv::Point2f> query_points;  ///< their matches in the *query* image, index for index
   cv::Point2f mean{0, 0};           ///< their mean (valid when inliers > 0)
 };
 

@@ -1,8 +1,11 @@
 // The project's learned networks behind a plain C++ interface (no libtorch
 // in this header): a ResNet-18 whose first layer takes a variant's channels
-// and whose head regresses a few numbers. The same network serves as the
+// and whose head gives a few numbers. The same network serves as the
 // mid-level manager's WayNet (2 outputs: the click pixel, as fractions of the
-// image) and as the high-level manager's encoder (D outputs: features).
+// image) and as the high-level manager's encoder (D outputs: features). A
+// WayNet's head either regresses the pixel or scores a grid of bins over the
+// image (a heatmap); the heatmap's click is its most likely bin, refined by the
+// probabilities around it: a mode, where regression gives the mean of clicks.
 //
 // A model file is a libtorch archive holding the weights and the NetSpec, so
 // that a graph names only the file and the file says what it is.
@@ -23,6 +26,11 @@ struct NetSpec {
   int input_height = 96;          ///< input image size the network expects, pixels
   int input_width = 128;
   int outputs = 2;                ///< 2 for WayNet; feature dimension for an encoder
+  int bins_x = 0;                 ///< WayNet heatmap head: bins across and down the image (0 = regression)
+  int bins_y = 0;
+  bool heatmap() const { return bins_x > 0; }
+  /// Raw head size: outputs, or bins_x * bins_y for a heatmap.
+  int head_size() const { return heatmap() ? bins_x * bins_y : outputs; }
   /// Channels of the input: rgb 3, rgbd 4, rgbd3 12, rgbd_mpm 7, rgbd_mpm3 21.
   int input_channels() const;
   /// Throws std::invalid_argument with what is wrong.
