@@ -9,6 +9,7 @@
 
 #include "agent/memory_proxy_map.hpp"
 #include "agent/net_input.hpp"
+#include "agent/worker_grid.hpp"
 #include "agent_test_support.hpp"
 #include "feudalnav/framework/core_gate.hpp"
 #include "feudalnav/framework/graph.hpp"
@@ -75,7 +76,7 @@ const Demonstrations& demonstrations() {
 }
 
 struct TrainedModels {
-  std::string dir, encoder;
+  std::string dir, encoder, bc;
   std::map<std::string, std::string> waynet;  // variant -> file
   std::map<std::string, std::pair<double, double>> losses;  // model -> (first, last) reported loss
 };
@@ -140,6 +141,32 @@ const TrainedModels& models() {
       t.waynet[variant] = t.dir + "/waynet-" + variant + ".pt";
       net.save(t.waynet[variant]);
     }
+    // The behaviour-cloning baseline on the same clicks, as the grid's choices, in windows of 8 along each path.
+    nets::NetSpec bs;
+    bs.kind = "bc", bs.variant = "rgbd", bs.width = 4, bs.input_height = kNetH, bs.input_width = kNetW;
+    bs.outputs = fn::agent::kGridChoices, bs.hidden = 16;
+    std::vector<float> rgbd;
+    std::vector<int> labels, starts;
+    for (int i = 0; i < n; ++i) {
+      fn::agent::append_frame(*d.rgb[std::size_t(i)], d.depth[std::size_t(i)].get(), nullptr, 4, kNetW, kNetH, rgbd);
+      labels.push_back(fn::agent::grid_choice(d.clicks[2 * std::size_t(i)], d.clicks[2 * std::size_t(i) + 1], 1, 1));
+    }
+    for (std::size_t p = 0; p < d.first_of_path.size(); ++p) {
+      const int end = p + 1 < d.first_of_path.size() ? d.first_of_path[p + 1] : n;
+      for (int s0 = d.first_of_path[p]; s0 + 8 <= end; ++s0) starts.push_back(s0);
+    }
+    const std::size_t per = std::size_t(4 * kNetW * kNetH);
+    const nets::BatchFill fill = [&](const std::vector<int>& rows, float* out) {
+      for (std::size_t i = 0; i < rows.size(); ++i) std::copy_n(rgbd.begin() + long(std::size_t(rows[i]) * per), per, out + i * per);
+    };
+    nets::Net bc(bs, 4);
+    losses.clear();
+    nets::TrainOptions bo = tiny_training(&losses);
+    bo.batch = 4;
+    nets::train_bc(bc, fill, labels, starts, 8, bo);
+    t.losses["bc"] = {losses.front(), losses.back()};
+    t.bc = t.dir + "/bc.pt";
+    bc.save(t.bc);
     return t;
   }();
   return m;
@@ -157,6 +184,7 @@ fn::GraphSpec learned_graph(const std::string& file) {
       params[a.name + ".map_height"] = std::to_string(kNetH);
     }
     if (a.type == "WayNet") params[a.name + ".model"] = models().waynet.at(a.params.at("variant").scalar);
+    if (a.type == "BehaviourCloning") params[a.name + ".model"] = models().bc;
   }
   return fn::test::graph_on_test_episodes(g, params);
 }
@@ -184,13 +212,16 @@ TEST(AgentTraining, AModelFileSaysWhatItIsAndBadFilesAreRefusedByName) {
 TEST(AgentGraphs, EveryLearnedGraphRunsEndToEnd) {
   for (const char* file : {"graphs/feudalnav.yaml", "graphs/stacked_feudalnav.yaml", "graphs/ablations/waynet_rgb.yaml",
                            "graphs/ablations/waynet_rgbd.yaml", "graphs/ablations/waynet_rgbd3.yaml",
-                           "graphs/ablations/hlm_every_1.yaml", "graphs/ablations/hlm_every_4.yaml"}) {
+                           "graphs/ablations/hlm_every_1.yaml", "graphs/ablations/hlm_every_4.yaml",
+                           "graphs/ablations/paper_stop_rule.yaml", "graphs/baselines/bc.yaml"}) {
     const auto results = fn::test::run_graph(learned_graph(file), 2, 2);
     ASSERT_EQ(results.size(), 2u) << file;
     for (const auto& r : results) {
       ASSERT_EQ(r.status, "ok") << file << ": " << r.error;
       EXPECT_GT(r.numbers.at("actions"), 0) << file;
-      EXPECT_EQ(r.message_counts.at("mlm.waypoint"), (r.ticks + 1) / 2) << file << ": WayNet fires every 2 ticks";
+      if (r.message_counts.count("mlm.waypoint")) {
+        EXPECT_EQ(r.message_counts.at("mlm.waypoint"), (r.ticks + 1) / 2) << file << ": WayNet fires every 2 ticks";
+      }
     }
   }
 }
@@ -201,16 +232,18 @@ TEST(AgentGraphs, TheLearningFreeTwinRunsEndToEnd) {
   for (const auto& r : results) ASSERT_EQ(r.status, "ok") << r.error;
 }
 
-TEST(AgentGraphs, ASeedFixesFeudalNavWhateverTheThreadsAndPipelines) {
-  const auto g = learned_graph("graphs/feudalnav.yaml");
-  const auto base = fn::test::run_graph(g, 1, 4, 1);
-  for (auto [threads, pipelines] : {std::pair{2, 1}, std::pair{2, 4}, std::pair{1, 4}}) {
-    const auto other = fn::test::run_graph(g, threads, 4, pipelines);
-    ASSERT_EQ(other.size(), base.size());
-    for (std::size_t i = 0; i < base.size(); ++i) {
-      ASSERT_EQ(base[i].status, "ok") << base[i].error;
-      EXPECT_EQ(other[i].digests, base[i].digests) << threads << " threads, " << pipelines << " pipelines, episode " << i;
-      EXPECT_EQ(other[i].numbers, base[i].numbers);
+TEST(AgentGraphs, ASeedFixesFeudalNavAndBehaviourCloningWhateverTheThreadsAndPipelines) {
+  for (const char* file : {"graphs/feudalnav.yaml", "graphs/baselines/bc.yaml"}) {
+    const auto g = learned_graph(file);
+    const auto base = fn::test::run_graph(g, 1, 4, 1);
+    for (auto [threads, pipelines] : {std::pair{2, 1}, std::pair{2, 4}, std::pair{1, 4}}) {
+      const auto other = fn::test::run_graph(g, threads, 4, pipelines);
+      ASSERT_EQ(other.size(), base.size());
+      for (std::size_t i = 0; i < base.size(); ++i) {
+        ASSERT_EQ(base[i].status, "ok") << base[i].error;
+        EXPECT_EQ(other[i].digests, base[i].digests) << file << ": " << threads << " threads, " << pipelines << " pipelines, episode " << i;
+        EXPECT_EQ(other[i].numbers, base[i].numbers);
+      }
     }
   }
 }

@@ -290,6 +290,61 @@ TEST(Training, ASeedFixesTheResultAndAResumedRunEqualsAnUninterruptedOne) {
   EXPECT_THROW(fn::nets::train_waynet(e, int(set.size()), fill, set.click, rest), std::runtime_error);
 }
 
+// Where one view gets clicks in two places (a person goes left or right of an
+// obstacle), regression learns their mean, between both; the heatmap head
+// learns the more frequent place. The reason for the head.
+TEST(Training, AHeatmapWayNetPredictsTheCommonClickWhereRegressionPredictsTheMean) {
+  fn::nets::NetSpec spec;
+  spec.kind = "waynet", spec.variant = "rgb", spec.width = 4, spec.input_width = 32, spec.input_height = 24;
+  const std::size_t n = std::size_t(spec.input_channels() * 32 * 24);
+  // Noise images that say nothing about the side (constant ones would leave batch norm nothing to normalise).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> noise(0.0f, 1.0f);
+  std::vector<float> inputs(200 * n), clicks;
+  for (auto& v : inputs) v = noise(rng);
+  for (int i = 0; i < 200; ++i) {
+    const bool left = i % 10 < 7;  // 7 of 10 clicks at the left, 3 at the right
+    clicks.push_back(left ? 0.15f : 0.85f);
+    clicks.push_back(0.5f);
+  }
+  fn::nets::TrainOptions o;
+  o.steps = 300, o.batch = 32, o.learning_rate = 1e-3;
+  fn::nets::Net regress(spec, 1);
+  fn::nets::train_waynet(regress, inputs, clicks, o);
+  fn::nets::NetSpec hs = spec;
+  hs.bins_x = 8, hs.bins_y = 6;
+  fn::nets::Net heatmap(hs, 1);
+  fn::nets::train_waynet(heatmap, inputs, clicks, o);
+  // Fresh noise images: what the nets learned for any view like these.
+  std::vector<float> probe(20 * n);
+  for (auto& v : probe) v = noise(rng);
+  std::vector<float> r(40), h(40);
+  regress.forward(probe.data(), 20, r.data());
+  heatmap.forward(probe.data(), 20, h.data());
+  double mean_x = 0;
+  int at_common = 0, at_a_mode = 0;
+  for (int i = 0; i < 20; ++i) {
+    const float x = h[std::size_t(2 * i)];
+    mean_x += r[std::size_t(2 * i)] / 20.0;
+    at_common += std::abs(x - 0.15f) < 0.07f;
+    at_a_mode += std::abs(x - 0.15f) < 0.07f || std::abs(x - 0.85f) < 0.07f;
+  }
+  EXPECT_NEAR(mean_x, 0.7 * 0.15 + 0.3 * 0.85, 0.1) << "regression: the mean";
+  EXPECT_EQ(at_a_mode, 20) << "heatmap: always a place people click, never between";
+  EXPECT_GE(at_common, 12) << "heatmap: mostly the common one";
+  EXPECT_NEAR(h[1], 0.5f, 0.1f);
+  // The head's bins travel in the model file.
+  const std::string file = temp_dir("heatmap") + "/w.pt";
+  heatmap.save(file);
+  const auto loaded = fn::nets::Net::load(file);
+  EXPECT_EQ(loaded->spec().bins_x, 8);
+  EXPECT_EQ(loaded->spec().bins_y, 6);
+  float again[2];
+  loaded->forward(probe.data(), 1, again);
+  EXPECT_EQ(again[0], h[0]);
+  EXPECT_EQ(again[1], h[1]);
+}
+
 TEST(Training, SmogAndMocoLowerTheirLossOnClusterPositives) {
   FrameSet set = load_frame_set({demo_dir()}, 32, 24, 1);
   const LavnTrajectory t = read_trajectory(demo_dir());

@@ -49,7 +49,11 @@ bool variant_has_map(const std::string& v) { return variant_info(v).map; }
 int NetSpec::input_channels() const { return variant_frame_channels(variant) * variant_frames(variant); }
 
 void NetSpec::check() const {
-  if (kind != "waynet" && kind != "encoder") throw std::invalid_argument("kind must be waynet or encoder, got '" + kind + "'");
+  if (kind != "waynet" && kind != "encoder" && kind != "bc")
+    throw std::invalid_argument("kind must be waynet, encoder or bc, got '" + kind + "'");
+  if ((kind == "bc") != (hidden > 0) || hidden > 4096)
+    throw std::invalid_argument("a bc net needs a GRU state size in [1, 4096] and other kinds none, got " +
+                                std::to_string(hidden));
   (void)variant_info(variant);
   if (width < 1 || width > 256) throw std::invalid_argument("width must be in [1, 256], got " + std::to_string(width));
   if (input_height < 16 || input_width < 16 || input_height > 2048 || input_width > 2048)
@@ -85,6 +89,7 @@ void Net::save(const std::string& path) const {
   archive.write("feudalnav.outputs", c10::IValue(std::int64_t(spec_.outputs)));
   archive.write("feudalnav.bins_x", c10::IValue(std::int64_t(spec_.bins_x)));
   archive.write("feudalnav.bins_y", c10::IValue(std::int64_t(spec_.bins_y)));
+  archive.write("feudalnav.hidden", c10::IValue(std::int64_t(spec_.hidden)));
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
   std::filesystem::rename(tmp, path);
@@ -122,6 +127,7 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
   c10::IValue bins;  // absent in regression WayNets made before the heatmap head
   if (archive.try_read("feudalnav.bins_x", bins) && bins.isInt()) spec.bins_x = int(bins.toInt());
   if (archive.try_read("feudalnav.bins_y", bins) && bins.isInt()) spec.bins_y = int(bins.toInt());
+  if (archive.try_read("feudalnav.hidden", bins) && bins.isInt()) spec.hidden = int(bins.toInt());
   try {
     spec.check();
   } catch (const std::exception& e) {
@@ -139,11 +145,24 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
 }
 
 void Net::forward(const float* input, int batch, float* output) const {
+  if (spec_.kind == "bc") throw std::logic_error("a bc net runs with its state: Net::step");
   torch::NoGradGuard no_grad;
   const torch::Tensor x = torch::from_blob(const_cast<float*>(input),
                                            {batch, spec_.input_channels(), spec_.input_height, spec_.input_width});
   const torch::Tensor y = impl_->outputs(x, spec_, true).contiguous();
   std::memcpy(output, y.data_ptr<float>(), sizeof(float) * std::size_t(batch) * std::size_t(spec_.outputs));
+}
+
+void Net::step(const float* input, float* hidden, float* scores) const {
+  if (spec_.kind != "bc") throw std::logic_error("Net::step is for bc nets, not a " + spec_.kind);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x =
+      torch::from_blob(const_cast<float*>(input), {1, spec_.input_channels(), spec_.input_height, spec_.input_width});
+  const torch::Tensor h = torch::from_blob(hidden, {1, spec_.hidden}).clone();
+  const torch::Tensor next = impl_->model->gru(impl_->model->forward_per_sample_exact(x), h).contiguous();
+  const torch::Tensor s = impl_->model->policy(next).contiguous();
+  std::memcpy(hidden, next.data_ptr<float>(), sizeof(float) * std::size_t(spec_.hidden));
+  std::memcpy(scores, s.data_ptr<float>(), sizeof(float) * std::size_t(spec_.outputs));
 }
 
 void keep_freed_memory() {

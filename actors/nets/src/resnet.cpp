@@ -35,6 +35,10 @@ ResNet18Impl::ResNet18Impl(const NetSpec& spec) {
   }
   stages = register_module("stages", s);
   head = register_module("head", nn::Linear(in, spec.head_size()));
+  if (spec.kind == "bc") {
+    gru = register_module("gru", nn::GRUCell(spec.hidden, spec.hidden));
+    policy = register_module("policy", nn::Linear(spec.hidden, spec.outputs));
+  }
 }
 
 namespace {

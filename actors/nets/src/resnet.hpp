@@ -29,6 +29,9 @@ struct ResNet18Impl : torch::nn::Module {
   torch::nn::BatchNorm2d stem_bn{nullptr};
   torch::nn::Sequential stages{nullptr};
   torch::nn::Linear head{nullptr};
+  // Kind bc only: the recurrent policy on top of the image features.
+  torch::nn::GRUCell gru{nullptr};
+  torch::nn::Linear policy{nullptr};
 };
 TORCH_MODULE(ResNet18);
 

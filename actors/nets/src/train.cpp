@@ -191,6 +191,36 @@ double train_waynet(Net& net, const std::vector<float>& inputs, const std::vecto
   return train_waynet(net, int(inputs.size() / n), fill, targets, o);
 }
 
+double train_bc(Net& net, const BatchFill& fill, const std::vector<int>& labels, const std::vector<int>& starts,
+                int window, const TrainOptions& o) {
+  const NetSpec& s = net.spec();
+  if (s.kind != "bc") throw std::invalid_argument("train_bc needs a bc net, got a " + s.kind);
+  if (window < 1) throw std::invalid_argument("train_bc: a window of at least 1 frame");
+  for (int start : starts)
+    if (start < 0 || std::size_t(start) + std::size_t(window) > labels.size())
+      throw std::invalid_argument("train_bc: window start " + std::to_string(start) + " runs past the " +
+                                  std::to_string(labels.size()) + " labelled frames");
+  torch::manual_seed(o.seed);
+  auto& m = net.impl().model;
+  return optimise(net, int(labels.size()), starts, o, [&](const std::vector<int>& batch, std::mt19937_64&) {
+    const long b = long(batch.size()), l = window;
+    std::vector<int> frames;  // window-major: b windows of l frames
+    std::vector<std::int64_t> target;
+    for (int start : batch)
+      for (int k = 0; k < window; ++k) frames.push_back(start + k), target.push_back(labels[std::size_t(start + k)]);
+    const torch::Tensor features = m->forward(batch_of(fill, frames, s)).view({b, l, s.hidden});
+    torch::Tensor h = torch::zeros({b, s.hidden});
+    std::vector<torch::Tensor> scores;
+    for (long k = 0; k < l; ++k) {
+      h = m->gru(features.select(1, k), h);
+      scores.push_back(m->policy(h));
+    }
+    const torch::Tensor y = torch::from_blob(target.data(), {b, l}, torch::kLong).clone();
+    return F::cross_entropy(torch::stack(scores, 1).view({b * l, s.outputs}), y.view({b * l}),
+                            F::CrossEntropyFuncOptions().ignore_index(-1));
+  });
+}
+
 double train_encoder(Net& net, int count, const BatchFill& fill, const std::function<int(int, std::mt19937_64&)>& positive,
                      const TrainOptions& o, const ContrastiveOptions& c, const std::vector<int>& anchors) {
   const NetSpec& s = net.spec();

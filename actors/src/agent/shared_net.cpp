@@ -47,6 +47,7 @@ SharedNet::SharedNet(Resources& resources, const std::string& path, const std::s
 SharedNet::~SharedNet() = default;
 
 const nets::NetSpec& SharedNet::spec() const { return state_->net->spec(); }
+const nets::Net& SharedNet::net() const { return *state_->net; }
 
 std::vector<float> SharedNet::run(const std::vector<float>& input) const {
   const nets::NetSpec& s = spec();

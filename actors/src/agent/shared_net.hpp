@@ -24,6 +24,8 @@ class SharedNet {
   SharedNet(Resources& resources, const std::string& path, const std::string& kind, bool batched);
   ~SharedNet();
   const nets::NetSpec& spec() const;
+  /// The network itself (for a bc net's step(), which batching does not cover).
+  const nets::Net& net() const;
   /// One sample in (spec().input_channels() x H x W floats), its outputs out.
   std::vector<float> run(const std::vector<float>& input) const;
 

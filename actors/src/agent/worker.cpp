@@ -14,9 +14,9 @@
 // the matcher sees the goal (confidence > beta) and the depth at the matched
 // centre is <= stop_distance; "position" when the matcher located the goal
 // camera (GoalMatcher.locate) within stop_radius.
-#include <cmath>
 #include <random>
 
+#include "agent/stop_rule.hpp"
 #include "agent/worker_grid.hpp"
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/registry.hpp"
@@ -52,8 +52,8 @@ class Worker : public Actor {
   bool is_agent() const override { return true; }
 
   void configure(Resources&) override {
-    if (*stop_rule != "depth" && *stop_rule != "position")
-      throw std::runtime_error(name() + ": stop_rule must be 'depth' or 'position', not '" + *stop_rule + "'");
+    stop_ = agent::StopRule{*stop_rule, *stop_distance, *stop_radius};
+    stop_.check(name());
     matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, 0.8);
   }
   void reset(const EpisodeInfo&) override {
@@ -71,7 +71,7 @@ class Worker : public Actor {
     const std::uint8_t random_turn = std::uint8_t(2 + std::uniform_int_distribution<int>(0, 1)(ctx.rng()));
 
     const auto g = goal.latest();
-    if (g && g->stamp.tick == ctx.tick() && should_stop(*g)) {
+    if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) {
       emit(kStop);
       return;
     }
@@ -99,11 +99,6 @@ class Worker : public Actor {
   }
 
  private:
-  bool should_stop(const fn_GoalMatch& g) const {
-    if (*stop_rule == "position")
-      return g.located && std::hypot(double(g.goal_forward), double(g.goal_right)) <= *stop_radius;
-    return g.seen && g.depth > 0 && g.depth <= *stop_distance;
-  }
   void emit(std::uint8_t code) {
     auto a = action.make();
     a->code = code;
@@ -133,6 +128,7 @@ class Worker : public Actor {
     y_ = r.mean.y;
   }
 
+  agent::StopRule stop_;
   std::unique_ptr<vision::KeypointMatcher> matcher_;
   vision::Features crop_features_;
   std::vector<std::uint8_t> plan_;

@@ -2,17 +2,26 @@
 
 namespace fn::agent {
 
-std::vector<std::uint8_t> grid_actions(float x, float y, int width, int height) {
+int grid_choice(float x, float y, int width, int height) {
   const bool top = y < 0.8f * float(height);
   const int column = x < 0.4f * float(width) ? 0 : x < 0.6f * float(width) ? 1 : 2;
-  if (top) {
-    if (column == 0) return {kTurnLeft, kForward};
-    if (column == 1) return {kForward};
-    return {kTurnRight, kForward};
+  if (top) return column;
+  return column == 0 ? 3 : column == 2 ? 4 : -1;
+}
+
+std::vector<std::uint8_t> choice_actions(int choice) {
+  switch (choice) {
+    case 0: return {kTurnLeft, kForward};
+    case 1: return {kForward};
+    case 2: return {kTurnRight, kForward};
+    case 3: return {kTurnLeft};
+    case 4: return {kTurnRight};
+    default: return {};
   }
-  if (column == 0) return {kTurnLeft};
-  if (column == 1) return {};
-  return {kTurnRight};
+}
+
+std::vector<std::uint8_t> grid_actions(float x, float y, int width, int height) {
+  return choice_actions(grid_choice(x, y, width, height));
 }
 
 }  // namespace fn::agent

@@ -20,4 +20,12 @@ enum ActionCode : std::uint8_t { kStop = 0, kForward = 1, kTurnLeft = 2, kTurnRi
 /// count as the nearest cell.
 std::vector<std::uint8_t> grid_actions(float x, float y, int width, int height);
 
+/// The cells as choices (the behaviour-cloning baseline's classes): 0 top
+/// left, 1 top middle, 2 top right, 3 bottom left, 4 bottom right; -1 for the
+/// bottom middle ("no action").
+constexpr int kGridChoices = 5;
+int grid_choice(float x, float y, int width, int height);
+/// The actions of a choice (grid_actions of that cell).
+std::vector<std::uint8_t> choice_actions(int choice);
+
 }  // namespace fn::agent

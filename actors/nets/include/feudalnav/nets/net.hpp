@@ -6,6 +6,9 @@
 // WayNet's head either regresses the pixel or scores a grid of bins over the
 // image (a heatmap); the heatmap's click is its most likely bin, refined by the
 // probabilities around it: a mode, where regression gives the mean of clicks.
+// The behaviour-cloning baseline (kind "bc") is the same ResNet-18 feeding a
+// GRU whose state carries the episode so far; it scores the demonstrator's
+// action choices and runs one observation at a time (step()).
 //
 // A model file is a libtorch archive holding the weights and the NetSpec, so
 // that a graph names only the file and the file says what it is.
@@ -20,17 +23,18 @@ namespace fn::nets {
 
 /// What a network is: enough to rebuild it before loading its weights.
 struct NetSpec {
-  std::string kind = "waynet";    ///< "waynet" (click pixel) or "encoder" (features)
+  std::string kind = "waynet";    ///< "waynet" (click pixel), "encoder" (features) or "bc" (action scores)
   std::string variant = "rgbd";   ///< input variant name (see input_channels())
   int width = 32;                 ///< channels of the first ResNet stage (64 = the paper's full width)
   int input_height = 96;          ///< input image size the network expects, pixels
   int input_width = 128;
-  int outputs = 2;                ///< 2 for WayNet; feature dimension for an encoder
+  int outputs = 2;                ///< 2 for WayNet; feature dimension for an encoder; choices for bc
+  int hidden = 0;                 ///< bc: GRU state size (also the image features' size); 0 otherwise
   int bins_x = 0;                 ///< WayNet heatmap head: bins across and down the image (0 = regression)
   int bins_y = 0;
   bool heatmap() const { return bins_x > 0; }
-  /// Raw head size: outputs, or bins_x * bins_y for a heatmap.
-  int head_size() const { return heatmap() ? bins_x * bins_y : outputs; }
+  /// Raw head size: outputs, bins_x * bins_y for a heatmap, hidden for bc.
+  int head_size() const { return heatmap() ? bins_x * bins_y : kind == "bc" ? hidden : outputs; }
   /// Channels of the input: rgb 3, rgbd 4, rgbd3 12, rgbd_mpm 7, rgbd_mpm3 21.
   int input_channels() const;
   /// Throws std::invalid_argument with what is wrong.
@@ -65,7 +69,13 @@ class Net {
   /// (channel-major), to `batch` x outputs floats. WayNet outputs are in [0, 1];
   /// encoder features have length sqrt(outputs), so the MSE of two features is
   /// 2 - 2 cos(angle) whatever the dimension (alpha is on that scale).
+  /// Not for kind bc, which needs its state: see step().
   void forward(const float* input, int batch, float* output) const;
+
+  /// Kind bc: one observation (input_channels() x H x W floats) advances the
+  /// GRU state `hidden` (spec().hidden floats, zeros at an episode's start;
+  /// updated in place) and writes the choices' scores (outputs floats, logits).
+  void step(const float* input, float* hidden, float* scores) const;
 
   /// libtorch internals, for the training code only (nets/src).
   struct Impl;

@@ -77,4 +77,12 @@ double train_encoder(Net& net, int count, const BatchFill& fill,
 double train_encoder(Net& net, const std::vector<float>& inputs, const std::vector<int>& positive,
                      const TrainOptions& options, double temperature = 0.1);
 
+/// Trains `net` (kind bc) on windows of consecutive observations: each step
+/// draws `options.batch` window starts from `starts` (frame indices whose next
+/// window - 1 frames are of the same trajectory), runs the GRU from a zero
+/// state along each window and scores every frame's choice against
+/// `labels[frame]` (cross-entropy; a label < 0 is skipped).
+double train_bc(Net& net, const BatchFill& fill, const std::vector<int>& labels, const std::vector<int>& starts,
+                int window, const TrainOptions& options);
+
 }  // namespace fn::nets

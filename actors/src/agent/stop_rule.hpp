@@ -1,0 +1,32 @@
+// When an agent stops (docs/AGENT.md, "Stop"), shared by the worker and the
+// behaviour-cloning baseline so that both stop alike:
+//   "depth"    the paper's: the goal is seen (confidence > beta) and the depth
+//              at the matched keypoints' centre is at most `distance` metres;
+//   "position" the matcher located the goal camera within `radius` metres.
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "feudalnav/actors/nav_messages.hpp"
+
+namespace fn::agent {
+
+struct StopRule {
+  std::string rule = "depth";
+  double distance = 1.0;  ///< "depth": metres at the matched centre
+  double radius = 0.5;    ///< "position": metres from the located goal
+
+  /// Throws std::runtime_error naming `who` for an unknown rule.
+  void check(const std::string& who) const {
+    if (rule != "depth" && rule != "position")
+      throw std::runtime_error(who + ": stop_rule must be 'depth' or 'position', not '" + rule + "'");
+  }
+  bool stops(const fn_GoalMatch& g) const {
+    if (rule == "position") return g.located && std::hypot(double(g.goal_forward), double(g.goal_right)) <= radius;
+    return g.seen && g.depth > 0 && g.depth <= distance;
+  }
+};
+
+}  // namespace fn::agent
