@@ -36,8 +36,9 @@ std::string score_of(const nlohmann::json& r) {
     out += ")";
     if (r.contains("alpha")) std::snprintf(s, sizeof s, "; alpha %.2f", r["alpha"].get<double>()), out += s;
     return out;
-  } else if (r.contains("val_accuracy"))
-    std::snprintf(s, sizeof s, "held-out action accuracy %.1f %%", 100 * r["val_accuracy"].get<double>());
+  } else if (r.contains("val") && r["val"].contains("same_choice"))
+    std::snprintf(s, sizeof s, "held-out choice as the demonstrator's %.1f %% (commonest-choice guess %.1f %%)",
+                  100 * r["val"]["same_choice"].get<double>(), 100 * r["val"].value("commonest_choice_guess", 0.0));
   return s;
 }
 

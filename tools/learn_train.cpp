@@ -82,6 +82,7 @@ std::unique_ptr<Progress> start_training(TrainRun& run, const std::string& what,
   log << "\n";
   auto progress = std::make_unique<Progress>("train " + what, run.options.steps, "steps");
   Progress* bar = progress.get();
+  run.options.resumed = [&run](int step) { run.resumed_from = step; };
   run.options.progress = [bar, &log](int step, double loss) {
     char note[64];
     std::snprintf(note, sizeof note, "loss %.4f", loss);
@@ -101,6 +102,7 @@ void write_record(const TrainRun& run, double seconds, nlohmann::json extra) {
   extra["learning_rate"] = run.options.learning_rate;
   extra["threads"] = run.threads;
   extra["training_seconds"] = std::round(seconds);
+  extra["resumed_from_step"] = run.resumed_from;
   extra["size_bytes"] = std::filesystem::exists(run.out) ? std::filesystem::file_size(run.out) : 0;
   const std::string file = run.out + ".json", tmp = file + ".tmp";
   std::ofstream(tmp) << extra.dump(2) << "\n";

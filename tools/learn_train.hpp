@@ -6,6 +6,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,11 @@ struct TrainRun {
   std::string out;            ///< the model file
   bool restart = false;       ///< ignore an existing checkpoint
   std::vector<std::string> argv;  ///< the command, for the record
+  int resumed_from = 0;       ///< the checkpoint's step this process started after (0 = fresh)
+  /// Samples per second of this process's steps (`per_step` samples each).
+  double samples_per_second(double seconds, int per_step) const {
+    return (options.steps - resumed_from) * double(per_step) / std::max(1e-9, seconds);
+  }
 };
 
 /// Adds --steps, --batch, --lr, --seed, --threads, --out, --restart.
@@ -32,7 +38,9 @@ void add_train_options(CLI::App& app, TrainRun& run, const std::string& default_
 /// returns the progress bar (keep it alive while training).
 std::unique_ptr<Progress> start_training(TrainRun& run, const std::string& what, std::ofstream& log);
 
-/// Writes OUT.json: the command, the options, `extra` (data, scores), and the training time.
+/// Writes OUT.json: the command, the options, `extra` (data, scores), and the
+/// training time of this process (resumed_from_step says how many steps an
+/// earlier, interrupted run did).
 void write_record(const TrainRun& run, double seconds, nlohmann::json extra);
 
 /// The trajectory directories under a dataset root; throws if there are none.

@@ -108,7 +108,7 @@ int run_train_bc(const std::vector<std::string>& argv) {
                              {"choices", counts},
                              {"window", window},
                              {"final_loss", loss},
-                             {"samples_per_second", run.options.steps * double(run.options.batch * window) / std::max(1e-9, seconds)},
+                             {"samples_per_second", run.samples_per_second(seconds, run.options.batch * window)},
                              {"spec", {{"width", spec.width}, {"input", {spec.input_width, spec.input_height}}, {"hidden", spec.hidden}}}};
     std::printf("train bc: %s -> %s, final loss %.4f, %.0f s\n", spec.variant.c_str(), run.out.c_str(), loss, seconds);
     if (!val.empty()) {

@@ -94,7 +94,7 @@ int run_train_encoder(const std::vector<std::string>& argv) {
                              {"clusters", members.size()},
                              {"psi", psi},
                              {"final_loss", loss},
-                             {"samples_per_second", run.options.steps * double(run.options.batch) / std::max(1e-9, seconds)},
+                             {"samples_per_second", run.samples_per_second(seconds, run.options.batch)},
                              {"spec", {{"width", spec.width}, {"input", {spec.input_width, spec.input_height}}, {"features", spec.outputs}}}};
     std::printf("train encoder: %s -> %s, final loss %.4f, %.0f s, %.0f samples/s\n", c.method.c_str(), run.out.c_str(), loss,
                 seconds, record["samples_per_second"].get<double>());

@@ -109,7 +109,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
                              {"trajectories", dirs.size()},
                              {"frames", set.size()},
                              {"final_loss", loss},
-                             {"samples_per_second", run.options.steps * double(run.options.batch) / std::max(1e-9, seconds)},
+                             {"samples_per_second", run.samples_per_second(seconds, run.options.batch)},
                              {"spec", {{"width", spec.width}, {"input", {spec.input_width, spec.input_height}}, {"head", head},
                                        {"bins", {spec.bins_x, spec.bins_y}}}}};
     if (maps) record["encoder"] = encoder, record["alpha"] = alpha;

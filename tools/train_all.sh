@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole learning chain from nothing, on 2 cores: demonstrations, keypoint
 # clusters, the high-level manager's encoder (SMoG-style, and MoCo-style as
-# the baseline), its evaluation and alpha, every WayNet variant, and the
-# manifest of models/. Every step keeps what is already done (collect and
+# the baseline), its evaluation and alpha, every WayNet variant (heatmap
+# head), the behaviour-cloning baseline, and the manifest of models/. Every step keeps what is already done (collect and
 # cluster keep finished trajectories; a model that exists is not retrained;
 # an interrupted training resumes from its checkpoint), so running it again
 # after a stop continues. FORCE=1 retrains the models.
@@ -33,9 +33,12 @@ need models/hlm-encoder-moco.pt && "$FN" train encoder --method moco --data data
 
 step "WayNet, every input variant"
 for v in rgbd_mpm rgbd_mpm3 rgb rgbd rgbd3; do
-  need "models/waynet-${v//_/-}.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" --steps 3000 --threads 1 \
+  need "models/waynet-${v//_/-}.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" --steps 8000 --threads 1 \
     --encoder models/hlm-encoder.pt --out "models/waynet-${v//_/-}.pt"
 done
+
+step "behaviour cloning"
+need models/bc.pt && "$FN" train bc --data data/demos --val data/demos-val --seed "$SEED" --steps 3000 --threads 1 --out models/bc.pt
 
 step "manifest"
 "$FN" manifest models

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The learning chain from the command line on a tiny dataset: collect (train
 # and held-out trajectories), cluster, train both encoders, score them and
-# calibrate alpha, train a map WayNet and a plain one, write the manifest; an
+# calibrate alpha, train a map WayNet and a plain one and the behaviour-cloning
+# baseline, write the manifest; an
 # interrupted training resumes; bad input is refused by name.
 set -euo pipefail
 F=$1; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
@@ -30,9 +31,15 @@ grep -q "held out" "$T/wn.out" && test -s "$T/fig/waynet-rgbd_mpm.png"
 "$F" train waynet --variant rgb --data "$T/demos" --val "" --steps 10 "${tiny[@]}" --out "$T/m/b.pt" > /dev/null 2>&1
 "$F" train waynet --variant rgb --data "$T/demos" --val "" --steps 20 "${tiny[@]}" --out "$T/m/b.pt" > "$T/resume" 2>&1
 grep -q "resuming from" "$T/resume"
+grep -q '"resumed_from_step": 10' "$T/m/b.pt.json" && grep -q '"resumed_from_step": 0' "$T/m/a.pt.json"
 grep "^step 20 " "$T/m/a.pt.log" > "$T/a20"; grep "^step 20 " "$T/m/b.pt.log" > "$T/b20"; cmp "$T/a20" "$T/b20"
+# The behaviour-cloning baseline: windows of 4 observations, scored on the held-out choices.
+"$F" train bc --data "$T/demos" --val "$T/val" --steps 10 --window 4 --hidden 8 --width 4 --input-width 32 --input-height 24 \
+  --batch 2 --out "$T/m/bc.pt" > "$T/bc.out" 2> /dev/null
+grep -q "held out .*the demonstrator's choice" "$T/bc.out" || { cat "$T/bc.out"; exit 1; }
+grep -q '"kind": "bc"' "$T/m/bc.pt.json"
 "$F" manifest "$T/m" > /dev/null
-grep -q "waynet-rgbd-mpm.pt" "$T/m/MANIFEST.md"
+grep -q "waynet-rgbd-mpm.pt" "$T/m/MANIFEST.md" && grep -q "bc.pt" "$T/m/MANIFEST.md"
 # Refusals name what is wrong.
 if "$F" train waynet --variant rgbd_mpm --data "$T/demos" --encoder "$T/nope.pt" --alpha 1 > /dev/null 2> "$T/err"; then exit 1; fi
 grep -q "nope.pt does not exist" "$T/err" || { cat "$T/err"; exit 1; }

@@ -80,6 +80,7 @@ double optimise(Net& net, int count, const std::vector<int>& pool, const TrainOp
   torch::optim::Adam adam(model->parameters(),
                           torch::optim::AdamOptions(o.learning_rate).weight_decay(o.weight_decay));
   const int first = read_checkpoint(o.checkpoint, net, adam, extra) + 1;
+  if (o.resumed) o.resumed(first - 1);
   double window = 0, last = 0;
   int in_window = 0;
   for (int step = first; step <= o.steps; ++step) {

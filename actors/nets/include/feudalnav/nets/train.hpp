@@ -35,6 +35,8 @@ struct TrainOptions {
   int report_every = 50;
   std::string checkpoint;      ///< resume from / save to this file ("" = none)
   int checkpoint_every = 200;  ///< steps between checkpoints
+  /// Called once before the first step with the step a checkpoint was taken after (0 = a fresh start).
+  std::function<void(int)> resumed;
 };
 
 /// The generator of step `step`'s draws for a seed.
