@@ -84,7 +84,9 @@ int run_run(const std::vector<std::string>& argv) {
                            "Runs episodes of a graph. Lockstep graphs run K pipelines over N threads; each\n"
                            "episode's result is written as one JSON line as soon as it completes. With --group,\n"
                            "runs only that deploy group: start one process per group with the same --run-id.\n"
-                           "Free-running graphs run one episode for --duration seconds.");
+                           "Free-running graphs run one episode for --duration seconds.\n"
+                           "Exit status: 0 when every episode ran (whatever the agent scored), 1 when any episode\n"
+                           "failed with an error or the run aborted, 2 for a usage error.");
   app->add_option("GRAPH", o.graph, "graph YAML file")->required();
   cli::episodes(*app, o.episodes);
   app->add_option("--episodes-file", o.episodes_file, "one episode spec per line (overrides --episodes)");
@@ -171,7 +173,8 @@ int run_run(const std::vector<std::string>& argv) {
       // acknowledgements that a dead peer will never send.
       std::_Exit(1);
     }
-    return 0;
+    // An episode that failed (an error, not a navigation failure) fails the run, so scripts and CI can tell.
+    return failed == 0 ? 0 : 1;
   });
 }
 

@@ -38,6 +38,6 @@ cp "$ROOT/graphs/baselines/feudal_depth_twin.yaml" "$T/twin.yaml"
 "$F" calibrate-matcher --houses 1 --per-category 1 --width 160 --height 120 --out "$T/cal" --write-graphs "$T/twin.yaml" > "$T/cal.txt" 2> /dev/null
 beta=$(grep -o '"beta":[0-9.]*' "$T/cal/calibration.json" | cut -d: -f2)
 [ -s "$T/cal/pr_curve.png" ] || { echo "no precision/recall chart"; exit 1; }
-grep -q "type: GoalMatcher, params: {detector: orb, beta: $(printf '%.2f' "$beta")}" "$T/twin.yaml" || { cat "$T/twin.yaml"; exit 1; }
+grep -q "type: GoalMatcher, params: {detector: orb, beta: $(printf '%.2f' "$beta"), locate: true}" "$T/twin.yaml" || { cat "$T/twin.yaml"; exit 1; }
 "$F" validate "$T/twin.yaml" > /dev/null
 echo "cli agent graphs: ok"

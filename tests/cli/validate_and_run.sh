@@ -19,4 +19,15 @@ grep -q "bad.yaml:5:5: error: 'b' (Accumulator) has no input 'valu' (fix: did yo
 grep -c '"status":"ok"' "$T/r.jsonl" | grep -q 5
 if "$F" run "$ROOT/graphs/examples/counter_chain.yaml" --threads x 2> "$T/err"; then exit 1; fi
 grep -q "expects an integer" "$T/err"
+# An episode that fails (here: its scene does not exist) fails the run, after the others finished.
+"$F" gen-episodes --scene gen:test/0 --per-category 1 --out "$T/eps" > /dev/null 2>&1
+gzip -dc "$T/eps/curved_easy.json.gz" | sed 's/"scene_id":"[^"]*"/"scene_id":"gen:test\/no-such"/' | gzip > "$T/bad.json.gz"
+mv "$T/bad.json.gz" "$T/eps/curved_easy.json.gz"
+set +e
+"$F" run "$ROOT/graphs/baselines/random.yaml" --episodes 6 --set sim.episodes="$T/eps" --set sim.width=160 --set sim.height=120 \
+  --out "$T/failing.jsonl" --quiet 2> "$T/err"
+status=$?
+set -e
+[ "$status" = 1 ] || { echo "run exited $status with a failed episode"; cat "$T/err"; exit 1; }
+grep -q "6 episodes (1 failed)" "$T/err" && [ "$(grep -c '"status":"ok"' "$T/failing.jsonl")" = 5 ]
 echo "cli validate/graph/run: ok"
