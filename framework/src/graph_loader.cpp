@@ -83,7 +83,8 @@ class Loader {
     if (n["hz"]) {
       try {
         c.hz = n["hz"].as<double>();
-        if (!(c.hz > 0)) error(n["hz"], "clock.hz must be > 0");
+        // Free-running clocks sleep 1/hz between firings: keep that a sane duration either way.
+        if (!(c.hz >= 1e-3 && c.hz <= 1e4)) error(n["hz"], "clock.hz must be in [0.001, 10000], got " + n["hz"].Scalar());
       } catch (const YAML::Exception&) {
         error(n["hz"], "clock.hz must be a number");
       }
@@ -198,7 +199,15 @@ class Loader {
     g.file = file_;
     YAML::Node root;
     try {
-      root = YAML::Load(text);
+      const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+      if (documents.size() > 1) {
+        const YAML::Mark m = documents[1].Mark();  // an empty document has no mark: point at the file
+        diags_.push_back({{file_, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1},
+                          "a graph file holds one YAML document, this one has " + std::to_string(documents.size()),
+                          "remove the `---` and what follows, or put each graph in its own file"});
+        throw GraphError(diags_);
+      }
+      if (!documents.empty()) root = documents.front();
     } catch (const YAML::ParserException& e) {
       diags_.push_back({{file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg, "fix the YAML syntax"});
       throw GraphError(diags_);
