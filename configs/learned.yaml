@@ -1,6 +1,7 @@
 # The learned agent's tables for docs/RESULTS.md: FeudalNav, Stacked
 # FeudalNav, every Table 2 ablation of WayNet's input, the HLM-rate
-# ablation, the learning-free twin and the baselines, on 100 NRNS test
+# ablation, the paper's stop rule, the learning-free twin, behaviour cloning
+# and the other baselines, on 100 NRNS test
 # episodes per category (600 in all) on the 14 generated test houses. Long:
 # about 30 min of 2 cores per agent graph; it resumes, and --shard splits it
 # over machines (docs/BENCH.md).
@@ -15,14 +16,16 @@ pipelines: 0
 out: results/learned-{n}
 graphs:
   - {file: graphs/feudalnav.yaml, name: feudalnav}
-  - {file: graphs/stacked_feudalnav.yaml, name: stacked_feudalnav}
-  - {file: graphs/ablations/waynet_rgb.yaml, name: waynet_rgb}
-  - {file: graphs/ablations/waynet_rgbd.yaml, name: waynet_rgbd}
-  - {file: graphs/ablations/waynet_rgbd3.yaml, name: waynet_rgbd3}
-  - {file: graphs/ablations/hlm_every_1.yaml, name: hlm_every_1}
-  - {file: graphs/ablations/hlm_every_4.yaml, name: hlm_every_4}
+  - {file: graphs/ablations/paper_stop_rule.yaml, name: paper_stop_rule}
   - {file: graphs/baselines/feudal_depth_twin.yaml, name: feudal_depth_twin}
   - {file: graphs/baselines/random.yaml, name: random}
   - {file: graphs/baselines/oracle.yaml, name: oracle}
+  - {file: graphs/baselines/bc.yaml, name: bc}
+  - {file: graphs/stacked_feudalnav.yaml, name: stacked_feudalnav}
+  - {file: graphs/ablations/waynet_rgbd.yaml, name: waynet_rgbd}
+  - {file: graphs/ablations/waynet_rgbd3.yaml, name: waynet_rgbd3}
+  - {file: graphs/ablations/waynet_rgb.yaml, name: waynet_rgb}
+  - {file: graphs/ablations/hlm_every_1.yaml, name: hlm_every_1}
+  - {file: graphs/ablations/hlm_every_4.yaml, name: hlm_every_4}
 maps: {episodes: 4, videos: 0}
 intervals: {bootstrap: 2000, seed: 1}

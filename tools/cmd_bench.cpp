@@ -64,6 +64,7 @@ GraphSpec load_bench_graph(const BenchGraph& entry, const std::string& episodes,
   ep.scalar = episodes;
   ep.where = entry.where;
   sim.params["episodes"] = ep;
+  const std::string sim_name = sim.name;  // `sim` dangles once g.actors grows below
   actor_of_type(g, entry, "ImageGoalJudge", "bench needs the judge's success and SPL");
   if (draw_below > 0) {
     ActorSpec log;
@@ -75,7 +76,7 @@ GraphSpec load_bench_graph(const BenchGraph& entry, const std::string& episodes,
     log.params["episodes_below"] = below;
     g.actors.push_back(log);
     ConnectionSpec c;
-    c.from = PortRef{sim.name, "ground_truth", {}};
+    c.from = PortRef{sim_name, "ground_truth", {}};
     c.to = PortRef{kTrajectoryActor, "ground_truth", {}};
     c.transport = g.transport;
     g.connections.push_back(c);
