@@ -3,7 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
-#include <regex>
+#include <algorithm>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -11,6 +12,9 @@
 
 namespace fn {
 namespace {
+
+/// Longest actor or port name a graph may use (names end up in DDS topic names and messages).
+constexpr std::size_t kMaxNameLength = 128;
 
 class Loader {
  public:
@@ -93,14 +97,31 @@ class Loader {
     return c;
   }
 
+  // Parsed by hand, not with std::regex: libstdc++'s regex recurses per
+  // character and overflows the stack on a long line (issue 11).
+  static std::string trimmed(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  }
+  /// A user's text in a message, cut to a readable length.
+  static std::string shortened(const std::string& s) {
+    return s.size() <= 80 ? s : s.substr(0, 60) + "... (" + std::to_string(s.size()) + " characters)";
+  }
+
   bool port_ref(const YAML::Node& node, const std::string& text, PortRef& out) {
-    static const std::regex re(R"(^\s*([A-Za-z_][A-Za-z0-9_]*)\.([A-Za-z_][A-Za-z0-9_]*)\s*$)");
-    std::smatch m;
-    if (!std::regex_match(text, m, re)) {
-      error(node, "'" + text + "' is not a port reference", "write actor.port, e.g. sim.observation");
+    const std::string t = trimmed(text);
+    const std::size_t dot = t.find('.');
+    const auto identifier = [](const std::string& s) {
+      if (s.empty() || s.size() > kMaxNameLength || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+      return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    };
+    if (dot == std::string::npos || !identifier(t.substr(0, dot)) || !identifier(t.substr(dot + 1))) {
+      error(node, "'" + shortened(text) + "' is not a port reference",
+            "write actor.port, e.g. sim.observation (names of letters, digits and _, at most " +
+                std::to_string(kMaxNameLength) + " characters)");
       return false;
     }
-    out.actor = m[1], out.port = m[2], out.where = at(node);
+    out.actor = t.substr(0, dot), out.port = t.substr(dot + 1), out.where = at(node);
     return true;
   }
 
@@ -112,19 +133,17 @@ class Loader {
     std::string from_text;
     std::vector<std::string> to_texts;
     if (n.IsScalar()) {
-      static const std::regex arrow(R"(^(.*?)->\s*(.*)$)");
-      std::smatch m;
       const std::string s = n.Scalar();
-      if (!std::regex_match(s, m, arrow)) {
-        error(n, "connection '" + s + "' has no '->'", "write `producer.port -> consumer.port` or `a.x -> [b.y, c.z]`");
+      const std::size_t arrow = s.find("->");
+      if (arrow == std::string::npos) {
+        error(n, "connection '" + shortened(s) + "' has no '->'", "write `producer.port -> consumer.port` or `a.x -> [b.y, c.z]`");
         return;
       }
-      from_text = m[1];
-      std::string rhs = m[2];
-      rhs = std::regex_replace(rhs, std::regex(R"(^\s+|\s+$)"), "");
+      from_text = s.substr(0, arrow);
+      const std::string rhs = trimmed(s.substr(arrow + 2));
       if (!rhs.empty() && rhs.front() == '[') {
         if (rhs.back() != ']') {
-          error(n, "unclosed '[' in connection '" + s + "'", "close the list with ']'");
+          error(n, "unclosed '[' in connection '" + shortened(s) + "'", "close the list with ']'");
           return;
         }
         std::stringstream ss(rhs.substr(1, rhs.size() - 2));

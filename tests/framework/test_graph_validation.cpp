@@ -53,6 +53,8 @@ const BadGraph kBad[] = {
      "cycle with no delay", 0},
     {"arrow_missing", "actors:\n  a: {type: Counter}\nconnect:\n  - a.count b.value\n", "has no '->'", 4},
     {"bad_port_ref", "actors:\n  a: {type: Counter}\nconnect:\n  - a -> b.value\n", "is not a port reference", 4},
+    {"port_ref_with_space", "actors:\n  a: {type: Counter}\nconnect:\n  - a.co unt -> b.value\n", "is not a port reference", 4},
+    {"port_ref_leading_digit", "actors:\n  a: {type: Counter}\nconnect:\n  - a.count -> 9b.value\n", "is not a port reference", 4},
     {"unknown_actor_in_connection", "actors:\n  a: {type: Counter}\nconnect:\n  - a.count -> z.value\n",
      "unknown actor 'z'", 4},
     {"bad_clock", "actors:\n  a: {type: Counter, clock: {every: 0}}\n", "clock.every must be >= 1", 2},
@@ -100,6 +102,20 @@ TEST_P(MalformedGraph, IsRefusedWithItsMessage) {
 
 INSTANTIATE_TEST_SUITE_P(Graphs, MalformedGraph, ::testing::ValuesIn(kBad),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// libstdc++'s std::regex recursed once per character: a 70k-character line took the stack (a segfault).
+TEST(GraphValidation, HugeConnectionTextIsRefusedNotACrash) {
+  const std::string base = "actors:\n  a: {type: Counter}\n  b: {type: Accumulator}\nconnect:\n  - ";
+  const std::string no_arrow = first_error(base + std::string(70000, 'x') + "\n");
+  EXPECT_NE(no_arrow.find("has no '->'"), std::string::npos) << no_arrow.substr(0, 300);
+  EXPECT_NE(no_arrow.find("(70000 characters)"), std::string::npos) << "the message quotes the text cut short";
+  EXPECT_LT(no_arrow.size(), 1000u);
+  const std::string long_port = first_error(base + "a.count -> b." + std::string(40000, 'v') + "\n");
+  EXPECT_NE(long_port.find("is not a port reference"), std::string::npos) << long_port.substr(0, 300);
+  EXPECT_NE(long_port.find("at most 128 characters"), std::string::npos);
+  const std::string spaced = first_error(base + "a.count   ->   b.value   \n");
+  EXPECT_EQ(spaced, "") << "spaces around the arrow and the end are fine";
+}
 
 TEST(GraphValidation, ErrorsCarryAFix) {
   const std::string e = first_error("actors:\n  a: {type: Counter}\n  b: {type: Accumulator}\nconnect:\n  - a.count -> b.value\n  - b.sum -> a.feedback\n");
