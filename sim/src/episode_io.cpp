@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/limits.hpp"
 
 namespace fn::sim {
 
@@ -121,6 +122,11 @@ Eigen::Matrix<float, N, 1> read_vec(const json& parent, const char* key, const s
     const json& x = a[static_cast<std::size_t>(k)];
     if (!x.is_number() || !std::isfinite(x.get<double>()))
       throw EpisodeFormatError(where + ": \"" + key + "\"[" + std::to_string(k) + "] is not a finite number");
+    // Positions are metres and rotations unit quaternions: either beyond 1e5 is a corrupt file,
+    // and would overflow float on the way to the renderer.
+    if (!coordinate_ok(x.get<double>()))
+      throw EpisodeFormatError(where + ": \"" + key + "\"[" + std::to_string(k) + "] = " + x.dump() +
+                               " is beyond the largest coordinate, 1e5");
     v[k] = x.get<float>();
   }
   return v;

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "cv_texture.hpp"
+#include "feudalnav/sim/limits.hpp"
 #include "feudalnav/sim/scene_io.hpp"
 
 namespace fn::sim {
@@ -167,7 +168,9 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
     m.positions.reserve(am->mNumVertices);
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail(path, "mesh '" + m.name + "' has a non-finite vertex");
+      if (!coordinate_ok(p.x) || !coordinate_ok(p.y) || !coordinate_ok(p.z))
+        fail(path, "mesh '" + m.name + "' has a vertex beyond 1e5 m or not finite (" + std::to_string(p.x) + ", " +
+                       std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
       m.positions.push_back(up == MeshUp::ZUp ? Eigen::Vector3f(p.x, p.z, -p.y) : Eigen::Vector3f(p.x, p.y, p.z));
     }
     if (am->HasTextureCoords(0)) {

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "feudalnav/sim/limits.hpp"
 #include "feudalnav/sim/mesh_builder.hpp"
 
 namespace fn::sim {
@@ -126,11 +127,11 @@ OccupancyMap read_occupancy_map(const std::string& yaml_path) {
   OccupancyMap m;
   const auto image = required<std::string>(root, "image", yaml_path);
   m.resolution = required<float>(root, "resolution", yaml_path);
-  if (!(m.resolution > 0.0f) || !std::isfinite(m.resolution)) fail(yaml_path, "resolution must be a positive number");
+  if (!(m.resolution > 0.0f) || !(m.resolution <= 100.0f)) fail(yaml_path, "resolution must be in (0, 100] metres per cell");
   const auto origin = required<std::vector<float>>(root, "origin", yaml_path);
   if (origin.size() != 3) fail(yaml_path, "origin must be [x, y, yaw]");
   for (float v : origin)
-    if (!std::isfinite(v)) fail(yaml_path, "origin has a non-finite value");
+    if (!coordinate_ok(v)) fail(yaml_path, "origin has a value beyond 1e5 m (or not finite)");
   m.origin_x = origin[0];
   m.origin_y = origin[1];
   m.origin_yaw = origin[2];
@@ -282,7 +283,8 @@ Scene load_occupancy_map_scene(const std::string& yaml_path) {
   } catch (const YAML::Exception&) {
     fail(yaml_path, "wall_height or floor_image has a bad value");
   }
-  if (!(opt.wall_height > 0.0f)) fail(yaml_path, "wall_height must be positive");
+  if (!(opt.wall_height > 0.0f && opt.wall_height <= kMaxWallHeight))
+    fail(yaml_path, "wall_height must be in (0, 100] metres, got " + std::to_string(opt.wall_height));
   return occupancy_map_scene(map, opt);
 }
 

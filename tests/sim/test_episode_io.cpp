@@ -124,6 +124,19 @@ TEST(EpisodeIO, NanAndBadVectorsNameFileAndEpisode) {
   EXPECT_NE(m.find("episode 7"), std::string::npos) << m;
   EXPECT_NE(m.find("start_rotation"), std::string::npos) << m;
 
+  // Finite doubles that overflow float (and Embree's ray checks) downstream.
+  bad = kValid;
+  bad.replace(bad.find("[0, 0, 0, 1]"), 12, "[0, 1e300, 0, 1]");
+  write_gz_text(p, bad);
+  m = message_of(p);
+  EXPECT_NE(m.find("\"start_rotation\"[1] = 1e+300 is beyond the largest coordinate"), std::string::npos) << m;
+  bad = kValid;
+  bad.replace(bad.find("[1, 2, 3]"), 9, "[1, -9.2e18, 3]");
+  write_gz_text(p, bad);
+  m = message_of(p);
+  EXPECT_NE(m.find("start_position"), std::string::npos) << m;
+  EXPECT_NE(m.find("beyond the largest coordinate"), std::string::npos) << m;
+
   bad = kValid;
   bad.replace(bad.find("3.5"), 3, "Infinity");
   write_gz_text(p, bad);

@@ -166,4 +166,11 @@ TEST(MeshIo, CorruptFilesGiveClearErrors) {
     out << "this is not\nan obj file at all\n";
   }
   expect_error_naming(junk, junk);
+  // Finite but huge vertices reached Embree, whose ray assertion aborted the process.
+  const std::string far = tmp_path("far.obj");
+  {
+    std::ofstream out(far);
+    out << "v 0 0 0\nv 1 0 0\nv 0 1e30 0\nf 1 2 3\n";
+  }
+  expect_error_naming(far, "beyond 1e5 m");
 }

@@ -63,6 +63,10 @@ TEST(OccupancyMap, CorruptInputsNameTheFileAndTheProblem) {
       {"map_huge_header.yaml", "truncated PGM: header says 99999x99999"},  // must not allocate 10 GB
       {"map_missing_image.yaml", "does_not_exist.pgm"},
       {"no_such_map.yaml", "no such file"},
+      // Finite but absurd values once reached Embree and aborted on its ray assertion.
+      {"map_wall_inf.yaml", "wall_height must be in (0, 100] metres"},
+      {"map_wall_huge.yaml", "wall_height must be in (0, 100] metres"},
+      {"map_origin_huge.yaml", "origin has a value beyond 1e5 m"},
   };
   for (const auto& [file, what] : cases) {
     try {
