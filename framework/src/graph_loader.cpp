@@ -2,6 +2,7 @@
 // say about ports and parameters is checked in graph_validator.cpp.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <algorithm>
 #include <cctype>
@@ -15,6 +16,8 @@ namespace {
 
 /// Longest actor or port name a graph may use (names end up in DDS topic names and messages).
 constexpr std::size_t kMaxNameLength = 128;
+/// Largest graph file: far above any hand-written graph, far below what would exhaust memory.
+constexpr std::uintmax_t kMaxGraphFileBytes = std::uintmax_t(16) << 20;
 
 class Loader {
  public:
@@ -338,6 +341,12 @@ class Loader {
 GraphSpec parse_graph(const std::string& text, const std::string& file) { return Loader(file).parse(text); }
 
 GraphSpec load_graph_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw GraphError({{{path, 0, 0}, "not a regular file", "a graph is read from a YAML file, not a device, pipe or directory"}});
+  if (std::filesystem::exists(status) && std::filesystem::file_size(path, ec) > kMaxGraphFileBytes)
+    throw GraphError({{{path, 0, 0}, "larger than a graph file may be (16 MiB)", "split the graph, or check the path"}});
   std::ifstream in(path);
   if (!in) throw GraphError({{{path, 0, 0}, "cannot open graph file", "check the path"}});
   std::stringstream ss;

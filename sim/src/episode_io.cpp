@@ -17,7 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::size_t kMaxInflated = std::size_t(1) << 30;
+constexpr std::size_t kMaxInflated = std::size_t(kMaxEpisodeJsonBytes);
 
 std::string gzip_bytes(const std::string& data, const std::string& path) {
   if (data.size() > 0xFFFFFFFFull) throw std::runtime_error(path + ": more than 4 GiB of episodes");
@@ -56,7 +56,8 @@ std::string gunzip_bytes(const std::string& in, const std::string& name) {
     out.append(buf, sizeof buf - zs.avail_out);
     if (out.size() > kMaxInflated) {
       inflateEnd(&zs);
-      throw EpisodeFormatError(name + ": decompressed size exceeds 1 GiB");
+      throw EpisodeFormatError(name + ": decompressed size exceeds " + std::to_string(kMaxEpisodeJsonBytes >> 20) +
+                               " MiB (a gzip bomb, or not an episode file)");
     }
     if (rc == Z_STREAM_END) {
       // Concatenated gzip members are legal; skip trailing zero padding.
@@ -169,6 +170,11 @@ std::string category_episode_file(const std::string& dir, const Category& catego
 }
 
 std::vector<Episode> read_episodes(const std::string& path) {
+  try {
+    check_regular_file(path, kMaxEpisodeFileBytes, "episode file");
+  } catch (const std::runtime_error& e) {
+    throw EpisodeFormatError(e.what());
+  }
   std::ifstream f(path, std::ios::binary);
   if (!f) throw EpisodeFormatError(path + ": cannot open episode file");
   std::stringstream ss;

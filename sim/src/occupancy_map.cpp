@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -80,7 +81,12 @@ cv::Mat read_pgm(const std::string& path) {
       } else {
         const std::string t = token();
         if (t.empty()) fail(path, "truncated PGM: ran out of pixel values");
-        v = std::atoi(t.c_str());
+        // A value must be a plain number within maxval: atoi of a longer one overflows, and v * 255 after it.
+        if (t.size() > 5 || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+            std::stoi(t) > maxval)
+          fail(path, "bad PGM pixel value '" + t.substr(0, 12) + "' at (" + std::to_string(x) + ", " + std::to_string(y) +
+                         "): expected 0.." + std::to_string(maxval));
+        v = std::stoi(t);
       }
       img.at<unsigned char>(y, x) = static_cast<unsigned char>(std::clamp(v * 255 / maxval, 0, 255));
     }
@@ -91,6 +97,7 @@ cv::Mat read_map_image(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (!std::filesystem::exists(path)) fail(path, "map image does not exist");
+  check_regular_file(path, kMaxMapImageBytes, "map image");
   if (ext == ".pgm") return read_pgm(path);
   cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (img.empty()) fail(path, "cannot decode map image");

@@ -117,6 +117,18 @@ TEST(GraphValidation, HugeConnectionTextIsRefusedNotACrash) {
   EXPECT_EQ(spaced, "") << "spaces around the arrow and the end are fine";
 }
 
+TEST(GraphValidation, ADeviceOrADirectoryIsNotAGraphFile) {
+  for (const std::string& p : {std::string("/dev/zero"), ::testing::TempDir()}) {
+    try {
+      fn::load_graph_file(p);
+      FAIL() << p << " was read as a graph";
+    } catch (const fn::GraphError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(GraphValidation, ErrorsCarryAFix) {
   const std::string e = first_error("actors:\n  a: {type: Counter}\n  b: {type: Accumulator}\nconnect:\n  - a.count -> b.value\n  - b.sum -> a.feedback\n");
   EXPECT_NE(e.find("fix: add `delay: 1`"), std::string::npos) << e;

@@ -154,6 +154,14 @@ TEST(EpisodeIO, NanAndBadVectorsNameFileAndEpisode) {
   EXPECT_NE(message_of(tmp("missing_file.json.gz")).find("cannot open"), std::string::npos);
 }
 
+// /dev/zero was read for ever; a directory failed obscurely.
+TEST(EpisodeIO, WhatIsNotARegularFileIsRefusedAtOnce) {
+  for (const std::string& p : {std::string("/dev/zero"), ::testing::TempDir()}) {
+    const std::string m = message_of(p);
+    EXPECT_NE(m.find(p + ": not a regular file"), std::string::npos) << m;
+  }
+}
+
 TEST(EpisodeIO, RandomBytesNeverCrash) {
   std::mt19937 rng(1);
   std::string good;

@@ -1,6 +1,8 @@
 // ROS map_server maps: frames, extrusion, round trip and corrupt inputs.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 
 #include "feudalnav/sim/occupancy_map.hpp"
@@ -53,6 +55,31 @@ TEST(OccupancyMap, WriteReadRoundTrip) {
   EXPECT_FLOAT_EQ(back.resolution, 0.1f);
   EXPECT_FLOAT_EQ(back.origin_x, -0.3f);
   EXPECT_FLOAT_EQ(back.origin_y, 1.2f);
+}
+
+TEST(OccupancyMap, AnImageThatIsADeviceIsRefusedNotReadForEver) {
+  const std::string yaml = ::testing::TempDir() + "/map_dev_zero.yaml";
+  std::ofstream(yaml) << "image: /dev/zero\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  try {
+    load_scene(yaml);
+    FAIL() << "loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OccupancyMap, AsciiPixelValuesBeyondMaxvalAreRefused) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/overflow.pgm") << "P2\n2 2\n255\n0 255\n99999999999 0\n";
+  std::ofstream(dir + "/map_overflow.yaml") << "image: overflow.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                              "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  try {
+    load_scene(dir + "/map_overflow.yaml");
+    FAIL() << "loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad PGM pixel value '99999999999' at (0, 1): expected 0..255"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(OccupancyMap, CorruptInputsNameTheFileAndTheProblem) {
