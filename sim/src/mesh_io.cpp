@@ -12,7 +12,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "cv_texture.hpp"
 #include "feudalnav/sim/limits.hpp"
@@ -62,6 +64,65 @@ nlohmann::json glb_json(const std::string& path) {
 }
 
 
+/// Deepest glTF node hierarchy a scene may have: assimp walks it recursively, and 20,000 levels
+/// took its stack. Real scans are a few levels deep.
+constexpr int kMaxNodeDepth = 256;
+
+/// Refuses a node hierarchy deeper than kMaxNodeDepth (walked without recursion, cycles stop it).
+void check_node_depth(const nlohmann::json& gltf, const std::string& path) {
+  if (!gltf.is_object() || !gltf.contains("nodes") || !gltf["nodes"].is_array()) return;
+  const auto& nodes = gltf["nodes"];
+  const std::size_t n = nodes.size();
+  std::vector<int> depth(n, 0);  // 0 = not reached yet
+  std::vector<std::size_t> is_child(n, 0);
+  for (const auto& node : nodes)
+    if (node.is_object() && node.contains("children") && node["children"].is_array())
+      for (const auto& c : node["children"])
+        if (c.is_number_unsigned() && c.get<std::size_t>() < n) is_child[c.get<std::size_t>()] = 1;
+  std::vector<std::size_t> stack;
+  for (std::size_t r = 0; r < n; ++r)
+    if (!is_child[r]) depth[r] = 1, stack.push_back(r);
+  while (!stack.empty()) {
+    const std::size_t i = stack.back();
+    stack.pop_back();
+    if (depth[i] > kMaxNodeDepth)
+      fail(path, "node hierarchy deeper than " + std::to_string(kMaxNodeDepth) + " levels (node " + std::to_string(i) + ")");
+    const auto& node = nodes[i];
+    if (!node.is_object() || !node.contains("children") || !node["children"].is_array()) continue;
+    for (const auto& c : node["children"]) {
+      if (!c.is_number_unsigned() || c.get<std::size_t>() >= n) continue;  // assimp's validation names these
+      const std::size_t k = c.get<std::size_t>();
+      if (depth[k] != 0) continue;  // reached already (a cycle or a shared child): assimp refuses cycles
+      depth[k] = depth[i] + 1;
+      stack.push_back(k);
+    }
+  }
+}
+
+/// assimp's OBJ material reader dereferences the current material for every statement, and
+/// crashes on one before the first `newmtl`. Refuse such an MTL, naming it and its line.
+void check_obj_materials(const std::string& obj_path) {
+  std::ifstream obj(obj_path);
+  for (std::string line; std::getline(obj, line);) {
+    std::istringstream words(line);
+    std::string key, file;
+    if (!(words >> key) || key != "mtllib") continue;
+    while (words >> file) {
+      const std::string mtl = (std::filesystem::path(obj_path).parent_path() / file).string();
+      std::ifstream in(mtl);
+      int number = 0;
+      for (std::string m; std::getline(in, m);) {
+        ++number;
+        std::istringstream w(m);
+        std::string first;
+        if (!(w >> first) || first[0] == '#') continue;
+        if (first == "newmtl") break;
+        fail(mtl, "line " + std::to_string(number) + ": '" + first.substr(0, 24) + "' before any newmtl (no material to apply it to)");
+      }
+    }
+  }
+}
+
 SurfaceKind kind_from(const std::string& s) {
   if (s == "floor") return SurfaceKind::Floor;
   if (s == "wall") return SurfaceKind::Wall;
@@ -87,6 +148,8 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
       fail(path, std::string("corrupt glTF: JSON does not parse: ") + e.what());
     }
   }
+  check_node_depth(gltf, path);
+  if (ext == ".obj") check_obj_materials(path);
   bool ours = false;
   if (gltf.is_object() && gltf.contains("asset") && gltf["asset"].is_object()) {
     const auto& a = gltf["asset"];

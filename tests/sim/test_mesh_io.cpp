@@ -2,6 +2,8 @@
 // Z-up files; corrupt files give errors that name the file.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -173,4 +175,39 @@ TEST(MeshIo, CorruptFilesGiveClearErrors) {
     out << "v 0 0 0\nv 1 0 0\nv 0 1e30 0\nf 1 2 3\n";
   }
   expect_error_naming(far, "beyond 1e5 m");
+}
+
+TEST(MeshIo, AMaterialStatementBeforeAnyNewmtlIsRefusedNotACrash) {
+  const std::string obj = tmp_path("early_map.obj"), mtl = tmp_path("early_map.mtl");
+  std::ofstream(mtl) << "# a texture before its material\nmap_Kd wood.png\nnewmtl a\nKd 1 0 0\n";
+  std::ofstream(obj) << "mtllib early_map.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
+  try {
+    load_scene(obj);
+    FAIL() << obj << " loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(mtl + ": line 2: 'map_Kd' before any newmtl"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshIo, ANodeHierarchyTooDeepForAssimpIsRefused) {
+  // 20,000 nested nodes took assimp's stack; 300 already exceed the limit, and 200 load.
+  auto gltf_with_depth = [](int depth) {
+    nlohmann::json nodes = nlohmann::json::array();
+    for (int i = 0; i < depth; ++i) {
+      nlohmann::json node = {{"name", "n" + std::to_string(i)}};
+      if (i + 1 < depth) node["children"] = {i + 1};
+      nodes.push_back(node);
+    }
+    return nlohmann::json{{"asset", {{"version", "2.0"}}}, {"scene", 0}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", nodes}};
+  };
+  const std::string deep = tmp_path("deep.gltf");
+  std::ofstream(deep) << gltf_with_depth(300).dump();
+  expect_error_naming(deep, "node hierarchy deeper than 256 levels");
+  const std::string fine = tmp_path("fine.gltf");
+  std::ofstream(fine) << gltf_with_depth(200).dump();
+  try {
+    load_scene(fine);
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).find("deeper than"), std::string::npos) << e.what();  // no mesh in it is another matter
+  }
 }
