@@ -124,6 +124,7 @@ T required(const YAML::Node& root, const char* key, const std::string& file) {
 
 OccupancyMap read_occupancy_map(const std::string& yaml_path) {
   if (!std::filesystem::exists(yaml_path)) fail(yaml_path, "no such file");
+  check_regular_file(yaml_path, std::uint64_t(1) << 20, "map YAML file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(yaml_path);
@@ -146,8 +147,10 @@ OccupancyMap read_occupancy_map(const std::string& yaml_path) {
   const double occ = root["occupied_thresh"] ? required<double>(root, "occupied_thresh", yaml_path) : 0.65;
   const double freet = root["free_thresh"] ? required<double>(root, "free_thresh", yaml_path) : 0.196;
   if (!(occ > 0 && occ <= 1 && freet >= 0 && freet < occ)) fail(yaml_path, "need 0 <= free_thresh < occupied_thresh <= 1");
-  if (root["mode"] && root["mode"].as<std::string>() != "trinary")
-    fail(yaml_path, "only mode 'trinary' is supported (got '" + root["mode"].as<std::string>() + "')");
+  if (root["mode"]) {
+    const auto mode = required<std::string>(root, "mode", yaml_path);
+    if (mode != "trinary") fail(yaml_path, "only mode 'trinary' is supported (got '" + mode.substr(0, 40) + "')");
+  }
   const std::filesystem::path ip = std::filesystem::path(image).is_absolute()
                                        ? std::filesystem::path(image)
                                        : std::filesystem::path(yaml_path).parent_path() / image;

@@ -68,6 +68,17 @@ TEST(OccupancyMap, AnImageThatIsADeviceIsRefusedNotReadForEver) {
   }
 }
 
+TEST(OccupancyMap, AKeyOfTheWrongTypeIsNamedWithTheFile) {
+  const std::string yaml = ::testing::TempDir() + "/map_mode_list.yaml";
+  std::ofstream(yaml) << "image: small_map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: [trinary]\n";
+  try {
+    load_scene(yaml);
+    FAIL() << "loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(yaml + ": key 'mode' has a bad value"), std::string::npos) << e.what();
+  }
+}
+
 TEST(OccupancyMap, AsciiPixelValuesBeyondMaxvalAreRefused) {
   const std::string dir = ::testing::TempDir();
   std::ofstream(dir + "/overflow.pgm") << "P2\n2 2\n255\n0 255\n99999999999 0\n";
