@@ -153,7 +153,8 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
   bool ours = false;
   if (gltf.is_object() && gltf.contains("asset") && gltf["asset"].is_object()) {
     const auto& a = gltf["asset"];
-    ours = a.contains("extras") && a["extras"].is_object() && a["extras"].value("feudalnav_up", "") == "y";
+    ours = a.contains("extras") && a["extras"].is_object() && a["extras"].contains("feudalnav_up") &&
+           a["extras"]["feudalnav_up"] == "y";
   }
   // habitat-sim gives a stage whose file name ends in ".glb" the frame up = +Z, front = +Y (it assumes
   // an MP3D/Gibson scan); any other extension, .gltf included, keeps the identity frame (Y up, -Z front).
@@ -213,13 +214,17 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
   if (s.materials.empty()) s.materials.emplace_back();
   // Our own exports carry kind/room per mesh and the room list.
   std::map<std::string, std::pair<SurfaceKind, int>> extras;
-  if (ours && gltf.contains("meshes"))
-    for (const auto& gm : gltf["meshes"])
-      if (gm.contains("name") && gm.contains("extras") && gm["extras"].is_object())
-        extras[gm["name"].get<std::string>()] = {kind_from(gm["extras"].value("kind", "")), gm["extras"].value("room", -1)};
-  if (ours && gltf["asset"]["extras"].contains("rooms"))
-    for (const auto& r : gltf["asset"]["extras"]["rooms"])
-      s.rooms.push_back(Room{r.value("type", ""), {r.value("x0", 0.0f), r.value("z0", 0.0f)}, {r.value("x1", 0.0f), r.value("z1", 0.0f)}});
+  try {  // a hand-edited file may give any of these the wrong type: name the file and the field
+    if (ours && gltf.contains("meshes"))
+      for (const auto& gm : gltf["meshes"])
+        if (gm.contains("name") && gm.contains("extras") && gm["extras"].is_object())
+          extras[gm["name"].get<std::string>()] = {kind_from(gm["extras"].value("kind", "")), gm["extras"].value("room", -1)};
+    if (ours && gltf["asset"]["extras"].contains("rooms"))
+      for (const auto& r : gltf["asset"]["extras"]["rooms"])
+        s.rooms.push_back(Room{r.value("type", ""), {r.value("x0", 0.0f), r.value("z0", 0.0f)}, {r.value("x1", 0.0f), r.value("z1", 0.0f)}});
+  } catch (const nlohmann::json::exception& e) {
+    fail(path, std::string("a mesh name or FeudalNav extra (kind, room, rooms) has the wrong type: ") + e.what());
+  }
 
   for (unsigned i = 0; i < as->mNumMeshes; ++i) {
     const aiMesh* am = as->mMeshes[i];

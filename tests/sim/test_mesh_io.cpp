@@ -189,6 +189,16 @@ TEST(MeshIo, AMaterialStatementBeforeAnyNewmtlIsRefusedNotACrash) {
   }
 }
 
+TEST(MeshIo, AFeudalNavExtraOfTheWrongTypeNamesTheFile) {
+  std::ifstream in(data("zup_triangle.gltf"));
+  nlohmann::json g = nlohmann::json::parse(in);
+  g["asset"]["extras"] = {{"feudalnav_up", "y"}};
+  g["meshes"][0]["extras"] = {{"kind", 5}};  // a number where a name is due
+  const std::string path = tmp_path("bad_extra.gltf");
+  std::ofstream(path) << g.dump();
+  expect_error_naming(path, "has the wrong type");
+}
+
 TEST(MeshIo, ANodeHierarchyTooDeepForAssimpIsRefused) {
   // 20,000 nested nodes took assimp's stack; 300 already exceed the limit, and 200 load.
   auto gltf_with_depth = [](int depth) {
