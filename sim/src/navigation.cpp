@@ -194,7 +194,10 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
   g.width_ = static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * margin) / cs));
   g.height_ = static_cast<int>(std::ceil((hi.z() - lo.z() + 2 * margin) / cs));
   if (static_cast<double>(g.width_) * g.height_ > 64e6)
-    throw std::runtime_error("NavGrid::build: scene '" + scene.name + "' needs more than 64M cells; use a larger cell size");
+    throw std::runtime_error("scene '" + scene.name + "' spans " + std::to_string(hi.x() - lo.x()) + " x " +
+                             std::to_string(hi.z() - lo.z()) + " m: its navigation grid at " + std::to_string(cs) +
+                             " m cells would need " + std::to_string(std::llround(double(g.width_) * g.height_ / 1e6)) +
+                             "M cells, more than 64M (a corrupt or mis-scaled scene, or use a larger cell size)");
   const std::size_t n = static_cast<std::size_t>(g.width_) * static_cast<std::size_t>(g.height_);
   g.states_.assign(n, CellState::Void);
   g.floor_y_.assign(n, 0.0f);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/occupancy_map.hpp"
 #include "feudalnav/sim/raycast.hpp"
 #include "feudalnav/sim/scene_io.hpp"
@@ -65,6 +66,25 @@ TEST(OccupancyMap, AnImageThatIsADeviceIsRefusedNotReadForEver) {
     FAIL() << "loaded";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OccupancyMap, AMapTooLargeToGridSaysHowLargeAndWhy) {
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream pgm(dir + "/vast.pgm");
+    pgm << "P2\n10 10\n255\n";
+    for (int i = 0; i < 100; ++i) pgm << "254 ";
+  }
+  std::ofstream(dir + "/vast.yaml") << "image: vast.pgm\nresolution: 100\norigin: [0, 0, 0]\n";
+  const fn::sim::RayScene rays(load_scene(dir + "/vast.yaml"));
+  try {
+    fn::sim::NavGrid::build(rays);
+    FAIL() << "a 1 km map was gridded at 5 cm";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("spans 1000"), std::string::npos) << m;
+    EXPECT_NE(m.find("more than 64M"), std::string::npos) << m;
   }
 }
 

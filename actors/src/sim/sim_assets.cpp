@@ -16,7 +16,11 @@ std::shared_ptr<const SceneAssets> scene_assets(Resources& resources, const std:
     auto assets = std::make_shared<SceneAssets>();
     assets->rays = std::make_shared<const sim::RayScene>(sim::load_scene(scene_spec));
     assets->renderer = std::make_unique<sim::Renderer>(assets->rays, camera);
-    assets->grid = sim::NavGrid::build(*assets->rays);
+    try {
+      assets->grid = sim::NavGrid::build(*assets->rays);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(scene_spec + ": " + e.what());  // the file, not only the scene's name
+    }
     return std::shared_ptr<const SceneAssets>(assets);
   });
 }
