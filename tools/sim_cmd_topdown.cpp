@@ -51,7 +51,16 @@ int run_topdown(const std::vector<std::string>& argv) {
                                     scene_arg + " (omit SCENE to use the episode's)");
     }
     const std::string spec = !scene_arg.empty() ? scene_arg : fn::sim::scene_spec_for(ep->scene_id);
-    auto scene = fn::sim::load_scene(spec);
+    auto scene = [&] {
+      try {
+        return fn::sim::load_scene(spec);
+      } catch (const std::runtime_error& e) {
+        if (scene_arg.empty())  // the scene came from the episode: say which file sent us there
+          throw std::runtime_error(episodes + ": episode " + ep->episode_id + "'s scene_id '" + ep->scene_id +
+                                   "' does not load: " + e.what());
+        throw;
+      }
+    }();
     auto rays = std::make_shared<const fn::sim::RayScene>(scene);
     fn::sim::NavGridConfig cfg;
     cfg.cell_size = static_cast<float>(cell);

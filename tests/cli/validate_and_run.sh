@@ -30,4 +30,8 @@ status=$?
 set -e
 [ "$status" = 1 ] || { echo "run exited $status with a failed episode"; cat "$T/err"; exit 1; }
 grep -q "6 episodes (1 failed)" "$T/err" && [ "$(grep -c '"status":"ok"' "$T/failing.jsonl")" = 5 ]
+# topdown of that episode names the episode file and the episode whose scene does not load.
+if "$F" topdown --episodes "$T/eps/curved_easy.json.gz" --out "$T/x.png" 2> "$T/err"; then exit 1; fi
+grep -q "$T/eps/curved_easy.json.gz: episode 0's scene_id 'gen:test/no-such' does not load" "$T/err" || { cat "$T/err"; exit 1; }
+"$F" topdown --episodes "$T/eps/straight_easy.json.gz" --out "$T/ok.png" > /dev/null && [ -s "$T/ok.png" ]
 echo "cli validate/graph/run: ok"
