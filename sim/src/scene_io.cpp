@@ -35,8 +35,11 @@ std::shared_ptr<const Scene> generated(const std::string& spec) {
   if (slash == std::string::npos || slash + 1 >= body.size())
     throw std::runtime_error("scene spec '" + spec + "': expected gen:<split>/<index> or gen:seed/<n>");
   const std::string split = body.substr(0, slash), num = body.substr(slash + 1);
-  if (!std::all_of(num.begin(), num.end(), [](unsigned char c) { return std::isdigit(c); }) || num.size() > 18)
-    throw std::runtime_error("scene spec '" + spec + "': '" + num + "' is not a house index");
+  // Any 64-bit seed is a house (gen:seed/<n>); a split's index is small. 20 digits may still exceed 2^64.
+  const bool digits = std::all_of(num.begin(), num.end(), [](unsigned char c) { return std::isdigit(c); });
+  if (!digits || num.size() > 20 || (num.size() == 20 && num > "18446744073709551615"))
+    throw std::runtime_error("scene spec '" + spec + "': '" + num.substr(0, 24) + "' is not a house index" +
+                             (split == "seed" ? " (a seed is 0 .. 18446744073709551615)" : ""));
   const auto n = std::stoull(num);
   std::uint64_t seed;
   try {

@@ -12,11 +12,13 @@ TEST(SceneSpec, GeneratedHousesResolveAndAreCached) {
   EXPECT_GT(a->triangle_count(), 500u);
   EXPECT_EQ(a->name, "test_3");
   EXPECT_NE(load_scene("gen:seed/7")->triangle_count(), 0u);
+  EXPECT_NE(load_scene("gen:seed/18446744073709551615")->triangle_count(), 0u) << "every 64-bit seed is a house";
   EXPECT_EQ(list_scene_specs("test").size(), 14u);
 }
 
 TEST(SceneSpec, BadSpecsThrowWithTheSpecInTheMessage) {
-  for (const std::string spec : {"gen:test/14", "gen:bogus/1", "gen:test", "gen:test/x"}) {
+  for (const std::string spec : {"gen:test/14", "gen:bogus/1", "gen:test", "gen:test/x", "gen:seed/18446744073709551616",
+                                 "gen:seed/123456789012345678901"}) {
     try {
       load_scene(spec);
       FAIL() << spec << " did not throw";
