@@ -161,9 +161,13 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
   if (up == MeshUp::Auto) up = ext == ".glb" && !ours ? MeshUp::ZUp : MeshUp::YUp;
 
   Assimp::Importer imp;
-  const aiScene* as = imp.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                             aiProcess_PreTransformVertices | aiProcess_FlipUVs |
-                                             aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  const aiScene* as = nullptr;
+  try {  // a corrupt count makes assimp's own containers throw (length_error, bad_alloc): name the file
+    as = imp.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                                aiProcess_FlipUVs | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  } catch (const std::exception& e) {
+    fail(path, std::string("cannot load mesh (corrupt sizes or counts?): ") + e.what());
+  }
   if (!as || (as->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !as->mRootNode)
     fail(path, std::string("cannot load mesh: ") + (imp.GetErrorString()[0] ? imp.GetErrorString() : "unknown assimp error"));
 
