@@ -1,10 +1,15 @@
 // The DDS side of channels: one Cyclone participant per process, a topic per
 // channel, and liveness of the other processes of a deployed graph.
 //
-// Topic names: fn_<run>_p<pipeline>_<actor>_<port> for data,
-// fn_<run>_p<pipeline>_control for lockstep control, fn_<run>_heartbeat for
-// liveness, fn_tap_<run>_<actor>_<port> for taps. `run` is the run id shared
-// by every process of one run (default: the graph name).
+// Topic names (each part made DDS-safe by topic_safe):
+//   fn_<run>_p<pipeline>_<from>_<port>_to_<to>_<port>   one per data connection
+//   fn_<run>_p<pipeline>_control                        lockstep control
+//   fn_<run>_heartbeat                                  liveness
+//   fn_tap_<run>_<actor>_<port>                         taps
+// `run` is the run id shared by every process of one run (default: the graph
+// name); <pipeline> is the pipeline index an episode runs on, which depends on
+// the pipeline count (default: the machine's cores), so every process of a
+// run must be given the same --pipelines.
 #pragma once
 
 #include <dds/dds.h>
