@@ -14,6 +14,16 @@ using namespace fn::sim;
 
 namespace {
 std::string data(const std::string& name) { return std::string(FEUDALNAV_TEST_DATA) + "/" + name; }
+
+/// Loading `yaml` fails with a message that contains `expected`.
+void expect_refused(const std::string& yaml, const std::string& expected) {
+  try {
+    load_scene(yaml);
+    ADD_FAILURE() << yaml << " loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
 }  // namespace
 
 TEST(OccupancyMap, ReadsMapServerSemantics) {
@@ -61,12 +71,7 @@ TEST(OccupancyMap, WriteReadRoundTrip) {
 TEST(OccupancyMap, AnImageThatIsADeviceIsRefusedNotReadForEver) {
   const std::string yaml = ::testing::TempDir() + "/map_dev_zero.yaml";
   std::ofstream(yaml) << "image: /dev/zero\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  try {
-    load_scene(yaml);
-    FAIL() << "loaded";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos) << e.what();
-  }
+  expect_refused(yaml, "/dev/zero: not a regular file");
 }
 
 TEST(OccupancyMap, AMapTooLargeToGridSaysHowLargeAndWhy) {
@@ -91,12 +96,7 @@ TEST(OccupancyMap, AMapTooLargeToGridSaysHowLargeAndWhy) {
 TEST(OccupancyMap, AKeyOfTheWrongTypeIsNamedWithTheFile) {
   const std::string yaml = ::testing::TempDir() + "/map_mode_list.yaml";
   std::ofstream(yaml) << "image: small_map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: [trinary]\n";
-  try {
-    load_scene(yaml);
-    FAIL() << "loaded";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(yaml + ": key 'mode' has a bad value"), std::string::npos) << e.what();
-  }
+  expect_refused(yaml, yaml + ": key 'mode' has a bad value");
 }
 
 TEST(OccupancyMap, AsciiPixelValuesBeyondMaxvalAreRefused) {
@@ -104,13 +104,7 @@ TEST(OccupancyMap, AsciiPixelValuesBeyondMaxvalAreRefused) {
   std::ofstream(dir + "/overflow.pgm") << "P2\n2 2\n255\n0 255\n99999999999 0\n";
   std::ofstream(dir + "/map_overflow.yaml") << "image: overflow.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
                                               "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  try {
-    load_scene(dir + "/map_overflow.yaml");
-    FAIL() << "loaded";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad PGM pixel value '99999999999' at (0, 1): expected 0..255"), std::string::npos)
-        << e.what();
-  }
+  expect_refused(dir + "/map_overflow.yaml", "bad PGM pixel value '99999999999' at (0, 1): expected 0..255");
 }
 
 TEST(OccupancyMap, CorruptInputsNameTheFileAndTheProblem) {
