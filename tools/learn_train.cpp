@@ -76,7 +76,9 @@ std::unique_ptr<Progress> start_training(TrainRun& run, const std::string& what,
     std::cerr << "train: resuming from " << run.options.checkpoint << " (--restart to start again)\n";
   run.options.checkpoint_every = std::max(50, run.options.steps / 20);
   run.options.report_every = std::max(10, std::min(100, run.options.steps / 100));
-  log.open(run.out + ".log", std::ios::app);
+  // A resumed run continues its log; a fresh one (--restart, or no checkpoint) starts it anew.
+  const bool resuming = std::filesystem::exists(run.options.checkpoint);
+  log.open(run.out + ".log", resuming ? std::ios::app : std::ios::trunc);
   log << "# " << what << ":";
   for (const auto& a : run.argv) log << " " << a;
   log << "\n";
