@@ -3,7 +3,10 @@
 is still running (feudalnav bench writes its table only when every episode is
 done). Success: mean with a Wilson 95 % interval; SPL: mean +- 1.96 standard
 errors (bench's own table uses a seeded bootstrap for SPL).
-Usage: bench/results_so_far.py OUT/results.jsonl"""
+With --paper, the paper's layout instead: straight and curved averages (the
+mean of the three difficulties, as the paper's tables), each success with the
+Wilson interval of its pooled episodes.
+Usage: bench/results_so_far.py OUT/results.jsonl [--paper]"""
 import json, math, sys
 from collections import defaultdict
 
@@ -15,7 +18,7 @@ def wilson(k, n):
     d = 1 + z * z / n
     c = (p + z * z / (2 * n)) / d
     h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return (c - h, c + h)
+    return (max(0.0, c - h), min(1.0, c + h))
 
 cells = defaultdict(list)
 order = []
@@ -27,6 +30,26 @@ for line in open(sys.argv[1]):
     if g not in order: order.append(g)
     cat = r.get("category") or r.get("texts", {}).get("category")
     cells[(g, cat)].append((r["numbers"]["success"], r["numbers"]["spl"]))
+def summary(v):
+    """(success %, Wilson low %, high %, SPL %, n) of (success, spl) pairs."""
+    n = len(v); k = sum(s for s, _ in v); lo, hi = wilson(k, n)
+    return 100 * k / n, 100 * lo, 100 * hi, 100 * sum(p for _, p in v) / n, n
+
+if "--paper" in sys.argv[2:]:
+    print("| graph | straight avg: success [95 %] / SPL | curved avg: success [95 %] / SPL | episodes |")
+    print("|---|---|---|---|")
+    for g in order:
+        row = []
+        for kind in ("straight", "curved"):
+            parts = [summary(cells[(g, c)]) for c in COLS if c.startswith(kind) and cells[(g, c)]]
+            pooled = summary([x for c in COLS if c.startswith(kind) for x in cells[(g, c)]]) if parts else None
+            if not parts: row.append(""); continue
+            succ = sum(p[0] for p in parts) / len(parts); spl = sum(p[3] for p in parts) / len(parts)
+            row.append(f"{succ:.1f} [{pooled[1]:.0f}, {pooled[2]:.0f}] / {spl:.1f}")
+        total = sum(len(cells[(g, c)]) for c in COLS)
+        print(f"| {g} | " + " | ".join(row) + f" | {total} |")
+    sys.exit(0)
+
 print("| graph | " + " | ".join(c.replace("_", " ") for c in COLS) + " | all |")
 print("|---|" + "---|" * (len(COLS) + 1))
 for g in order:

@@ -22,10 +22,10 @@ graphs:
   - {file: graphs/baselines/oracle.yaml, name: oracle}
   - {file: graphs/baselines/bc.yaml, name: bc}
   - {file: graphs/stacked_feudalnav.yaml, name: stacked_feudalnav}
+  - {file: graphs/ablations/hlm_every_1.yaml, name: hlm_every_1}
+  - {file: graphs/ablations/hlm_every_4.yaml, name: hlm_every_4}
   - {file: graphs/ablations/waynet_rgbd.yaml, name: waynet_rgbd}
   - {file: graphs/ablations/waynet_rgbd3.yaml, name: waynet_rgbd3}
   - {file: graphs/ablations/waynet_rgb.yaml, name: waynet_rgb}
-  - {file: graphs/ablations/hlm_every_1.yaml, name: hlm_every_1}
-  - {file: graphs/ablations/hlm_every_4.yaml, name: hlm_every_4}
 maps: {episodes: 4, videos: 0}
 intervals: {bootstrap: 2000, seed: 1}
