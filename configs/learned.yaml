@@ -3,7 +3,7 @@
 # ablation, the paper's stop rule, the learning-free twin, behaviour cloning
 # and the other baselines, on 100 NRNS test
 # episodes per category (600 in all) on the 14 generated test houses. Long:
-# about 30 min of 2 cores per agent graph; it resumes, and --shard splits it
+# 75-100 min of 2 cores per agent graph (docs/RESULTS.md); it resumes, and --shard splits it
 # over machines (docs/BENCH.md).
 name: learned
 episodes:
