@@ -53,8 +53,7 @@ class BehaviourCloning : public Actor {
     const double draw = std::uniform_real_distribution<double>(0.0, 1.0)(ctx.rng());  // every tick: a fixed stream
     const auto g = goal.latest();
     if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) return emit(agent::kStop);
-    if (plan_.empty()) plan_ = agent::choice_actions(choose(*obs, draw));
-    if (plan_.empty()) return emit(agent::kTurnLeft);  // cannot happen: every choice has actions
+    if (plan_.empty()) plan_ = agent::choice_actions(choose(*obs, draw));  // 0..4: never empty
     const std::uint8_t a = plan_.front();
     plan_.erase(plan_.begin());
     emit(a);
