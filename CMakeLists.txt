@@ -15,6 +15,7 @@ option(FEUDALNAV_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(FEUDALNAV_BUILD_SIM "Build the simulator (sim/)" ON)
 option(FEUDALNAV_BUILD_TOOLS "Build the feudalnav command line" ON)
 option(FEUDALNAV_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
+option(FEUDALNAV_FUZZ "Build the libFuzzer targets (tests/fuzz/; clang only) with ASan + UBSan" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -29,6 +30,16 @@ if(FEUDALNAV_TSAN)
 endif()
 if(FEUDALNAV_ASAN)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(FEUDALNAV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FEUDALNAV_FUZZ needs clang (libFuzzer): configure with -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Everything the targets link is instrumented for coverage; the targets add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

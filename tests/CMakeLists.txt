@@ -58,3 +58,8 @@ endif()
 if(FEUDALNAV_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# libFuzzer targets (FEUDALNAV_FUZZ, clang): built with `--target fuzz_targets`, run by tests/fuzz/run.sh.
+if(FEUDALNAV_FUZZ)
+  add_subdirectory(fuzz)
+endif()

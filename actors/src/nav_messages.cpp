@@ -71,4 +71,11 @@ std::string summarize_waypoint(const void* sample) {
   return buf;
 }
 
+void register_nav_messages() {
+  message_type<fn_Action>();
+  message_type<fn_GroundTruth>();
+  message_type<fn_GoalMatch>();
+  message_type<fn_Waypoint>();
+}
+
 }  // namespace fn

@@ -22,6 +22,9 @@ std::vector<std::uint8_t> to_cdr(const MessageType& type, const void* sample) {
 
 std::shared_ptr<void> from_cdr(const MessageType& type, const std::uint8_t* data, std::size_t size) {
   if (size > 0xffffffffu) throw std::runtime_error(type.name + ": serialized sample larger than 4 GiB");
+  // Every type starts with its stamp, so an empty buffer is never a sample (and
+  // the normaliser must not be handed the null data() of an empty copy).
+  if (size == 0) throw std::runtime_error(type.name + ": empty serialized sample");
   // The normaliser checks every length against the buffer and rejects what
   // does not fit; it works in place, so give it a private copy.
   std::vector<char> copy(data, data + size);

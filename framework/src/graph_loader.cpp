@@ -1,5 +1,6 @@
 // Parsing graph YAML into a GraphSpec. Structure only: what the actor classes
 // say about ports and parameters is checked in graph_validator.cpp.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -13,6 +14,44 @@
 
 namespace fn {
 namespace {
+
+/// How many documents a YAML stream holds, counting no further than two, and
+/// where the second starts. yaml-cpp's LoadAll loops for ever on some invalid
+/// streams (a stream that starts with ",": yaml-cpp issue 1040), so the count
+/// walks the parser's events itself with a bound.
+struct DocumentCount {
+  int documents = 0;
+  YAML::Mark second = YAML::Mark::null_mark();
+};
+
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  explicit DocumentCounter(DocumentCount& count) : count_(count) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++count_.documents == 2) count_.second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  DocumentCount& count_;
+};
+
+DocumentCount count_documents(const std::string& text) {
+  DocumentCount count;
+  DocumentCounter counter(count);
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  while (count.documents < 2 && parser.HandleNextDocument(counter)) {
+  }
+  return count;
+}
 
 /// Longest actor or port name a graph may use (names end up in DDS topic names and messages).
 constexpr std::size_t kMaxNameLength = 128;
@@ -221,15 +260,15 @@ class Loader {
     g.file = file_;
     YAML::Node root;
     try {
-      const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-      if (documents.size() > 1) {
-        const YAML::Mark m = documents[1].Mark();  // an empty document has no mark: point at the file
+      root = YAML::Load(text);
+      const DocumentCount count = root.IsMap() ? count_documents(text) : DocumentCount{};
+      if (count.documents > 1) {
+        const YAML::Mark& m = count.second;  // an empty document has no mark: point at the file
         diags_.push_back({{file_, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1},
-                          "a graph file holds one YAML document, this one has " + std::to_string(documents.size()),
+                          "a graph file holds one YAML document, this one has more",
                           "remove the `---` and what follows, or put each graph in its own file"});
         throw GraphError(diags_);
       }
-      if (!documents.empty()) root = documents.front();
     } catch (const YAML::ParserException& e) {
       diags_.push_back({{file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg, "fix the YAML syntax"});
       throw GraphError(diags_);

@@ -61,7 +61,10 @@ const BadGraph kBad[] = {
     {"clock_rate_absurd", "mode: free_running\nactors:\n  a: {type: Counter, clock: {hz: 1e-300}}\n",
      "clock.hz must be in [0.001, 10000], got 1e-300", 3},
     {"two_documents", "actors:\n  a: {type: Counter}\n---\nactors:\n  b: {type: Counter}\n",
-     "holds one YAML document, this one has 2", 4},
+     "holds one YAML document, this one has more", 3},
+    // yaml-cpp's LoadAll loops for ever (growing memory) on a stream that starts with ',' (found by fuzz_graph).
+    {"leading_comma", " , clock: {every: 1}}\n", "must be a YAML map", 1},
+    {"second_document_of_a_comma", "actors:\n  a: {type: Counter}\n---\n,\n", "holds one YAML document", 3},
     {"clock_on_unknown_input",
      "actors:\n  a: {type: Counter}\n  b: {type: Accumulator, clock: {on: valu}}\nconnect:\n  - a.count -> b.value\n",
      "no such input", 3},

@@ -39,6 +39,19 @@ TEST(Messages, TruncatedCdrIsRejected) {
   EXPECT_THROW(fn::from_cdr(fn::message_type<fn_Image>(), bytes.data(), bytes.size()), std::runtime_error);
 }
 
+// An empty sample reached Cyclone's normaliser as a null buffer (UBSan; found by fuzz_sample).
+TEST(Messages, EmptyCdrIsRejected) {
+  const std::vector<std::uint8_t> none;
+  for (const fn::MessageType* type : {&fn::message_type<fn_Image>(), &fn::message_type<fn_Scalar>()}) {
+    try {
+      fn::from_cdr(*type, none.data(), none.size());
+      ADD_FAILURE() << type->name << ": an empty sample was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("empty serialized sample"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Messages, ImageValidatorChecksDimensionsAgainstTheBuffer) {
   auto img = test_image();
   EXPECT_EQ(fn::validate_image(img.get()), "");

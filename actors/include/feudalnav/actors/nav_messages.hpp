@@ -19,3 +19,10 @@ FEUDALNAV_MESSAGE(fn_Action, fn::validate_action, fn::summarize_action, fn::deta
 FEUDALNAV_MESSAGE(fn_GroundTruth, fn::validate_ground_truth, fn::summarize_ground_truth, fn::detail::not_an_image)
 FEUDALNAV_MESSAGE(fn_GoalMatch, fn::validate_goal_match, fn::summarize_goal_match, fn::detail::not_an_image)
 FEUDALNAV_MESSAGE(fn_Waypoint, fn::validate_waypoint, fn::summarize_waypoint, fn::detail::not_an_image)
+
+namespace fn {
+/// Registers the navigation types for lookup by name (find_message_type), as
+/// register_framework_messages does for the framework's: a program that reads
+/// recordings or samples without linking the actors calls it first.
+void register_nav_messages();
+}  // namespace fn

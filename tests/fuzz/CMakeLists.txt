@@ -1,0 +1,38 @@
+# libFuzzer targets, one per reader of untrusted input (docs/FUZZING.md).
+# Each links only what it reads with; `fuzz_targets` builds them all.
+find_package(ZLIB REQUIRED)
+add_custom_target(fuzz_targets)
+
+function(feudalnav_fuzz_target name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(fuzz_targets ${name})
+endfunction()
+
+feudalnav_fuzz_target(fuzz_graph)
+target_link_libraries(fuzz_graph PRIVATE feudalnav_framework feudalnav_example_actors)
+
+feudalnav_fuzz_target(fuzz_episodes)
+target_link_libraries(fuzz_episodes PRIVATE feudalnav_sim ZLIB::ZLIB)
+
+feudalnav_fuzz_target(fuzz_map)
+target_link_libraries(fuzz_map PRIVATE feudalnav_sim)
+
+feudalnav_fuzz_target(fuzz_mesh)
+target_link_libraries(fuzz_mesh PRIVATE feudalnav_sim)
+
+# The navigation message types (actors/idl/nav.idl) without the actors and libtorch.
+get_target_property(FUZZ_NAV_IDL_SOURCES feudalnav_nav_idl INTERFACE_SOURCES)
+foreach(target fuzz_sample fuzz_replay)
+  feudalnav_fuzz_target(${target} ${PROJECT_SOURCE_DIR}/actors/src/nav_messages.cpp ${FUZZ_NAV_IDL_SOURCES})
+  target_link_libraries(${target} PRIVATE feudalnav_framework)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/actors/include ${PROJECT_BINARY_DIR}/actors)
+endforeach()
+
+# Seeds for fuzz_sample from a recording (make_corpus.sh); a plain program.
+add_executable(fuzz_seed_samples ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seed_samples.cpp
+  ${PROJECT_SOURCE_DIR}/actors/src/nav_messages.cpp ${FUZZ_NAV_IDL_SOURCES})
+target_link_libraries(fuzz_seed_samples PRIVATE feudalnav_framework)
+target_include_directories(fuzz_seed_samples PRIVATE ${PROJECT_SOURCE_DIR}/actors/include ${PROJECT_BINARY_DIR}/actors)
+add_dependencies(fuzz_targets fuzz_seed_samples)
