@@ -16,6 +16,7 @@ PACKAGES=(
   graphviz iproute2
   libcli11-dev gnuplot-nox                 # command line (tools/cli.hpp); bench charts
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
+  clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
 )
 
 SUDO=""

@@ -55,8 +55,12 @@ DocumentCount count_documents(const std::string& text) {
 
 /// Longest actor or port name a graph may use (names end up in DDS topic names and messages).
 constexpr std::size_t kMaxNameLength = 128;
-/// Largest graph file: far above any hand-written graph, far below what would exhaust memory.
-constexpr std::uintmax_t kMaxGraphFileBytes = std::uintmax_t(16) << 20;
+/// Largest graph file: far above any hand-written or generated graph (a 4096-actor graph is
+/// ~0.4 MiB), small enough that yaml-cpp parses it in about a second.
+constexpr std::uintmax_t kMaxGraphFileBytes = std::uintmax_t(1) << 20;
+/// Most actors and connections (after fan-out) a graph may declare.
+constexpr std::size_t kMaxActors = 4096;
+constexpr std::size_t kMaxConnections = 16384;
 
 class Loader {
  public:
@@ -258,6 +262,10 @@ class Loader {
   GraphSpec parse(const std::string& text) {
     GraphSpec g;
     g.file = file_;
+    if (text.size() > kMaxGraphFileBytes) {
+      diags_.push_back({{file_, 0, 0}, "larger than a graph file may be (1 MiB)", "split the graph, or check the path"});
+      throw GraphError(diags_);
+    }
     YAML::Node root;
     try {
       root = YAML::Load(text);
@@ -299,6 +307,9 @@ class Loader {
     const YAML::Node actors = root["actors"];
     if (!actors || !actors.IsMap() || actors.size() == 0) {
       error(actors ? actors : root, "the graph has no actors", "add an `actors:` map of name: {type: ...}");
+    } else if (actors.size() > kMaxActors) {
+      error(actors, "the graph declares " + std::to_string(actors.size()) + " actors, more than " +
+                        std::to_string(kMaxActors), "split it into graphs of at most " + std::to_string(kMaxActors) + " actors");
     } else {
       std::set<std::string> names;
       for (auto it = actors.begin(); it != actors.end(); ++it) {
@@ -348,6 +359,9 @@ class Loader {
       if (!c.IsSequence()) error(c, "connect must be a list", "write connect: [- a.x -> b.y]");
       else
         for (const auto& e : c) connection(e, g);
+      if (g.connections.size() > kMaxConnections)
+        error(c, "the graph declares " + std::to_string(g.connections.size()) + " connections, more than " +
+                     std::to_string(kMaxConnections), "split the graph");
     }
     if (const YAML::Node d = root["deploy"]) {
       g.deploy_where = at(d);
@@ -385,7 +399,7 @@ GraphSpec load_graph_file(const std::string& path) {
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
     throw GraphError({{{path, 0, 0}, "not a regular file", "a graph is read from a YAML file, not a device, pipe or directory"}});
   if (std::filesystem::exists(status) && std::filesystem::file_size(path, ec) > kMaxGraphFileBytes)
-    throw GraphError({{{path, 0, 0}, "larger than a graph file may be (16 MiB)", "split the graph, or check the path"}});
+    throw GraphError({{{path, 0, 0}, "larger than a graph file may be (1 MiB)", "split the graph, or check the path"}});
   std::ifstream in(path);
   if (!in) throw GraphError({{{path, 0, 0}, "cannot open graph file", "check the path"}});
   std::stringstream ss;

@@ -78,6 +78,64 @@ std::string gunzip_bytes(const std::string& in, const std::string& name) {
   return out;
 }
 
+/// What a SAX pass over the JSON found, before any of it is built in memory:
+/// a parsed document costs up to ~100 bytes per value, so the value count and
+/// the nesting depth bound the memory that parsing can take, and a bomb is
+/// refused after reading only as far as the limit.
+struct JsonBudget {
+  bool syntax_error = false;
+  std::string over;  ///< which limit the text exceeds, or ""
+};
+
+class JsonBudgetCounter {
+ public:
+  explicit JsonBudgetCounter(JsonBudget& budget) : b_(budget) {}
+  bool null() { return value(); }
+  bool boolean(bool) { return value(); }
+  bool number_integer(json::number_integer_t) { return value(); }
+  bool number_unsigned(json::number_unsigned_t) { return value(); }
+  bool number_float(json::number_float_t, const std::string&) { return value(); }
+  bool string(std::string&) { return value(); }
+  bool binary(json::binary_t&) { return value(); }
+  bool key(std::string&) { return true; }
+  bool start_object(std::size_t) { return open(); }
+  bool start_array(std::size_t) { return open(); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) {
+    b_.syntax_error = true;
+    return false;
+  }
+
+ private:
+  bool value() {
+    if (++values_ <= kMaxEpisodeJsonValues) return true;
+    b_.over = "more than " + std::to_string(kMaxEpisodeJsonValues) + " JSON values";
+    return false;
+  }
+  bool open() {
+    if (++depth_ > kMaxEpisodeJsonDepth) {
+      b_.over = "JSON nested deeper than " + std::to_string(kMaxEpisodeJsonDepth) + " levels";
+      return false;
+    }
+    return value();
+  }
+  bool close() {
+    --depth_;
+    return true;
+  }
+  JsonBudget& b_;
+  std::uint64_t values_ = 0;
+  int depth_ = 0;
+};
+
+JsonBudget measure_json(const std::string& text) {
+  JsonBudget budget;
+  JsonBudgetCounter counter(budget);
+  json::sax_parse(text, &counter);
+  return budget;
+}
+
 /// Python's json module writes NaN / Infinity / -Infinity literally; JSON does
 /// not allow them. Turn them into null outside strings so the validator can name the episode.
 std::string nonfinite_to_null(const std::string& s) {
@@ -183,9 +241,15 @@ std::vector<Episode> read_episodes(const std::string& path) {
 }
 
 std::vector<Episode> parse_episodes(const std::string& bytes, const std::string& name) {
-  const std::string text = gunzip_bytes(bytes, name);
+  std::string text = gunzip_bytes(bytes, name);
+  JsonBudget budget = measure_json(text);
+  if (budget.syntax_error && budget.over.empty()) {
+    text = nonfinite_to_null(text);  // NaN / Infinity written by Python
+    budget = measure_json(text);
+  }
+  if (!budget.over.empty()) throw EpisodeFormatError(name + ": " + budget.over + " (an episode file's limit)");
+  if (budget.syntax_error) throw EpisodeFormatError(name + ": not valid JSON");
   json root = json::parse(text, nullptr, false);
-  if (root.is_discarded()) root = json::parse(nonfinite_to_null(text), nullptr, false);
   if (root.is_discarded()) throw EpisodeFormatError(name + ": not valid JSON");
   if (!root.is_object() || !root.contains("episodes") || !root.at("episodes").is_array())
     throw EpisodeFormatError(name + ": expected an object with an \"episodes\" array");

@@ -18,4 +18,11 @@ void check_regular_file(const std::string& path, std::uint64_t max_bytes, const 
                              std::to_string(max_bytes >> 20) + " MiB)");
 }
 
+bool is_regular_file_within(const std::string& path, std::uint64_t max_bytes) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec) || ec) return false;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  return !ec && size <= max_bytes;
+}
+
 }  // namespace fn::sim

@@ -109,6 +109,8 @@ void check_obj_materials(const std::string& obj_path) {
     if (!(words >> key) || key != "mtllib") continue;
     while (words >> file) {
       const std::string mtl = (std::filesystem::path(obj_path).parent_path() / file).string();
+      if (!std::filesystem::exists(mtl)) continue;  // assimp warns and uses default materials
+      check_regular_file(mtl, kMaxMeshFileBytes, "material library of " + obj_path);  // a FIFO would be read for ever
       std::ifstream in(mtl);
       int number = 0;
       for (std::string m; std::getline(in, m);) {
@@ -132,11 +134,25 @@ SurfaceKind kind_from(const std::string& s) {
   return SurfaceKind::Other;
 }
 
+/// Refuses a glTF whose external buffers (assimp reads them whole) are not
+/// regular files of a bounded size; data: URIs and the GLB chunk are inline.
+void check_gltf_buffers(const nlohmann::json& gltf, const std::string& path) {
+  if (!gltf.is_object() || !gltf.contains("buffers") || !gltf["buffers"].is_array()) return;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  for (const auto& b : gltf["buffers"]) {
+    if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+    const std::string uri = b["uri"].get<std::string>();
+    if (uri.rfind("data:", 0) == 0) continue;
+    check_regular_file((dir / uri).string(), kMaxMeshFileBytes, "glTF buffer of " + path);
+  }
+}
+
 }  // namespace
 
 Scene load_mesh_file(const std::string& path, MeshUp up) {
   if (!std::filesystem::exists(path)) fail(path, "no such file");
   if (std::filesystem::is_directory(path)) fail(path, "is a directory, not a mesh file");
+  check_regular_file(path, kMaxMeshFileBytes, "mesh file");
   const std::string ext = ext_of(path);
   nlohmann::json gltf;
   if (ext == ".glb") gltf = glb_json(path);
@@ -149,6 +165,7 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
     }
   }
   check_node_depth(gltf, path);
+  check_gltf_buffers(gltf, path);
   if (ext == ".obj") check_obj_materials(path);
   bool ours = false;
   if (gltf.is_object() && gltf.contains("asset") && gltf["asset"].is_object()) {
@@ -193,7 +210,8 @@ Scene load_mesh_file(const std::string& path, MeshUp up) {
     } else {
       const std::filesystem::path p = std::filesystem::path(tp).is_absolute() ? std::filesystem::path(tp)
                                                                                 : std::filesystem::path(dir) / tp;
-      img = cv::imread(p.string(), cv::IMREAD_COLOR);
+      // A FIFO or device would be read for ever: such a texture counts as missing.
+      if (is_regular_file_within(p.string(), kMaxTextureFileBytes)) img = cv::imread(p.string(), cv::IMREAD_COLOR);
     }
     // A missing or unreadable texture falls back to the material colour, as viewers do.
     const int id = img.empty() ? -1 : static_cast<int>(s.textures.size());

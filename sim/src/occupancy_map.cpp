@@ -54,6 +54,9 @@ cv::Mat read_pgm(const std::string& path) {
   };
   const int w = number("width"), h = number("height"), maxval = number("maxval");
   if (w <= 0 || h <= 0 || w > 100000 || h > 100000) fail(path, "bad PGM header: size " + std::to_string(w) + "x" + std::to_string(h));
+  if (std::uint64_t(w) * std::uint64_t(h) > kMaxMapPixels)
+    fail(path, "map image of " + std::to_string(w) + "x" + std::to_string(h) + " pixels, more than " +
+                   std::to_string(kMaxMapPixels >> 20) + "M (use a coarser resolution)");
   if (maxval <= 0 || maxval > 65535) fail(path, "bad PGM header: maxval " + std::to_string(maxval));
   const bool wide = maxval > 255;
   if (magic == "P5") {
@@ -156,6 +159,9 @@ OccupancyMap read_occupancy_map(const std::string& yaml_path) {
                                        : std::filesystem::path(yaml_path).parent_path() / image;
   m.image_path = ip.string();
   const cv::Mat img = read_map_image(m.image_path);
+  if (std::uint64_t(img.cols) * std::uint64_t(img.rows) > kMaxMapPixels)
+    fail(m.image_path, "map image of " + std::to_string(img.cols) + "x" + std::to_string(img.rows) + " pixels, more than " +
+                           std::to_string(kMaxMapPixels >> 20) + "M (use a coarser resolution)");
   m.width = img.cols;
   m.height = img.rows;
   m.cells.resize(static_cast<std::size_t>(m.width) * m.height);

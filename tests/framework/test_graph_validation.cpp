@@ -120,6 +120,19 @@ TEST(GraphValidation, HugeConnectionTextIsRefusedNotACrash) {
   EXPECT_EQ(spaced, "") << "spaces around the arrow and the end are fine";
 }
 
+// A 10 MB graph of 250k actors took 6-20 s to load with no limit.
+TEST(GraphValidation, GraphsBeyondTheSizeLimitsAreRefusedNamingTheLimit) {
+  std::string many = "actors:\n";
+  for (int k = 0; k < 5000; ++k) many += "  a" + std::to_string(k) + ": {type: Counter}\n";
+  EXPECT_NE(first_error(many).find("declares 5000 actors, more than 4096"), std::string::npos) << first_error(many);
+  std::string wide = "actors:\n  a: {type: Counter}\n  b: {type: Accumulator}\nconnect:\n  - a.count -> [";
+  for (int k = 0; k < 17000; ++k) wide += std::string(k ? ", " : "") + "b.value";
+  wide += "]\n";
+  EXPECT_NE(first_error(wide).find("declares 17000 connections, more than 16384"), std::string::npos);
+  const std::string big = "name: big\n# " + std::string(std::size_t(1) << 20, 'x') + "\n";
+  EXPECT_NE(first_error(big).find("larger than a graph file may be (1 MiB)"), std::string::npos);
+}
+
 TEST(GraphValidation, ADeviceOrADirectoryIsNotAGraphFile) {
   for (const std::string& p : {std::string("/dev/zero"), ::testing::TempDir()}) {
     try {

@@ -162,6 +162,25 @@ TEST(EpisodeIO, WhatIsNotARegularFileIsRefusedAtOnce) {
   }
 }
 
+// A small .json.gz that expands to a document of millions of values took 10x
+// its text in memory to parse; the value count and depth are checked first.
+TEST(EpisodeIO, JsonBombsAreRefusedBeforeTheyAreBuilt) {
+  const std::string p = tmp("bomb.json.gz");
+  std::string flat = "{\"episodes\": [";
+  flat.reserve(flat.size() + 2 * 6'000'000 + 4);
+  for (int k = 0; k < 6'000'000; ++k) flat += "0,";
+  flat += "0]}";
+  write_gz_text(p, flat);
+  EXPECT_LT(fs::file_size(p), 200'000u) << "the bomb should be small on disk";
+  std::string m = message_of(p);
+  EXPECT_NE(m.find(p + ": more than 4194304 JSON values"), std::string::npos) << m;
+
+  write_gz_text(p, "{\"episodes\": " + std::string(1000, '[') + std::string(1000, ']') + "}");
+  m = message_of(p);
+  EXPECT_NE(m.find(p + ": JSON nested deeper than 64 levels"), std::string::npos) << m;
+  fs::remove(p);
+}
+
 TEST(EpisodeIO, RandomBytesNeverCrash) {
   std::mt19937 rng(1);
   std::string good;

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/stat.h>
+
 #include "feudalnav/sim/house_generator.hpp"
 #include "feudalnav/sim/mesh_builder.hpp"
 #include "feudalnav/sim/raycast.hpp"
@@ -187,6 +189,32 @@ TEST(MeshIo, AMaterialStatementBeforeAnyNewmtlIsRefusedNotACrash) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(mtl + ": line 2: 'map_Kd' before any newmtl"), std::string::npos) << e.what();
   }
+}
+
+// A texture, material library or glTF buffer that is a FIFO was opened and read for ever.
+TEST(MeshIo, FilesAMeshNamesThatAreNotRegularFilesNeverHang) {
+  const std::string dir = tmp_path("fifo");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string fifo = dir + "/pipe";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  // A texture that is a FIFO counts as missing: the mesh loads with its material colour.
+  std::ofstream(dir + "/tex.mtl") << "newmtl a\nKd 1 0 0\nmap_Kd pipe\n";
+  std::ofstream(dir + "/tex.obj") << "mtllib tex.mtl\nv 0 0 0\nv 1 0 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl a\nf 1/1 2/2 3/3\n";
+  const Scene textured = load_mesh_file(dir + "/tex.obj");
+  EXPECT_TRUE(textured.textures.empty());
+  // A material library or a glTF buffer that is one is refused, naming it.
+  std::ofstream(dir + "/lib.obj") << "mtllib pipe\nv 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n";
+  expect_error_naming(dir + "/lib.obj", fifo + ": not a regular file");
+  std::ifstream in(data("zup_triangle.gltf"));
+  nlohmann::json g = nlohmann::json::parse(in);
+  g["buffers"][0]["uri"] = "pipe";
+  std::ofstream(dir + "/buffer.gltf") << g.dump();
+  expect_error_naming(dir + "/buffer.gltf", fifo + ": not a regular file");
+  g["buffers"][0]["uri"] = "/dev/zero";
+  std::ofstream(dir + "/zero.gltf") << g.dump();
+  expect_error_naming(dir + "/zero.gltf", "/dev/zero: not a regular file");
+  expect_error_naming(fifo, fifo + ": not a regular file");
 }
 
 TEST(MeshIo, AFeudalNavExtraOfTheWrongTypeNamesTheFile) {

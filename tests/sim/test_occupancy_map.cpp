@@ -93,6 +93,19 @@ TEST(OccupancyMap, AMapTooLargeToGridSaysHowLargeAndWhy) {
   }
 }
 
+// A 64 MB PGM took 6-20 s to read and extrude before anything said it was too large.
+TEST(OccupancyMap, AnImageOfMoreThan64MPixelsIsRefusedFromItsHeader) {
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream pgm(dir + "/huge.pgm", std::ios::binary);
+    pgm << "P5\n9000 8000\n255\n";
+    pgm.seekp(9000LL * 8000 - 1, std::ios::cur);  // a sparse file: the pixels are all there
+    pgm.put('\0');
+  }
+  std::ofstream(dir + "/huge.yaml") << "image: huge.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  expect_refused(dir + "/huge.yaml", "huge.pgm: map image of 9000x8000 pixels, more than 64M");
+}
+
 TEST(OccupancyMap, AKeyOfTheWrongTypeIsNamedWithTheFile) {
   const std::string yaml = ::testing::TempDir() + "/map_mode_list.yaml";
   std::ofstream(yaml) << "image: small_map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: [trinary]\n";
@@ -112,7 +125,7 @@ TEST(OccupancyMap, CorruptInputsNameTheFileAndTheProblem) {
       {"map_no_resolution.yaml", "missing required key 'resolution'"},
       {"map_bad_header.yaml", "bad PGM header"},
       {"map_truncated.yaml", "truncated PGM"},
-      {"map_huge_header.yaml", "truncated PGM: header says 99999x99999"},  // must not allocate 10 GB
+      {"map_huge_header.yaml", "map image of 99999x99999 pixels, more than 64M"},  // must not allocate 10 GB
       {"map_missing_image.yaml", "does_not_exist.pgm"},
       {"no_such_map.yaml", "no such file"},
       // Finite but absurd values once reached Embree and aborted on its ray assertion.
