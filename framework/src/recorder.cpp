@@ -1,6 +1,7 @@
 #include "feudalnav/framework/recorder.hpp"
 
 #include <cstring>
+#include <filesystem>
 #include <iterator>
 #include <stdexcept>
 
@@ -10,6 +11,8 @@ namespace fn {
 
 namespace {
 const char kMagic[] = "FNREC1\n";
+/// Largest recording read_recording accepts (it is read into memory whole).
+constexpr std::uintmax_t kMaxRecordingBytes = std::uintmax_t(4) << 30;
 
 void put_u32(std::ofstream& o, std::uint32_t v) {
   const unsigned char b[4] = {static_cast<unsigned char>(v), static_cast<unsigned char>(v >> 8),
@@ -43,6 +46,13 @@ std::uint64_t Recorder::records() const {
 }
 
 std::vector<RecordedMessage> read_recording(const std::string& path) {
+  // A device or FIFO would be read for ever; the whole file is read into memory.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw std::runtime_error(path + ": not a regular file (a recording is read from a file, not a device, pipe or directory)");
+  if (std::filesystem::exists(status) && std::filesystem::file_size(path, ec) > kMaxRecordingBytes)
+    throw std::runtime_error(path + ": larger than a recording may be (" + std::to_string(kMaxRecordingBytes >> 30) + " GiB)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open recording " + path);
   const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

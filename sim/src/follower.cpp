@@ -89,6 +89,28 @@ Action next_action(const GeodesicField& f, const AgentState& s, const FollowerCo
   return plan_actions(f, s, cfg).front();
 }
 
+ShortestPathPlanner::ShortestPathPlanner(const FollowerConfig& config) : config_(config) {
+  config_.agent.noise_forward_std = config_.agent.noise_lateral_std = config_.agent.noise_turn_std_deg = 0.0f;
+}
+
+void ShortestPathPlanner::reset() {
+  plan_.clear();
+  have_expected_ = false;
+}
+
+Action ShortestPathPlanner::next(const GeodesicField& f, const AgentState& s) {
+  const bool on_plan = have_expected_ && s.position == expected_.position && s.yaw == expected_.yaw;
+  if (!on_plan || plan_.empty()) {
+    const std::vector<Action> plan = plan_actions(f, s, config_);
+    plan_.assign(plan.begin(), plan.end());
+  }
+  const Action a = plan_.front();
+  plan_.pop_front();
+  expected_ = a == Action::stop ? s : step(f.grid(), s, a, config_.agent).state;
+  have_expected_ = true;
+  return a;
+}
+
 FollowerResult follow_shortest_path(const GeodesicField& f, const AgentState& start, const FollowerConfig& cfg) {
   FollowerResult out;
   out.poses.push_back(start);

@@ -133,6 +133,16 @@ TEST(Recording, RoundTripAndTruncation) {
   std::remove(path.c_str());
 }
 
+// `--replay /dev/zero` read for ever (the reader takes the whole file into memory).
+TEST(Recording, ADeviceIsNotARecording) {
+  try {
+    fn::read_recording("/dev/zero");
+    FAIL() << "/dev/zero was read as a recording";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 
 #include "feudalnav/framework/executor.hpp"

@@ -54,3 +54,38 @@ TEST(Follower, StopsImmediatelyWhenUnreachable) {
   ASSERT_EQ(r.actions.size(), 1u);
   EXPECT_EQ(r.actions[0], Action::stop);
 }
+
+// The oracle takes one action per step. It took only the first action of each
+// plan (next_action), so at a corner it could swing between "turn left, then
+// forward" and "turn right, then forward" for ever, 0.6-4 m from goals that
+// gen-episodes had validated by walking whole plans. ShortestPathPlanner walks
+// them the same way: the actions, and so the outcome, are follow_shortest_path's.
+TEST(Follower, ThePlannerOneActionAtATimeIsTheFollower) {
+  for (const auto& scene : {small_house(), l_corridor()}) {
+    Built b = build(scene);
+    std::mt19937_64 rng(11);
+    int compared = 0;
+    for (int k = 0; k < 25; ++k) {
+      const auto s = b.grid.sample_navigable(rng), g = b.grid.sample_navigable(rng);
+      ASSERT_TRUE(s && g);
+      GeodesicField f(b.grid, *g);
+      if (!std::isfinite(f.distance(*s))) continue;
+      const float yaw = std::uniform_real_distribution<float>(-3.14f, 3.14f)(rng);
+      FollowerConfig cfg;
+      cfg.goal_radius = 0.05f;  // as gen-episodes
+      const FollowerResult walked = follow_shortest_path(f, AgentState{*s, yaw}, cfg);
+      ShortestPathPlanner planner(cfg);
+      AgentState state{*s, yaw};
+      std::vector<Action> one_by_one;
+      while (one_by_one.size() < walked.actions.size()) {
+        const Action a = planner.next(f, state);
+        one_by_one.push_back(a);
+        if (a == Action::stop) break;
+        state = step(b.grid, state, a, cfg.agent).state;
+      }
+      ASSERT_EQ(one_by_one, walked.actions) << "pair " << k;
+      ++compared;
+    }
+    EXPECT_GT(compared, 10);
+  }
+}

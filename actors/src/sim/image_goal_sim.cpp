@@ -46,6 +46,9 @@ class ImageGoalSim : public Actor {
     agent_config_.collision = *collision == "slide" ? sim::CollisionMode::Slide : sim::CollisionMode::Stop;
     agent_config_.noise_forward_std = float(*noise_forward);
     agent_config_.noise_turn_std_deg = float(*noise_turn);
+    sim::FollowerConfig follower;
+    follower.agent = agent_config_;
+    planner_ = sim::ShortestPathPlanner(follower);
   }
 
   void reset(const EpisodeInfo& info) override {
@@ -67,6 +70,7 @@ class ImageGoalSim : public Actor {
     state_.position = episode_->start_position;
     state_.yaw = sim::quaternion_to_yaw(episode_->start_rotation);
     rng_.seed(info.seed);
+    planner_.reset();
     actions_ = 0;
     path_length_ = 0;
     stopped_ = false;
@@ -128,7 +132,7 @@ class ImageGoalSim : public Actor {
     g->actions = std::uint32_t(actions_);
     g->stopped = stopped_;
     g->finished = finished;
-    g->oracle_action = std::uint8_t(sim::next_action(*field_, state_));
+    g->oracle_action = std::uint8_t(planner_.next(*field_, state_));
     g->category = episode_->category ? std::uint8_t(episode_->category->index()) : 255;
     ground_truth.write(g);
   }
@@ -140,6 +144,7 @@ class ImageGoalSim : public Actor {
   const sim::Episode* episode_ = nullptr;
   std::shared_ptr<const SceneAssets> assets_;
   std::unique_ptr<sim::GeodesicField> field_;
+  sim::ShortestPathPlanner planner_;  ///< the oracle's action in the ground truth: the follower's whole plans
   sim::AgentState state_;
   std::vector<float> scratch_depth_;
   std::mt19937_64 rng_;

@@ -8,6 +8,7 @@
 // turns on the spot for more than two full circles gives up (not reached).
 #pragma once
 
+#include <deque>
 #include <vector>
 
 #include "feudalnav/sim/agent.hpp"
@@ -39,6 +40,28 @@ Eigen::Vector2f aim_point(const GeodesicField& to_goal, const Eigen::Vector3f& p
 /// The next action toward the field's goal from `state` (stop when arrived or
 /// when the goal is unreachable).
 Action next_action(const GeodesicField& to_goal, const AgentState& state, const FollowerConfig& config = {});
+
+/// The follower one action at a time, exactly as follow_shortest_path takes
+/// them: it keeps the rest of a "k turns + forward" recovery and replans only
+/// when that is used up or the agent is not where the plan put it (actuation
+/// noise, a collision, another agent's actions). next_action alone replans
+/// every step and can swing between left and right at a corner for ever; an
+/// oracle built on this reaches every goal that follow_shortest_path reached
+/// (the check gen-episodes makes of each episode it keeps).
+class ShortestPathPlanner {
+ public:
+  explicit ShortestPathPlanner(const FollowerConfig& config = {});
+  /// Forgets the plan (a new episode).
+  void reset();
+  /// The action to take from `state` toward the field's goal.
+  Action next(const GeodesicField& to_goal, const AgentState& state);
+
+ private:
+  FollowerConfig config_;
+  std::deque<Action> plan_;  ///< what is left of the current plan
+  AgentState expected_;      ///< where the last action returned should leave the agent
+  bool have_expected_ = false;
+};
 
 /// Walks from `start` to the field's goal with next_action until stop or max_actions.
 FollowerResult follow_shortest_path(const GeodesicField& to_goal, const AgentState& start,
