@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "cli.hpp"
@@ -20,8 +21,42 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Scene specs listed one per line in `path` ('#' starts a comment); relative
+/// file paths are taken relative to the list's own directory.
+std::vector<std::string> read_scene_list(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw fn::tools::UsageError("--scenes: cannot read " + path);
+  std::vector<std::string> specs;
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    const auto b = line.find_first_not_of(" \t\r"), e = line.find_last_not_of(" \t\r");
+    if (b == std::string::npos) continue;
+    std::string spec = line.substr(b, e - b + 1);
+    if (spec.rfind("gen:", 0) != 0 && std::filesystem::path(spec).is_relative())
+      spec = (std::filesystem::path(path).parent_path() / spec).lexically_normal().string();
+    specs.push_back(spec);
+    if (number > 100000) throw fn::tools::UsageError("--scenes: " + path + " has more than 100000 lines");
+  }
+  if (specs.empty()) throw fn::tools::UsageError("--scenes: " + path + " lists no scene");
+  return specs;
+}
+
+/// The scene_id stored for a spec: generated houses by their dataset name, a
+/// file by its path relative to the episode directory, so that the set runs
+/// from any working directory (the reader resolves it against the file's directory).
+std::string stored_scene_id(const std::string& spec, const std::filesystem::path& out) {
+  if (spec.rfind("gen:", 0) == 0) return fn::sim::scene_id_for(spec);
+  std::error_code ec;
+  const std::filesystem::path rel =
+      std::filesystem::relative(std::filesystem::absolute(spec), std::filesystem::absolute(out), ec);
+  return ec || rel.empty() ? std::filesystem::absolute(spec).lexically_normal().string() : rel.string();
+}
+
 int run_gen_episodes(const std::vector<std::string>& argv) {
-  std::string split = "test", scene, out_arg, protocol_name = "paper";
+  std::string split = "test", scene_list, out_arg, protocol_name = "paper";
+  std::vector<std::string> scenes;
   int per_category = 1000, houses = 0, max_paths = 20000;
   long long seed = 0;
   double cell = 0.05;
@@ -34,9 +69,12 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       "give (a small house has few long straight paths) is carried over to the next houses.\n"
       "--protocol paper (default): straight if geodesic/euclid < 1.2 and heading change < 45 deg,\n"
       "difficulty by euclidean distance [1.5,3), [3,5), [5,10) m. --protocol code: the NRNS code's\n"
-      "<= 35 deg and difficulty by geodesic distance < 3, [3,5), >= 5 m. Progress goes to stderr.");
-  app->add_option("--split", split, "train, val or test (or a single scene spec with --scene)");
-  app->add_option("--scene", scene, "one scene spec or file instead of a split (e.g. gen:test/3, house.glb)");
+      "<= 35 deg and difficulty by geodesic distance < 3, [3,5), >= 5 m. Progress goes to stderr.\n"
+      "A scene file is stored as its path relative to OUT, so the set runs from any directory.");
+  app->add_option("--split", split, "train, val or test (not used with --scene or --scenes)");
+  app->add_option("--scene", scenes, "a scene spec or file instead of a split (e.g. gen:test/3, house.glb); repeat it "
+                  "for a set over several scenes");
+  app->add_option("--scenes", scene_list, "a file listing scene specs, one per line, instead of a split");
   cli::out(*app, out_arg, "output directory (default data/episodes/<split>)");
   cli::integer(*app, "--per-category", per_category, "episodes per category over all houses");
   app->add_option("--seed", seed, "random seed")->check(cli::Integer);
@@ -44,6 +82,10 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
   cli::integer(*app, "--houses", houses, "use only the first N houses of the split (0 = all)");
   cli::integer(*app, "--max-paths", max_paths, "start/goal paths tried per house at most");
   cli::number(*app, "--cell", cell, "navigation grid cell size, metres");
+  bool drop_repeats = false;
+  app->add_flag("--drop-repeats", drop_repeats,
+                "drop a path's second episode when it starts where the first does (its first 10 follower actions "
+                "were all turns: the same start and goal, another heading; about 9 % of the protocol's episodes)");
   return cli::run("gen-episodes", *app, argv, [&] {
     fn::sim::EpisodeProtocol protocol;
     try {
@@ -51,10 +93,13 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
     } catch (const std::exception& e) {
       throw fn::tools::UsageError(e.what());
     }
-    std::vector<std::string> specs;
-    if (!scene.empty()) {
-      specs.push_back(scene);
-    } else {
+    protocol.drop_repeated_starts = drop_repeats;
+    std::vector<std::string> specs = scenes;
+    if (!scene_list.empty()) {
+      const std::vector<std::string> listed = read_scene_list(scene_list);
+      specs.insert(specs.end(), listed.begin(), listed.end());
+    }
+    if (specs.empty()) {
       try {
         specs = fn::sim::list_scene_specs(split);
       } catch (const std::exception& e) {
@@ -85,7 +130,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       std::array<int, 6> quota;
       for (int c = 0; c < 6; ++c)
         quota[static_cast<std::size_t>(c)] = (remaining[static_cast<std::size_t>(c)] + houses_left - 1) / houses_left;
-      fn::sim::EpisodeGenerator gen(grid, protocol, fn::sim::scene_id_for(spec),
+      fn::sim::EpisodeGenerator gen(grid, protocol, stored_scene_id(spec, out),
                                     static_cast<std::uint64_t>(seed) * 1000003ULL + h);
       const auto episodes = gen.generate(quota, static_cast<std::size_t>(max_paths));
       for (const auto& e : episodes) by_cat[static_cast<std::size_t>(e.category->index())].push_back(e);

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "cli.hpp"
@@ -14,6 +15,32 @@
 #include "feudalnav/sim/topdown.hpp"
 
 namespace {
+
+/// Where to stand when the scene centre and room centres have no free spot
+/// nearby (an obstacle over the centre, a plan whose rooms are far from it):
+/// the navigable cell of the largest island nearest to that island's centroid.
+std::optional<Eigen::Vector3f> navigable_spot(const fn::sim::RayScene& rays) {
+  const fn::sim::NavGrid grid = fn::sim::NavGrid::build(rays);
+  int largest = -1;
+  for (int k = 0; k < grid.island_count(); ++k)
+    if (largest < 0 || grid.island_cell_count(k) > grid.island_cell_count(largest)) largest = k;
+  if (largest < 0) return std::nullopt;
+  Eigen::Vector3d mean(0, 0, 0);
+  for (int j = 0; j < grid.height(); ++j)
+    for (int i = 0; i < grid.width(); ++i)
+      if (grid.island_of_cell(i, j) == largest) mean += grid.cell_center(i, j).cast<double>();
+  mean /= double(grid.island_cell_count(largest));
+  std::optional<Eigen::Vector3f> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < grid.height(); ++j)
+    for (int i = 0; i < grid.width(); ++i) {
+      if (grid.island_of_cell(i, j) != largest) continue;
+      const Eigen::Vector3f c = grid.cell_center(i, j);
+      const double d = std::hypot(c.x() - mean.x(), c.z() - mean.z());
+      if (d < best_d) best_d = d, best = c;
+    }
+  return best;
+}
 
 Eigen::Vector3f parse_vec3(const std::string& s, const char* what) {
   std::stringstream ss(s);
@@ -36,7 +63,8 @@ int run_render(const std::vector<std::string>& argv) {
                            "Renders one RGB-D view of a scene to PREFIX_rgb.png and PREFIX_depth.png\n"
                            "(and PREFIX_topdown.png with --topdown). SCENE is a scene spec: gen:test/3,\n"
                            "gen:seed/42, a .glb/.gltf/.obj file or a ROS map .yaml. Without --position the\n"
-                           "agent stands at a free spot near the scene centre (or the first room's centre).");
+                           "agent stands at a free spot near the scene centre (or the first room's centre), else on\n"
+                           "the navigable cell nearest the middle of the largest island.");
   app->add_option("SCENE", scene_spec, "scene spec")->required();
   app->add_option("--position", position, "agent floor position x,y,z (Habitat frame, metres)");
   auto* room_opt = cli::integer(*app, "--room", room, "stand at a free spot near this room's centre (generated houses)");
@@ -74,7 +102,8 @@ int run_render(const std::vector<std::string>& argv) {
       pose.position = *spot;
     } else {
       auto spot = fn::sim::default_spot(*rs);
-      if (!spot) throw std::runtime_error(scene_spec + ": no free spot found for a default pose; give --position");
+      if (!spot) spot = navigable_spot(*rs);
+      if (!spot) throw std::runtime_error(scene_spec + ": the scene has no navigable cell to stand on; give --position");
       pose.position = *spot;
     }
     pose.yaw = yaw_opt->count() > 0 ? static_cast<float>(yaw * 3.14159265358979 / 180.0)

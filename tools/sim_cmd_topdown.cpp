@@ -46,7 +46,7 @@ int run_topdown(const std::vector<std::string>& argv) {
       for (const auto& e : eps)
         if (e.episode_id == episode_id) ep = &e;
       if (!ep) throw std::runtime_error(episodes + ": no episode with id " + episode_id);
-      if (!scene_arg.empty() && fn::sim::scene_id_for(scene_arg) != ep->scene_id)
+      if (!scene_arg.empty() && !fn::sim::same_scene(fn::sim::scene_id_for(scene_arg), ep->scene_id))
         throw fn::tools::UsageError("episode " + ep->episode_id + " is in scene " + ep->scene_id + ", not " +
                                     scene_arg + " (omit SCENE to use the episode's)");
     }

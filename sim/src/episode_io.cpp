@@ -136,6 +136,19 @@ JsonBudget measure_json(const std::string& text) {
   return budget;
 }
 
+/// A scene_id that is a relative path to a file beside the episode file (what
+/// gen-episodes writes) becomes that path, so that a set runs from any
+/// directory; any other id is kept (generated houses, ids relative to the
+/// working directory as Habitat's data/scene_datasets/..., absolute paths).
+std::string resolve_scene_id(const std::string& id, const std::string& episode_file) {
+  if (id.empty() || id.rfind("gen:", 0) == 0 || std::filesystem::path(id).is_absolute()) return id;
+  const std::filesystem::path dir = std::filesystem::path(episode_file).parent_path();
+  if (dir.empty()) return id;
+  const std::filesystem::path beside = (dir / id).lexically_normal();
+  std::error_code ec;
+  return std::filesystem::is_regular_file(beside, ec) ? beside.string() : id;
+}
+
 /// Python's json module writes NaN / Infinity / -Infinity literally; JSON does
 /// not allow them. Turn them into null outside strings so the validator can name the episode.
 std::string nonfinite_to_null(const std::string& s) {
@@ -267,7 +280,7 @@ std::vector<Episode> parse_episodes(const std::string& bytes, const std::string&
     where = name + ": episode " + e.episode_id;
     if (!j.contains("scene_id") || !j.at("scene_id").is_string())
       throw EpisodeFormatError(where + ": missing or non-string \"scene_id\"");
-    e.scene_id = j.at("scene_id").get<std::string>();
+    e.scene_id = resolve_scene_id(j.at("scene_id").get<std::string>(), name);
     e.start_position = read_vec<3>(j, "start_position", where);
     e.start_rotation = read_vec<4>(j, "start_rotation", where);
     if (!(e.start_rotation.norm() > 1e-6f)) throw EpisodeFormatError(where + ": \"start_rotation\" is a zero quaternion");

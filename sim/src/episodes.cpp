@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 
 #include "feudalnav/sim/geodesic.hpp"
@@ -96,6 +97,12 @@ std::string scene_spec_for(const std::string& id) {
   return "gen:" + split + "/" + num;
 }
 
+bool same_scene(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  std::error_code ec;
+  return std::filesystem::equivalent(a, b, ec) && !ec;
+}
+
 EpisodeGenerator::EpisodeGenerator(const NavGrid& grid, EpisodeProtocol protocol, std::string scene_id,
                                    std::uint64_t seed)
     : grid_(&grid), protocol_(std::move(protocol)), scene_id_(std::move(scene_id)), seed_(seed) {}
@@ -171,6 +178,7 @@ std::vector<Episode> EpisodeGenerator::generate(const std::array<int, 6>& quota,
       if (which == 1 && offset == 0) continue;
       if (offset >= goal_index) continue;
       const AgentState s = path.poses[offset];
+      if (which == 1 && P.drop_repeated_starts && s.position == path.poses[0].position) continue;
       if (std::abs(goal_pose.position.y() - s.position.y()) > P.max_height_difference) continue;
       const float geo = to_final.distance(s.position);
       const float euc = (goal_pose.position - s.position).norm();

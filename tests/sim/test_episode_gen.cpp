@@ -122,3 +122,26 @@ TEST(EpisodeGen, CodeVariantGeneratesWithTheSmallGoalRadius) {
     EXPECT_LE(e.follower_actions, 500) << e.episode_id;
   }
 }
+
+// When the follower's first 10 actions are all turns, the second episode of a
+// path starts where the first does: the same start and goal with another
+// heading. The protocol keeps them; drop_repeated_starts leaves them out.
+TEST(EpisodeGen, RepeatedStartsAreCountedAndCanBeDropped) {
+  Built b = build(small_house());
+  std::array<int, 6> quota;
+  quota.fill(20);
+  auto repeats = [](const std::vector<Episode>& eps) {
+    int n = 0;
+    for (std::size_t i = 0; i < eps.size(); ++i)
+      for (std::size_t k = 0; k < i; ++k)
+        if (eps[i].start_position == eps[k].start_position && eps[i].goal_position == eps[k].goal_position) ++n;
+    return n;
+  };
+  EpisodeProtocol P = EpisodeProtocol::paper();
+  const auto kept = EpisodeGenerator(b.grid, P, "x", 7).generate(quota, 3000);
+  P.drop_repeated_starts = true;
+  const auto dropped = EpisodeGenerator(b.grid, P, "x", 7).generate(quota, 3000);
+  EXPECT_GT(repeats(kept), 0) << "the protocol repeats some starts (about 9 % on real plans)";
+  EXPECT_EQ(repeats(dropped), 0);
+  EXPECT_FALSE(dropped.empty());
+}

@@ -18,7 +18,7 @@ namespace {
 
 class ImageGoalSim : public Actor {
  public:
-  Param<std::string> episodes{this, "episodes", "data/episodes/test", "episode directory or .json.gz file"};
+  Param<std::string> episodes{this, "episodes", "data/episodes/test", "episode directory or .json.gz file, or several separated by commas (one set after another)"};
   Param<int> width{this, "width", 640, "image width, pixels", Range{8, 4096}};
   Param<int> height{this, "height", 480, "image height, pixels", Range{8, 4096}};
   Param<double> hfov{this, "hfov", 120.0, "horizontal field of view, degrees", Range{10, 170}};

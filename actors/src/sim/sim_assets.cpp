@@ -25,29 +25,48 @@ std::shared_ptr<const SceneAssets> scene_assets(Resources& resources, const std:
   });
 }
 
-std::shared_ptr<const std::vector<sim::Episode>> episode_list(Resources& resources, const std::string& path) {
-  return resources.get<std::vector<sim::Episode>>("episodes:" + path, [&] {
-    auto all = std::make_shared<std::vector<sim::Episode>>();
-    if (std::filesystem::is_directory(path)) {
-      std::vector<std::vector<sim::Episode>> per_category;
-      for (const auto& c : sim::all_categories()) {
-        const std::string file = sim::category_episode_file(path, c);
-        if (std::filesystem::exists(file)) per_category.push_back(sim::read_episodes(file));
-      }
-      if (per_category.empty())
-        throw std::runtime_error("episode directory " + path +
-                                 " holds no {straight,curved}_{easy,medium,hard}.json.gz (make them with "
-                                 "`feudalnav gen-episodes --out " + path + "`)");
-      for (std::size_t i = 0;; ++i) {
-        bool any = false;
-        for (const auto& cat : per_category)
-          if (i < cat.size()) all->push_back(cat[i]), any = true;
-        if (!any) break;
-      }
-    } else {
-      *all = sim::read_episodes(path);
+namespace {
+
+/// The episodes of one directory (its six category files, interleaved) or one file.
+std::vector<sim::Episode> episodes_of(const std::string& path) {
+  std::vector<sim::Episode> all;
+  if (std::filesystem::is_directory(path)) {
+    std::vector<std::vector<sim::Episode>> per_category;
+    for (const auto& c : sim::all_categories()) {
+      const std::string file = sim::category_episode_file(path, c);
+      if (std::filesystem::exists(file)) per_category.push_back(sim::read_episodes(file));
     }
-    if (all->empty()) throw std::runtime_error("no episodes in " + path);
+    if (per_category.empty())
+      throw std::runtime_error("episode directory " + path +
+                               " holds no {straight,curved}_{easy,medium,hard}.json.gz (make them with "
+                               "`feudalnav gen-episodes --out " + path + "`)");
+    for (std::size_t i = 0;; ++i) {
+      bool any = false;
+      for (const auto& cat : per_category)
+        if (i < cat.size()) all.push_back(cat[i]), any = true;
+      if (!any) break;
+    }
+  } else {
+    all = sim::read_episodes(path);
+  }
+  if (all.empty()) throw std::runtime_error("no episodes in " + path);
+  return all;
+}
+
+}  // namespace
+
+std::shared_ptr<const std::vector<sim::Episode>> episode_list(Resources& resources, const std::string& paths) {
+  return resources.get<std::vector<sim::Episode>>("episodes:" + paths, [&] {
+    auto all = std::make_shared<std::vector<sim::Episode>>();
+    std::size_t from = 0;
+    while (from <= paths.size()) {
+      const std::size_t comma = std::min(paths.find(',', from), paths.size());
+      const std::string one = paths.substr(from, comma - from);
+      if (one.empty()) throw std::runtime_error("episodes '" + paths + "': an empty path in the comma-separated list");
+      const std::vector<sim::Episode> some = episodes_of(one);
+      all->insert(all->end(), some.begin(), some.end());
+      from = comma + 1;
+    }
     return std::shared_ptr<const std::vector<sim::Episode>>(all);
   });
 }

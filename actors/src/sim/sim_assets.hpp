@@ -24,7 +24,8 @@ std::shared_ptr<const SceneAssets> scene_assets(Resources& resources, const std:
                                                 const sim::CameraConfig& camera);
 
 /// Every episode of an episode directory (its six category files, interleaved
-/// so that the first 6n episodes hold n of each category) or of one file.
-std::shared_ptr<const std::vector<sim::Episode>> episode_list(Resources& resources, const std::string& path);
+/// so that the first 6n episodes hold n of each category) or of one file; a
+/// comma-separated list of them gives their episodes one source after another.
+std::shared_ptr<const std::vector<sim::Episode>> episode_list(Resources& resources, const std::string& paths);
 
 }  // namespace fn::actors

@@ -65,6 +65,10 @@ struct EpisodeProtocol {
   int second_episode_offset = 10;     ///< the second episode starts after this many follower actions (code: 9)
   /// Keep the second episode only when it is straight (NRNS code: yes; REFERENCE.md / paper: no).
   bool second_episode_straight_only = false;
+  /// Drop a second episode that starts where the first does (the follower's first
+  /// `second_episode_offset` actions were all turns): it repeats the first's start and
+  /// goal with another heading. The protocol keeps them (about 9 % of episodes).
+  bool drop_repeated_starts = false;
   /// Goal pose = the follower's pose before its last move (NRNS code) instead of its final pose.
   bool goal_pose_before_last_action = false;
   float straight_ratio = 1.2f;        ///< geodesic / euclidean below this may be straight
@@ -111,6 +115,9 @@ struct EpisodeFormatError : std::runtime_error {
 std::string scene_id_for(const std::string& scene_spec);
 /// Inverse of scene_id_for for generated houses; other ids unchanged.
 std::string scene_spec_for(const std::string& scene_id);
+/// True when two scene ids name the same scene: equal ids, or paths to the same
+/// file however they are spelt (./a.glb, dir/../a.glb, an absolute path).
+bool same_scene(const std::string& a, const std::string& b);
 
 struct GenerationStats {
   std::size_t paths_tried = 0, paths_followed = 0, paths_dropped_long = 0;

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Episode sets over several scenes, run from anywhere: gen-episodes takes
+# --scene repeatedly and --scenes FILE into one set; a scene file is stored
+# relative to the set, so the set runs from another working directory;
+# sim.episodes takes several sets; the oracle reaches every goal; topdown
+# accepts the episode's scene however its path is spelt.
+set -euo pipefail
+F=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); ROOT=$(cd "$2" && pwd); T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+mkdir -p "$T/work/maps" "$T/elsewhere"
+cp "$ROOT"/tests/sim/data/small_map.{yaml,pgm} "$T/work/maps/"
+cd "$T/work"
+"$F" gen-episodes --scene maps/small_map.yaml --scene gen:test/0 --per-category 2 --out sets/a > /dev/null 2>&1
+printf '# one scene per line\nmaps/small_map.yaml\n' > scenes.txt
+"$F" gen-episodes --scenes scenes.txt --per-category 1 --seed 3 --out sets/b > /dev/null 2>&1
+# Both scenes went into set a, the map by its path relative to the set.
+ids=$(for f in sets/a/*.json.gz; do gzip -dc "$f"; done | grep -o '"scene_id":"[^"]*"' | sort -u)
+grep -q '"scene_id":"../../maps/small_map.yaml"' <<< "$ids" || { echo "map scene id: $ids"; exit 1; }
+grep -q '"scene_id":"data/scene_datasets/feudalnav/test_0.glb"' <<< "$ids" || { echo "house scene id: $ids"; exit 1; }
+n_a=$(for f in sets/a/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"' | wc -l)
+n_b=$(for f in sets/b/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"' | wc -l)
+[ "$n_a" -eq 12 ] || { echo "set a has $n_a episodes, not 12"; exit 1; }
+
+# From another directory, both sets at once: every episode runs, and the oracle reaches every goal.
+cd "$T/elsewhere"
+total=$((n_a + n_b))
+"$F" run "$ROOT/graphs/baselines/oracle.yaml" --set sim.episodes="$T/work/sets/a,$T/work/sets/b" \
+  --set sim.width=64 --set sim.height=48 --episodes "$total" --out r.jsonl --quiet > /dev/null 2>&1 \
+  || { cat r.jsonl; exit 1; }
+[ "$(grep -c '"status":"ok"' r.jsonl)" -eq "$total" ] || { cat r.jsonl; exit 1; }
+[ "$(grep -c '"success":1' r.jsonl)" -eq "$total" ] || { echo "the oracle missed a goal"; cat r.jsonl; exit 1; }
+
+# topdown: the scene named by another spelling of the same file is the episode's scene.
+ep=""
+for g in "$T"/work/sets/b/*.json.gz; do
+  if gzip -dc "$g" | grep -q '"episode_id":"0"'; then ep=$g; break; fi
+done
+[ -n "$ep" ] || { echo "set b has no episode 0"; exit 1; }
+"$F" topdown "$T/work/maps/../maps/./small_map.yaml" --episodes "$ep" --episode 0 --out top.png > /dev/null 2> err \
+  || { cat err; exit 1; }
+[ -s top.png ]
+# A different scene is still refused.
+if "$F" topdown gen:test/1 --episodes "$ep" --episode 0 --out top2.png > /dev/null 2> err; then
+  echo "topdown drew an episode on another scene"; exit 1
+fi
+grep -q "is in scene" err || { cat err; exit 1; }
+
+# render without --position on a plan whose centre is deep inside an obstacle (more than 3 m from
+# any free spot): it stands on the largest island instead of giving up.
+awk 'BEGIN { print "P2"; print "200 200"; print "255";
+  for (y = 0; y < 200; y++) { row = "";
+    for (x = 0; x < 200; x++) {
+      wall = x == 0 || y == 0 || x == 199 || y == 199 || (x >= 30 && x < 170 && y >= 30 && y < 170);
+      row = row (wall ? "0 " : "254 ") }
+    print row } }' > block.pgm
+printf 'image: block.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' > block.yaml
+"$F" render block.yaml --width 64 --height 48 --out view > render.txt 2> err || { cat err; exit 1; }
+[ -s view_rgb.png ] || { echo "no view rendered"; exit 1; }
+grep -q "^pose " render.txt
+echo "episode sets: $n_a + $n_b episodes over 2 scenes, run from another directory, oracle $total/$total; $(head -1 render.txt)"
