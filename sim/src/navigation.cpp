@@ -16,7 +16,8 @@ namespace {
 
 struct ColumnHit {
   float y;
-  bool walkable;
+  bool walkable;  ///< may be stood on (a Floor mesh, or an up-facing surface when there are none)
+  bool up;        ///< faces up within the max slope, whatever its kind (a rug, a threshold, a step)
 };
 
 constexpr int kMaxHitsPerRay = 64;
@@ -221,8 +222,11 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
         const RayHit h = rays.intersect(origin, down, t);
         if (!h.hit) break;
         const Mesh& m = scene.meshes[static_cast<std::size_t>(h.mesh)];
-        const bool walkable = has_floor_meshes ? m.kind == SurfaceKind::Floor : std::abs(h.normal.y()) >= min_ny;
-        hits.push_back({top - h.t, walkable});
+        // Recast's rule: a surface is walkable when its own (winding) normal points up within the
+        // max slope. A ceiling's underside or a table's bottom faces down and never is.
+        const bool up = h.front_face && h.normal.y() >= min_ny;
+        const bool walkable = has_floor_meshes ? m.kind == SurfaceKind::Floor : up;
+        hits.push_back({top - h.t, walkable, up});
         t = h.t + 1e-4f;
       }
       // Choose the walking surface: among walkable hits (lowest first, or nearest to
@@ -236,10 +240,24 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
         const float ya = hits[static_cast<std::size_t>(a)].y, yb = hits[static_cast<std::size_t>(b)].y;
         return cfg.floor_level ? std::abs(ya - *cfg.floor_level) < std::abs(yb - *cfg.floor_level) : ya < yb;
       });
+      // Where the agent stands on a floor: on top of the walkable things lying on it within
+      // max_climb (rugs, thresholds, a step).
+      auto stand_on = [&](float fy) {
+        float stand = fy;
+        for (const ColumnHit& h : hits)
+          if (h.y > stand && h.y - fy <= cfg.max_climb + 1e-4f && h.walkable) stand = h.y;
+        return stand;
+      };
+      // Head room, as Recast's clearance: any surface above the standing height and below
+      // agent_height over it blocks, however close (a ceiling 0.1 m over a cabinet top too),
+      // except up-facing things within max_climb of the floor, which are walked over.
       auto head_blocked = [&](float fy) {
+        const float stand = stand_on(fy);
         for (const ColumnHit& h : hits) {
-          const float dy = h.y - fy;
-          if (dy > cfg.max_climb + 1e-4f && dy < cfg.agent_height) return true;
+          const float above = h.y - stand;
+          if (!(above > 1e-3f && above < cfg.agent_height)) continue;
+          if (h.up && h.y - fy <= cfg.max_climb + 1e-4f) continue;
+          return true;
         }
         return false;
       };
@@ -251,10 +269,7 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
         }
       const float fy = hits[static_cast<std::size_t>(best)].y;
       const bool blocked = head_blocked(fy);
-      // Thin things lying on the floor (rugs, thresholds) within max_climb are walked over.
-      float stand = fy;
-      for (const ColumnHit& h : hits)
-        if (h.y > stand && h.y - fy <= cfg.max_climb + 1e-4f && h.walkable) stand = h.y;
+      const float stand = stand_on(fy);
       const std::size_t idx = static_cast<std::size_t>(g.index(i, j));
       g.floor_y_[idx] = stand;
       g.states_[idx] = blocked ? CellState::Blocked : CellState::NearObstacle;
@@ -281,12 +296,30 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
       const float dy = p.y() - g.floor_y_[idx];
       if (dy > cfg.max_climb && dy < cfg.agent_height) g.states_[idx] = CellState::Blocked;
     };
+    // Thickest solid whose inside the rays fill: walls, cabinets, beds. A longer span between
+    // an entry and an exit is more likely a ray that left the house through an unscanned wall.
+    constexpr float kMaxSolidSpan = 3.0f;
     auto trace = [&](const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float len) {
-      float t = 0.0f;
+      float t = 0.0f, entered = -1.0f;
       for (int k = 0; k < 4096; ++k) {
         const RayHit h = rays.intersect(origin, dir, t, len);
         if (!h.hit) break;
-        mark(origin + h.t * dir);
+        // A hit lies on a cell boundary when faces sit on the grid (maps, box walls): mark the
+        // cell on the solid side of the face, a quarter cell on along the ray where it enters a
+        // solid (a front face) and back along it where it leaves. Marking the point itself put
+        // the leaving faces' marks in the free cell beyond: walls a cell thicker on +x and +z.
+        const float inward = h.front_face ? 0.25f * cs : -0.25f * cs;
+        mark(origin + (h.t + inward) * dir);
+        if (h.front_face) {
+          entered = h.t;
+        } else if (entered >= 0.0f && h.t - entered <= kMaxSolidSpan) {
+          // Leaving a solid the ray entered: its inside is blocked too (a tall block's floor
+          // would otherwise be an island enclosed by its faces).
+          for (float u = entered + 0.5f * cs; u < h.t; u += 0.5f * cs) mark(origin + u * dir);
+          entered = -1.0f;
+        } else {
+          entered = -1.0f;
+        }
         t = h.t + 1e-4f;
       }
     };

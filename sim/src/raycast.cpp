@@ -108,7 +108,8 @@ RayHit RayScene::intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f&
   Eigen::Vector3f n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
   const float nn = n.norm();
   n = nn > 0 ? Eigen::Vector3f(n / nn) : Eigen::Vector3f(-d);
-  if (n.dot(d) > 0) n = -n;
+  out.front_face = n.dot(d) <= 0;
+  if (!out.front_face) n = -n;
   out.normal = n;
   out.barycentric = Eigen::Vector2f(rh.hit.u, rh.hit.v);
   return out;

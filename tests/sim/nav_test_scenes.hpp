@@ -31,7 +31,9 @@ inline void add_box(Scene& s, const Eigen::Vector3f& lo, const Eigen::Vector3f& 
   m.kind = kind;
   for (int k = 0; k < 8; ++k)
     m.positions.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
-  const std::uint32_t f[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  // Counter-clockwise seen from outside (glTF's front faces, as mesh_builder's boxes): the
+  // navigation grid tells where a ray enters a solid from the winding.
+  const std::uint32_t f[6][4] = {{4, 6, 2, 0}, {3, 7, 5, 1}, {1, 5, 4, 0}, {6, 7, 3, 2}, {2, 3, 1, 0}, {5, 7, 6, 4}};
   for (const auto& q : f) m.indices.insert(m.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
   s.meshes.push_back(std::move(m));
 }

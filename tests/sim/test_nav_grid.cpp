@@ -110,3 +110,29 @@ TEST(NavGrid, IslandRadiusReachesTheOutermostPoint) {
   ASSERT_EQ(g.island_count(), 1);
   EXPECT_NEAR(g.island_radius(0), std::sqrt(1.0f + 0.25f), 1e-4f);
 }
+
+// A scan-like mesh: no Floor meshes, so walkability comes from the surfaces.
+// A ceiling's underside used to count as walkable (any near-horizontal
+// surface, whichever way it faced) and the head-room check ignored what was
+// within 0.2 m overhead: over a cabinet too tall to stand beside, the agent
+// "stood" on the ceiling, 2.6 m up under a black sky.
+TEST(NavGrid, ACeilingIsNeverWalkedOnAndHeadRoomCountsEverythingAbove) {
+  auto s = std::make_shared<Scene>();
+  add_quad(*s, SurfaceKind::Other, {0, 0, 0}, {0, 0, 10}, {10, 0, 10}, {10, 0, 0});        // floor, facing up
+  add_quad(*s, SurfaceKind::Other, {0, 2.6f, 0}, {10, 2.6f, 0}, {10, 2.6f, 10}, {0, 2.6f, 10});  // ceiling, facing down
+  for (auto [lo, hi] : {std::pair<Eigen::Vector3f, Eigen::Vector3f>{{-0.2f, 0, -0.2f}, {10.2f, 2.6f, 0}},
+                        {{-0.2f, 0, 10}, {10.2f, 2.6f, 10.2f}}, {{-0.2f, 0, 0}, {0, 2.6f, 10}}, {{10, 0, 0}, {10.2f, 2.6f, 10}}})
+    add_box(*s, lo, hi, SurfaceKind::Other);
+  add_box(*s, {2, 0, 2}, {6, 1.2f, 6}, SurfaceKind::Other);      // a 4 x 4 m cabinet block, 1.2 m high
+  add_box(*s, {7, 0, 7}, {9.5f, 2.45f, 9.5f}, SurfaceKind::Other);  // a block 0.15 m under the ceiling
+  Built b = build(s);
+  int high = 0;
+  for (int j = 0; j < b.grid.height(); ++j)
+    for (int i = 0; i < b.grid.width(); ++i)
+      if (b.grid.navigable_cell(i, j) && b.grid.floor_y(i, j) > 0.3f) ++high;
+  EXPECT_EQ(high, 0) << "navigable cells above the floor";
+  EXPECT_FALSE(b.grid.is_navigable(4, 4));
+  EXPECT_FALSE(b.grid.is_navigable(8.2f, 8.2f));
+  EXPECT_TRUE(b.grid.is_navigable(1, 8));
+  EXPECT_EQ(b.grid.island_count(), 1);
+}

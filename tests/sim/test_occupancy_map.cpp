@@ -144,3 +144,52 @@ TEST(OccupancyMap, CorruptInputsNameTheFileAndTheProblem) {
     }
   }
 }
+
+// The navigable cells of a ROS map are exactly the documented rule: a free
+// pixel whose centre is at least agent_radius + cell/2 from the centre of every
+// occupied pixel (the map at the grid's 0.05 m). Walls once came out a cell
+// thicker on their +x and +z faces (the horizontal rays marked the cell beyond
+// the face they left by), which closed 0.25 m gaps that a 0.1 m agent passes.
+TEST(OccupancyMap, NavigableCellsAreExactlyTheClearanceRule) {
+  OccupancyMap m;
+  m.width = 80;
+  m.height = 60;
+  m.resolution = 0.05f;
+  m.origin_x = -1.0f;
+  m.origin_y = 0.5f;
+  m.cells.assign(std::size_t(m.width) * m.height, 0);
+  auto at = [&](int x, int y) -> signed char& { return m.cells[std::size_t(y) * m.width + x]; };
+  for (int x = 0; x < m.width; ++x) at(x, 0) = at(x, m.height - 1) = 100;
+  for (int y = 0; y < m.height; ++y) at(0, y) = at(m.width - 1, y) = 100;
+  // A wall across the middle (pixel column 40) with a 0.25 m gap (5 pixels) and a 0.15 m gap (3 pixels).
+  for (int y = 0; y < m.height; ++y) at(40, y) = 100;
+  for (int y = 10; y < 15; ++y) at(40, y) = 0;
+  for (int y = 40; y < 43; ++y) at(40, y) = 0;
+  // A horizontal wall stub and a pillar, so that every face direction is there.
+  for (int x = 10; x < 30; ++x) at(x, 30) = at(x, 31) = 100;
+  at(60, 20) = at(61, 20) = at(60, 21) = at(61, 21) = 100;
+  const auto dir = std::filesystem::temp_directory_path() / "feudalnav_map_rule";
+  std::filesystem::create_directories(dir);
+  write_occupancy_map(m, (dir / "rule.yaml").string());
+  const NavGridConfig cfg;  // 0.05 m cells, radius 0.1 m
+  const RayScene rays(load_scene((dir / "rule.yaml").string()));
+  const NavGrid grid = NavGrid::build(rays, cfg);
+
+  const float need = cfg.agent_radius + 0.5f * cfg.cell_size;
+  int expected = 0, wrong = 0;
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      bool free_enough = at(x, y) == 0;
+      for (int qy = std::max(0, y - 4); free_enough && qy <= std::min(m.height - 1, y + 4); ++qy)
+        for (int qx = std::max(0, x - 4); free_enough && qx <= std::min(m.width - 1, x + 4); ++qx)
+          if (at(qx, qy) != 0 && std::hypot(float(qx - x), float(qy - y)) * m.resolution < need - 1e-4f) free_enough = false;
+      expected += free_enough;
+      // Pixel centre in Habitat's frame: x = map x, z = -map y (row 0 is the top of the image).
+      const float wx = m.origin_x + (x + 0.5f) * m.resolution, wy = m.origin_y + (m.height - 1 - y + 0.5f) * m.resolution;
+      wrong += grid.is_navigable(wx, -wy) != free_enough;
+    }
+  EXPECT_EQ(wrong, 0) << "of " << expected << " cells the rule makes navigable";
+  EXPECT_EQ(int(grid.navigable_cell_count()), expected);
+  // The 0.25 m gap joins the two halves: one island.
+  EXPECT_EQ(grid.island_count(), 1);
+}

@@ -17,6 +17,9 @@ struct RayHit {
   int mesh = -1;                       ///< index into Scene::meshes
   int triangle = -1;                   ///< triangle within that mesh
   Eigen::Vector3f normal{0, 0, 0};     ///< geometric normal, unit length, facing the ray origin
+  /// True when the triangle's own (winding) normal faces the ray origin: for a closed,
+  /// outward-wound solid, the ray enters it here; false where it leaves.
+  bool front_face = true;
   Eigen::Vector2f barycentric{0, 0};   ///< Embree's (u, v)
 };
 
