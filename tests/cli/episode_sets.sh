@@ -6,9 +6,9 @@
 # accepts the episode's scene however its path is spelt.
 set -euo pipefail
 F=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); ROOT=$(cd "$2" && pwd); T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-mkdir -p "$T/work/maps" "$T/elsewhere"
-cp "$ROOT"/tests/sim/data/small_map.{yaml,pgm} "$T/work/maps/"
-cd "$T/work"
+mkdir -p "$T/project/maps" "$T/elsewhere"
+cp "$ROOT"/tests/sim/data/small_map.{yaml,pgm} "$T/project/maps/"
+cd "$T/project"
 "$F" gen-episodes --scene maps/small_map.yaml --scene gen:test/0 --per-category 2 --out sets/a > /dev/null 2>&1
 printf '# one scene per line\nmaps/small_map.yaml\n' > scenes.txt
 "$F" gen-episodes --scenes scenes.txt --per-category 1 --seed 3 --out sets/b > /dev/null 2>&1
@@ -23,7 +23,7 @@ n_b=$(for f in sets/b/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"'
 # From another directory, both sets at once: every episode runs, and the oracle reaches every goal.
 cd "$T/elsewhere"
 total=$((n_a + n_b))
-"$F" run "$ROOT/graphs/baselines/oracle.yaml" --set sim.episodes="$T/work/sets/a,$T/work/sets/b" \
+"$F" run "$ROOT/graphs/baselines/oracle.yaml" --set sim.episodes="$T/project/sets/a,$T/project/sets/b" \
   --set sim.width=64 --set sim.height=48 --episodes "$total" --out r.jsonl --quiet > /dev/null 2>&1 \
   || { cat r.jsonl; exit 1; }
 [ "$(grep -c '"status":"ok"' r.jsonl)" -eq "$total" ] || { cat r.jsonl; exit 1; }
@@ -31,11 +31,11 @@ total=$((n_a + n_b))
 
 # topdown: the scene named by another spelling of the same file is the episode's scene.
 ep=""
-for g in "$T"/work/sets/b/*.json.gz; do
+for g in "$T"/project/sets/b/*.json.gz; do
   if gzip -dc "$g" | grep -q '"episode_id":"0"'; then ep=$g; break; fi
 done
 [ -n "$ep" ] || { echo "set b has no episode 0"; exit 1; }
-"$F" topdown "$T/work/maps/../maps/./small_map.yaml" --episodes "$ep" --episode 0 --out top.png > /dev/null 2> err \
+"$F" topdown "$T/project/maps/../maps/./small_map.yaml" --episodes "$ep" --episode 0 --out top.png > /dev/null 2> err \
   || { cat err; exit 1; }
 [ -s top.png ]
 # A different scene is still refused.
