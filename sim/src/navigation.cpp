@@ -312,12 +312,11 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
         mark(origin + (h.t + inward) * dir);
         if (h.front_face) {
           entered = h.t;
-        } else if (entered >= 0.0f && h.t - entered <= kMaxSolidSpan) {
+        } else {
           // Leaving a solid the ray entered: its inside is blocked too (a tall block's floor
           // would otherwise be an island enclosed by its faces).
-          for (float u = entered + 0.5f * cs; u < h.t; u += 0.5f * cs) mark(origin + u * dir);
-          entered = -1.0f;
-        } else {
+          if (entered >= 0.0f && h.t - entered <= kMaxSolidSpan)
+            for (float u = entered + 0.5f * cs; u < h.t; u += 0.5f * cs) mark(origin + u * dir);
           entered = -1.0f;
         }
         t = h.t + 1e-4f;
