@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/image_io.hpp"
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/raycast.hpp"
@@ -28,7 +29,7 @@ std::vector<sim::Pose> parse_trajectory(const std::string& text) {
 /// A scene's navigation grid (as the simulator builds it) and a renderer for videos.
 struct EpisodeDrawer::Scene {
   std::shared_ptr<const sim::RayScene> rays;
-  sim::NavGrid grid;
+  std::unique_ptr<sim::FloorGrids> grids;  ///< one per storey, as the simulator's
   std::unique_ptr<sim::Renderer> renderer;
 };
 
@@ -42,7 +43,7 @@ const EpisodeDrawer::Scene& EpisodeDrawer::scene(const std::string& scene_id) {
   if (!s) {
     s = std::make_unique<Scene>();
     s->rays = std::make_shared<const sim::RayScene>(sim::load_scene(sim::scene_spec_for(scene_id)));
-    s->grid = sim::NavGrid::build(*s->rays);
+    s->grids = std::make_unique<sim::FloorGrids>(s->rays);
     sim::CameraConfig cam;
     cam.width = video_width_;
     cam.height = video_height_;
@@ -58,7 +59,7 @@ void EpisodeDrawer::map(const sim::Episode& episode, const std::vector<sim::Pose
   ov.start_yaw = sim::quaternion_to_yaw(episode.start_rotation);
   ov.goal = episode.goal_position;
   for (const auto& p : poses) ov.trajectory.push_back(p.position);
-  sim::write_png(png, sim::draw_topdown_map(scene(episode.scene_id).grid, ov, pixels_per_meter_));
+  sim::write_png(png, sim::draw_topdown_map(scene(episode.scene_id).grids->at(episode.start_position.y()), ov, pixels_per_meter_));
 }
 
 void EpisodeDrawer::video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4) {
@@ -66,7 +67,7 @@ void EpisodeDrawer::video(const sim::Episode& episode, const std::vector<sim::Po
   sim::VideoConfig vc;
   vc.pixels_per_meter = pixels_per_meter_;
   vc.frame_height = video_height_;
-  sim::EpisodeVideoWriter writer(mp4, s.grid, vc);
+  sim::EpisodeVideoWriter writer(mp4, s.grids->at(episode.start_position.y()), vc);
   const sim::Image8 goal = sim::frame_rgb(
       s.renderer->render(sim::Pose{episode.goal_position, sim::quaternion_to_yaw(episode.goal_rotation)}));
   writer.set_goal(episode.goal_position, &goal);

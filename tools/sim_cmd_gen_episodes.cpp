@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/raycast.hpp"
 #include "feudalnav/sim/scene_io.hpp"
@@ -54,8 +58,42 @@ std::string stored_scene_id(const std::string& spec, const std::filesystem::path
   return ec || rel.empty() ? std::filesystem::absolute(spec).lexically_normal().string() : rel.string();
 }
 
+/// `--floor` as a height, or nullopt for floors, all and lowest.
+std::optional<float> floor_height(const std::string& floor_arg) {
+  if (floor_arg == "floors" || floor_arg == "all" || floor_arg == "lowest") return std::nullopt;
+  char* end = nullptr;
+  const float y = std::strtof(floor_arg.c_str(), &end);
+  if (floor_arg.empty() || *end != '\0' || !std::isfinite(y))
+    throw fn::tools::UsageError("--floor: '" + floor_arg + "' is not floors, all, lowest or a height in metres");
+  return y;
+}
+
+/// The storeys of a scene that `--floor` asks for, as heights (one grid each).
+std::vector<float> chosen_storeys(const std::vector<fn::sim::FloorLevel>& levels, const std::string& floor_arg,
+                                  const std::string& spec) {
+  if (levels.empty()) return {0.0f};  // nothing to tell apart: the lowest-floor grid
+  std::vector<float> ys;
+  if (floor_arg == "floors") {
+    for (const auto& l : fn::sim::default_floors(levels)) ys.push_back(l.y);
+  } else if (floor_arg == "all") {
+    for (const auto& l : levels) ys.push_back(l.y);
+  } else if (floor_arg == "lowest") {
+    ys.push_back(levels.front().y);
+  } else {
+    const float y = *floor_height(floor_arg);
+    const auto nearest = std::min_element(levels.begin(), levels.end(), [&](const auto& a, const auto& b) {
+      return std::abs(a.y - y) < std::abs(b.y - y);
+    });
+    if (std::abs(nearest->y - y) > 1.0f)
+      std::fprintf(stderr, "%s: no level within 1 m of --floor %s; using the nearest, at %.2f m\n", spec.c_str(),
+                   floor_arg.c_str(), nearest->y);
+    ys.push_back(nearest->y);
+  }
+  return ys;
+}
+
 int run_gen_episodes(const std::vector<std::string>& argv) {
-  std::string split = "test", scene_list, out_arg, protocol_name = "paper";
+  std::string split = "test", scene_list, out_arg, protocol_name = "paper", floor_arg = "floors";
   std::vector<std::string> scenes;
   int per_category = 1000, houses = 0, max_paths = 20000;
   long long seed = 0;
@@ -70,7 +108,11 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       "--protocol paper (default): straight if geodesic/euclid < 1.2 and heading change < 45 deg,\n"
       "difficulty by euclidean distance [1.5,3), [3,5), [5,10) m. --protocol code: the NRNS code's\n"
       "<= 35 deg and difficulty by geodesic distance < 3, [3,5), >= 5 m. Progress goes to stderr.\n"
-      "A scene file is stored as its path relative to OUT, so the set runs from any directory.");
+      "A scene file is stored as its path relative to OUT, so the set runs from any directory.\n"
+      "Each storey of a multi-storey scene gets its own grid and episodes (start and goal on one\n"
+      "floor); --floor picks them: floors (every level with a ceiling over it), all (roofs and\n"
+      "terraces too), lowest, or a height in metres (the level nearest it). `topdown --levels`\n"
+      "lists a scene's levels.");
   app->add_option("--split", split, "train, val or test (not used with --scene or --scenes)");
   app->add_option("--scene", scenes, "a scene spec or file instead of a split (e.g. gen:test/3, house.glb); repeat it "
                   "for a set over several scenes");
@@ -82,6 +124,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
   cli::integer(*app, "--houses", houses, "use only the first N houses of the split (0 = all)");
   cli::integer(*app, "--max-paths", max_paths, "start/goal paths tried per house at most");
   cli::number(*app, "--cell", cell, "navigation grid cell size, metres");
+  app->add_option("--floor", floor_arg, "storeys that get episodes: floors, all, lowest, or a height in metres");
   bool drop_repeats = false;
   app->add_flag("--drop-repeats", drop_repeats,
                 "drop a path's second episode when it starts where the first does (its first 10 follower actions "
@@ -94,6 +137,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       throw fn::tools::UsageError(e.what());
     }
     protocol.drop_repeated_starts = drop_repeats;
+    floor_height(floor_arg);  // a bad --floor is refused before any scene is loaded
     std::vector<std::string> specs = scenes;
     if (!scene_list.empty()) {
       const std::vector<std::string> listed = read_scene_list(scene_list);
@@ -122,28 +166,40 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
     for (std::size_t h = 0; h < specs.size(); ++h) {
       const auto th = std::chrono::steady_clock::now();
       const std::string& spec = specs[h];
-      auto scene = fn::sim::load_scene(spec);
-      const fn::sim::RayScene rays(scene);
-      const fn::sim::NavGrid grid = fn::sim::NavGrid::build(rays, grid_cfg);
-      const double grid_s = seconds_since(th);
+      const auto rays = std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene(spec));
+      const fn::sim::FloorGrids grids(rays, grid_cfg);
+      const std::vector<float> storeys = chosen_storeys(grids.levels(), floor_arg, spec);
       const int houses_left = static_cast<int>(specs.size() - h);
       std::array<int, 6> quota;
       for (int c = 0; c < 6; ++c)
         quota[static_cast<std::size_t>(c)] = (remaining[static_cast<std::size_t>(c)] + houses_left - 1) / houses_left;
-      fn::sim::EpisodeGenerator gen(grid, protocol, stored_scene_id(spec, out),
-                                    static_cast<std::uint64_t>(seed) * 1000003ULL + h);
-      const auto episodes = gen.generate(quota, static_cast<std::size_t>(max_paths));
-      for (const auto& e : episodes) by_cat[static_cast<std::size_t>(e.category->index())].push_back(e);
-      const auto& st = gen.stats();
-      for (int c = 0; c < 6; ++c)
-        remaining[static_cast<std::size_t>(c)] -= static_cast<int>(st.per_category[static_cast<std::size_t>(c)]);
-      std::fprintf(stderr, "[%zu/%zu] %s: %zu navigable cells, %d islands, load+grid %.2f s; %zu episodes (", h + 1,
-                   specs.size(), spec.c_str(), grid.navigable_cell_count(), grid.island_count(), grid_s,
-                   episodes.size());
-      for (int c = 0; c < 6; ++c) std::fprintf(stderr, "%s%zu", c ? " " : "", st.per_category[static_cast<std::size_t>(c)]);
-      std::fprintf(stderr, "), %zu paths tried, %zu followed, %zu dropped (>= %d actions); %.1f s (total %.1f s)\n",
-                   st.paths_tried, st.paths_followed, st.paths_dropped_long, protocol.max_follower_actions,
-                   seconds_since(th), seconds_since(t0));
+      for (std::size_t f = 0; f < storeys.size(); ++f) {
+        const fn::sim::NavGrid& grid = grids.at(storeys[f]);
+        const double grid_s = seconds_since(th);
+        // The scene's quota, shared over its storeys; what one cannot give goes to the next.
+        const int storeys_left = static_cast<int>(storeys.size() - f);
+        std::array<int, 6> share;
+        for (int c = 0; c < 6; ++c)
+          share[static_cast<std::size_t>(c)] = (quota[static_cast<std::size_t>(c)] + storeys_left - 1) / storeys_left;
+        fn::sim::EpisodeGenerator gen(grid, protocol, stored_scene_id(spec, out),
+                                      static_cast<std::uint64_t>(seed) * 1000003ULL + h + 7919ULL * f);
+        const auto episodes = gen.generate(share, static_cast<std::size_t>(max_paths));
+        for (const auto& e : episodes) by_cat[static_cast<std::size_t>(e.category->index())].push_back(e);
+        const auto& st = gen.stats();
+        for (int c = 0; c < 6; ++c) {
+          remaining[static_cast<std::size_t>(c)] -= static_cast<int>(st.per_category[static_cast<std::size_t>(c)]);
+          quota[static_cast<std::size_t>(c)] -= static_cast<int>(st.per_category[static_cast<std::size_t>(c)]);
+        }
+        std::string where = spec;
+        if (grid.config().floor_level) where += " (storey at " + std::to_string(*grid.config().floor_level).substr(0, 5) + " m)";
+        std::fprintf(stderr, "[%zu/%zu] %s: %zu navigable cells, %d islands, load+grid %.2f s; %zu episodes (", h + 1,
+                     specs.size(), where.c_str(), grid.navigable_cell_count(), grid.island_count(), grid_s,
+                     episodes.size());
+        for (int c = 0; c < 6; ++c) std::fprintf(stderr, "%s%zu", c ? " " : "", st.per_category[static_cast<std::size_t>(c)]);
+        std::fprintf(stderr, "), %zu paths tried, %zu followed, %zu dropped (>= %d actions); %.1f s (total %.1f s)\n",
+                     st.paths_tried, st.paths_followed, st.paths_dropped_long, protocol.max_follower_actions,
+                     seconds_since(th), seconds_since(t0));
+      }
     }
     std::cout << "category        episodes  file\n";
     std::size_t total = 0;

@@ -7,6 +7,7 @@
 
 #include "cli.hpp"
 #include "command.hpp"
+#include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/image_io.hpp"
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
@@ -19,8 +20,7 @@ namespace {
 /// Where to stand when the scene centre and room centres have no free spot
 /// nearby (an obstacle over the centre, a plan whose rooms are far from it):
 /// the navigable cell of the largest island nearest to that island's centroid.
-std::optional<Eigen::Vector3f> navigable_spot(const fn::sim::RayScene& rays) {
-  const fn::sim::NavGrid grid = fn::sim::NavGrid::build(rays);
+std::optional<Eigen::Vector3f> navigable_spot(const fn::sim::NavGrid& grid) {
   int largest = -1;
   for (int k = 0; k < grid.island_count(); ++k)
     if (largest < 0 || grid.island_cell_count(k) > grid.island_cell_count(largest)) largest = k;
@@ -54,7 +54,7 @@ Eigen::Vector3f parse_vec3(const std::string& s, const char* what) {
 int run_render(const std::vector<std::string>& argv) {
   std::string scene_spec, position, prefix = "view";
   int room = -1;
-  double yaw = std::numeric_limits<double>::quiet_NaN();
+  double yaw = std::numeric_limits<double>::quiet_NaN(), floor_level = 0;
   bool depth16 = false, topdown = false;
   fn::sim::CameraConfig cam;
   double hfov = 120, sensor_height = 1.25, max_depth = 10;
@@ -64,11 +64,16 @@ int run_render(const std::vector<std::string>& argv) {
                            "(and PREFIX_topdown.png with --topdown). SCENE is a scene spec: gen:test/3,\n"
                            "gen:seed/42, a .glb/.gltf/.obj file or a ROS map .yaml. Without --position the\n"
                            "agent stands at a free spot near the scene centre (or the first room's centre), else on\n"
-                           "the navigable cell nearest the middle of the largest island.");
+                           "the navigable cell nearest the middle of the largest island. --floor-level picks\n"
+                           "the storey of a multi-storey scene (the level nearest that height, as gen-episodes\n"
+                           "and the simulator do; `topdown --levels` lists them).");
   app->add_option("SCENE", scene_spec, "scene spec")->required();
   app->add_option("--position", position, "agent floor position x,y,z (Habitat frame, metres)");
   auto* room_opt = cli::integer(*app, "--room", room, "stand at a free spot near this room's centre (generated houses)");
   room_opt->default_str("");
+  auto* floor_opt = cli::number(*app, "--floor-level", floor_level,
+                                "stand on the storey nearest this height, metres (middle of its largest island)");
+  floor_opt->default_str("");
   auto* yaw_opt = cli::number(*app, "--yaw", yaw, "heading in degrees about +Y (0 looks down -Z, +90 toward -X)");
   yaw_opt->default_str("the most open view");
   cli::out(*app, prefix, "output prefix");
@@ -87,8 +92,15 @@ int run_render(const std::vector<std::string>& argv) {
       throw fn::tools::UsageError("--width/--height must be in 1..8192");
     auto scene = fn::sim::load_scene(scene_spec);
     auto rs = std::make_shared<fn::sim::RayScene>(scene);
+    const fn::sim::FloorGrids grids(rs);
     fn::sim::Pose pose;
-    if (!position.empty()) {
+    if (!position.empty() && floor_opt->count() > 0) throw fn::tools::UsageError("give --position or --floor-level, not both");
+    if (floor_opt->count() > 0) {
+      auto spot = navigable_spot(grids.at(static_cast<float>(floor_level)));
+      if (!spot) throw std::runtime_error(scene_spec + ": the storey nearest " + std::to_string(floor_level) +
+                                          " m has no navigable cell to stand on");
+      pose.position = *spot;
+    } else if (!position.empty()) {
       pose.position = parse_vec3(position, "position");
     } else if (room_opt->count() > 0) {
       const int r = room;
@@ -102,7 +114,7 @@ int run_render(const std::vector<std::string>& argv) {
       pose.position = *spot;
     } else {
       auto spot = fn::sim::default_spot(*rs);
-      if (!spot) spot = navigable_spot(*rs);
+      if (!spot) spot = navigable_spot(grids.at(grids.levels().empty() ? 0.0f : grids.levels().front().y));  // the lowest storey
       if (!spot) throw std::runtime_error(scene_spec + ": the scene has no navigable cell to stand on; give --position");
       pose.position = *spot;
     }
@@ -116,7 +128,7 @@ int run_render(const std::vector<std::string>& argv) {
     std::cout << "pose " << pose.position.x() << "," << pose.position.y() << "," << pose.position.z() << " yaw "
               << pose.yaw * 180.0 / 3.14159265358979 << " deg\nwrote " << prefix << "_rgb.png, " << prefix << "_depth.png";
     if (topdown) {
-      const fn::sim::NavGrid grid = fn::sim::NavGrid::build(*rs);
+      const fn::sim::NavGrid& grid = grids.at(pose.position.y());
       fn::sim::TopDownOverlay ov;
       ov.has_start = true;
       ov.start = pose.position;

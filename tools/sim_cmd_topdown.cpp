@@ -1,12 +1,14 @@
 // `feudalnav topdown`: a scene's top-down navigation map as PNG, optionally with
 // an episode's start, goal and shortest path (and an MP4 of the follower).
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/follower.hpp"
 #include "feudalnav/sim/geodesic.hpp"
 #include "feudalnav/sim/navigation.hpp"
@@ -20,19 +22,26 @@ namespace {
 
 int run_topdown(const std::vector<std::string>& argv) {
   std::string scene_arg, out = "topdown.png", episodes, episode_id = "0", video;
-  double ppm_arg = 40, cell = 0.05, radius = 0.1;
+  double ppm_arg = 40, cell = 0.05, radius = 0.1, floor_level = 0;
+  bool list_levels = false;
   namespace cli = fn::tools::cli;
   auto app = cli::make_app("topdown",
                            "Draws the navigation grid of SCENE (gen:test/3, a .glb/.obj file or a map .yaml) like\n"
                            "Habitat's top-down map: navigable (light blue), too close to obstacles (grey), obstacles\n"
                            "(dark), outside (white). With --episodes FILE --episode ID it adds that episode's start\n"
                            "(green, with heading), goal (red) and the shortest-path follower's trajectory (blue);\n"
-                           "--video also writes an MP4 of the follower: the rendered view beside the map.");
+                           "--video also writes an MP4 of the follower: the rendered view beside the map.\n"
+                           "A multi-storey scene has a grid per storey: the episode's, the one nearest\n"
+                           "--floor-level, or the lowest; --levels lists the levels found.");
   app->add_option("SCENE", scene_arg, "scene spec or file (default with --episodes: the episode's scene)");
   cli::out(*app, out, "PNG to write");
   cli::number(*app, "--ppm", ppm_arg, "pixels per metre");
   cli::number(*app, "--cell", cell, "grid cell size, metres");
   cli::number(*app, "--radius", radius, "agent radius, metres");
+  auto* floor_opt = cli::number(*app, "--floor-level", floor_level, "draw the storey nearest this height, metres");
+  floor_opt->default_str("the lowest, or the episode's");
+  app->add_flag("--levels", list_levels,
+                "print the levels where an agent can stand (height, area, indoor share, the drawn grid's cells there)");
   app->add_option("--episodes", episodes, "an episode file (*.json.gz) to draw one episode of");
   app->add_option("--episode", episode_id, "episode id in --episodes");
   app->add_option("--video", video, "also write an MP4 of the follower walking the episode");
@@ -65,7 +74,26 @@ int run_topdown(const std::vector<std::string>& argv) {
     fn::sim::NavGridConfig cfg;
     cfg.cell_size = static_cast<float>(cell);
     cfg.agent_radius = static_cast<float>(radius);
-    const fn::sim::NavGrid grid = fn::sim::NavGrid::build(*rays, cfg);
+    const fn::sim::FloorGrids grids(rays, cfg);
+    const auto& levels = grids.levels();
+    if (ep && floor_opt->count() > 0) throw fn::tools::UsageError("--floor-level and --episodes: the episode decides the storey");
+    const float storey_y = ep ? ep->start_position.y()
+                              : floor_opt->count() > 0 ? static_cast<float>(floor_level)
+                                                       : levels.empty() ? 0.0f : levels.front().y;
+    const fn::sim::NavGrid& grid = grids.at(storey_y);
+    if (list_levels) {
+      // Navigable cells of the drawn grid within NRNS's 0.35 m of each level: the floor's own
+      // area, without furniture tops (a bed is 0.5 m above its floor).
+      std::cout << "level  height m  area m2  indoor share  navigable cells here\n";
+      for (std::size_t k = 0; k < levels.size(); ++k) {
+        std::size_t here = 0;
+        for (int j = 0; j < grid.height(); ++j)
+          for (int i = 0; i < grid.width(); ++i)
+            here += grid.navigable_cell(i, j) && std::abs(grid.floor_y(i, j) - levels[k].y) <= 0.35f;
+        std::printf("%5zu  %8.2f  %7.1f  %10.0f %%  %20zu%s\n", k, levels[k].y, levels[k].area_m2,
+                    100.0 * levels[k].covered_share, here, levels[k].indoor() ? "  (a floor)" : "");
+      }
+    }
     fn::sim::TopDownOverlay ov;
     const float ppm = static_cast<float>(ppm_arg);
     if (ep) {
@@ -102,7 +130,9 @@ int run_topdown(const std::vector<std::string>& argv) {
     }
     fn::sim::write_png(out, fn::sim::draw_topdown_map(grid, ov, ppm));
     std::cout << "wrote " << out << ": " << grid.width() << " x " << grid.height() << " cells, "
-              << grid.navigable_cell_count() << " navigable, " << grid.island_count() << " islands\n";
+              << grid.navigable_cell_count() << " navigable, " << grid.island_count() << " islands";
+    if (grid.config().floor_level) std::cout << " (the storey at " << *grid.config().floor_level << " m)";
+    std::cout << "\n";
     return 0;
   });
 }

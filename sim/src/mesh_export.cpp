@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -127,7 +128,8 @@ void export_obj(const Scene& s, const std::string& path) {
   if (!obj) fail(path, "write failed");
 }
 
-void export_glb(const Scene& s, const std::string& path) {
+void export_glb(const Scene& s, const std::string& path, GlbStyle style) {
+  const bool gibson = style == GlbStyle::Gibson;
   using nlohmann::json;
   std::vector<unsigned char> bin;
   auto align = [&](std::size_t a) {
@@ -157,16 +159,18 @@ void export_glb(const Scene& s, const std::string& path) {
       textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
       pbr["baseColorTexture"] = {{"index", textures.size() - 1}};
     }
-    materials.push_back({{"name", s.materials[i].name}, {"pbrMetallicRoughness", pbr}, {"doubleSided", true}});
+    materials.push_back({{"name", gibson ? "material_" + std::to_string(i) : s.materials[i].name}, {"pbrMetallicRoughness", pbr}, {"doubleSided", true}});
   }
   if (materials.empty()) materials.push_back({{"name", "default"}});
   int mesh_no = 0;
   for (const Mesh& m : s.meshes) {
     if (m.indices.empty() || m.positions.empty()) continue;
     const int mi = std::clamp(m.material, 0, std::max(0, static_cast<int>(s.materials.size()) - 1));
-    Eigen::Vector3f lo = m.positions[0], hi = m.positions[0];
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
     std::vector<float> pos;
-    for (const auto& v : m.positions) {
+    for (const auto& y_up : m.positions) {
+      // Habitat turns a scan's (x, y, z) into (x, z, -y); a Gibson-style file holds the inverse.
+      const Eigen::Vector3f v = gibson ? Eigen::Vector3f(y_up.x(), -y_up.z(), y_up.y()) : y_up;
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
       pos.insert(pos.end(), {v.x(), v.y(), v.z()});
@@ -187,10 +191,11 @@ void export_glb(const Scene& s, const std::string& path) {
     accessors.push_back({{"bufferView", add_view(m.indices.data(), m.indices.size() * 4, 34963)},
                          {"componentType", 5125}, {"count", m.indices.size()}, {"type", "SCALAR"}});
     // Unique mesh names so the loader can map extras back.
-    const std::string name = m.name + "#" + std::to_string(mesh_no++);
-    meshes.push_back({{"name", name},
-                      {"primitives", {{{"attributes", attrs}, {"indices", accessors.size() - 1}, {"material", mi}}}},
-                      {"extras", {{"kind", kind_name(m.kind)}, {"room", m.room}}}});
+    const std::string name = gibson ? "mesh_" + std::to_string(mesh_no++) : m.name + "#" + std::to_string(mesh_no++);
+    json mesh = {{"name", name},
+                 {"primitives", {{{"attributes", attrs}, {"indices", accessors.size() - 1}, {"material", mi}}}}};
+    if (!gibson) mesh["extras"] = {{"kind", kind_name(m.kind)}, {"room", m.room}};
+    meshes.push_back(mesh);
     nodes.push_back({{"mesh", meshes.size() - 1}, {"name", name}});
   }
   json scene_nodes = json::array();
@@ -199,8 +204,9 @@ void export_glb(const Scene& s, const std::string& path) {
   for (const Room& r : s.rooms)
     rooms.push_back({{"type", r.type}, {"x0", r.min_xz.x()}, {"z0", r.min_xz.y()}, {"x1", r.max_xz.x()}, {"z1", r.max_xz.y()}});
   align(4);
-  json doc = {{"asset", {{"version", "2.0"}, {"generator", "FeudalNav"},
-                         {"extras", {{"feudalnav_up", "y"}, {"scene", s.name}, {"rooms", rooms}}}}},
+  json asset = {{"version", "2.0"}, {"generator", "FeudalNav"}};
+  if (!gibson) asset["extras"] = {{"feudalnav_up", "y"}, {"scene", s.name}, {"rooms", rooms}};
+  json doc = {{"asset", asset},
               {"scene", 0},
               {"scenes", {{{"nodes", scene_nodes}}}},
               {"nodes", nodes},

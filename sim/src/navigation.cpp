@@ -9,20 +9,10 @@
 #include <string>
 
 #include "feudalnav/sim/raycast.hpp"
+#include "nav_columns.hpp"
 
 namespace fn::sim {
 
-namespace {
-
-struct ColumnHit {
-  float y;
-  bool walkable;  ///< may be stood on (a Floor mesh, or an up-facing surface when there are none)
-  bool up;        ///< faces up within the max slope, whatever its kind (a rug, a threshold, a step)
-};
-
-constexpr int kMaxHitsPerRay = 64;
-
-}  // namespace
 
 Eigen::Vector2i NavGrid::cell_of(float x, float z) const {
   return {static_cast<int>(std::floor((x - origin_.x()) / cell_)), static_cast<int>(std::floor((z - origin_.y()) / cell_))};
@@ -203,91 +193,88 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
   g.states_.assign(n, CellState::Void);
   g.floor_y_.assign(n, 0.0f);
 
-  bool has_floor_meshes = false;
-  for (const Mesh& m : scene.meshes) has_floor_meshes |= (m.kind == SurfaceKind::Floor && !m.indices.empty());
-  const float min_ny = std::cos(cfg.max_slope_deg * 3.14159265f / 180.0f);
-  const float top = hi.y() + 1.0f;
-  const Eigen::Vector3f down(0, -1, 0);
+  const detail::ColumnProbe probe(rays, cfg);
 
   // 1. Vertical rays: floor height and head room per cell.
-  std::vector<ColumnHit> hits;
+  std::vector<detail::ColumnHit> hits;
   std::vector<int> order;
   for (int j = 0; j < g.height_; ++j)
     for (int i = 0; i < g.width_; ++i) {
       const Eigen::Vector3f c = g.cell_center(i, j);
-      const Eigen::Vector3f origin(c.x(), top, c.z());
-      hits.clear();
-      float t = 0.0f;
-      for (int k = 0; k < kMaxHitsPerRay; ++k) {
-        const RayHit h = rays.intersect(origin, down, t);
-        if (!h.hit) break;
-        const Mesh& m = scene.meshes[static_cast<std::size_t>(h.mesh)];
-        // Recast's rule: a surface is walkable when its own (winding) normal points up within the
-        // max slope. A ceiling's underside or a table's bottom faces down and never is.
-        const bool up = h.front_face && h.normal.y() >= min_ny;
-        const bool walkable = has_floor_meshes ? m.kind == SurfaceKind::Floor : up;
-        hits.push_back({top - h.t, walkable, up});
-        t = h.t + 1e-4f;
-      }
+      probe.hits(c.x(), c.z(), hits);
       // Choose the walking surface: among walkable hits (lowest first, or nearest to
-      // floor_level first), the first with head room; a floor covered by a solid
-      // block (e.g. the ground under a raised platform) is skipped.
+      // floor_level first and within floor_band of it), the first with head room; a
+      // floor covered by a solid block (e.g. the ground under a raised platform) is skipped.
       order.clear();
-      for (int k = 0; k < static_cast<int>(hits.size()); ++k)
-        if (hits[static_cast<std::size_t>(k)].walkable) order.push_back(k);
+      for (int k = 0; k < static_cast<int>(hits.size()); ++k) {
+        const detail::ColumnHit& h = hits[static_cast<std::size_t>(k)];
+        if (h.walkable && (!cfg.floor_level || std::abs(h.y - *cfg.floor_level) <= cfg.floor_band)) order.push_back(k);
+      }
       if (order.empty()) continue;
       std::sort(order.begin(), order.end(), [&](int a, int b) {
         const float ya = hits[static_cast<std::size_t>(a)].y, yb = hits[static_cast<std::size_t>(b)].y;
         return cfg.floor_level ? std::abs(ya - *cfg.floor_level) < std::abs(yb - *cfg.floor_level) : ya < yb;
       });
-      // Where the agent stands on a floor: on top of the walkable things lying on it within
-      // max_climb (rugs, thresholds, a step).
-      auto stand_on = [&](float fy) {
-        float stand = fy;
-        for (const ColumnHit& h : hits)
-          if (h.y > stand && h.y - fy <= cfg.max_climb + 1e-4f && h.walkable) stand = h.y;
-        return stand;
-      };
-      // Head room, as Recast's clearance: any surface above the standing height and below
-      // agent_height over it blocks, however close (a ceiling 0.1 m over a cabinet top too),
-      // except up-facing things within max_climb of the floor, which are walked over.
-      auto head_blocked = [&](float fy) {
-        const float stand = stand_on(fy);
-        for (const ColumnHit& h : hits) {
-          const float above = h.y - stand;
-          if (!(above > 1e-3f && above < cfg.agent_height)) continue;
-          if (h.up && h.y - fy <= cfg.max_climb + 1e-4f) continue;
-          return true;
-        }
-        return false;
-      };
       int best = order.front();
       for (int k : order)
-        if (!head_blocked(hits[static_cast<std::size_t>(k)].y)) {
+        if (!probe.head_blocked(hits, hits[static_cast<std::size_t>(k)].y)) {
           best = k;
           break;
         }
       const float fy = hits[static_cast<std::size_t>(best)].y;
-      const bool blocked = head_blocked(fy);
-      const float stand = stand_on(fy);
+      const bool blocked = probe.head_blocked(hits, fy);
       const std::size_t idx = static_cast<std::size_t>(g.index(i, j));
-      g.floor_y_[idx] = stand;
+      g.floor_y_[idx] = probe.stand_on(hits, fy);
       g.states_[idx] = blocked ? CellState::Blocked : CellState::NearObstacle;
     }
 
   // 2. Horizontal rays along every row and column of cell centres, at several
   //    body heights: they catch thin vertical geometry the vertical rays miss.
+  //    The heights are a fixed ladder from the main floor's knee height up to body
+  //    height over the highest surface within agent_height of it: the floor's own
+  //    rays do not move when a scan's table and bed tops are walkable surfaces too
+  //    (the same house gives the same floor with or without surface kinds), and
+  //    wall tops or another storey do not stretch the ladder.
+  float main_floor = 0.0f;
+  bool any_floor = false;
+  {
+    std::vector<std::pair<long, std::size_t>> bins;  // (floor height in 5 cm bins, cells)
+    std::vector<long> keys;
+    for (std::size_t k = 0; k < n; ++k)
+      if (g.states_[k] != CellState::Void) keys.push_back(std::lround(std::floor(g.floor_y_[k] / 0.05f)));
+    std::sort(keys.begin(), keys.end());
+    for (long key : keys)
+      if (bins.empty() || bins.back().first != key) bins.push_back({key, 1});
+      else ++bins.back().second;
+    if (!bins.empty()) {
+      any_floor = true;
+      const long mode = std::max_element(bins.begin(), bins.end(), [](const auto& a, const auto& b) {
+                          return a.second < b.second;
+                        })->first;
+      main_floor = std::numeric_limits<float>::infinity();
+      for (std::size_t k = 0; k < n; ++k)
+        if (g.states_[k] != CellState::Void && std::lround(std::floor(g.floor_y_[k] / 0.05f)) == mode)
+          main_floor = std::min(main_floor, g.floor_y_[k]);
+    }
+  }
   float fmin = std::numeric_limits<float>::infinity(), fmax = -fmin;
   for (std::size_t k = 0; k < n; ++k)
-    if (g.states_[k] != CellState::Void) {
+    if (any_floor && g.states_[k] != CellState::Void && std::abs(g.floor_y_[k] - main_floor) < cfg.agent_height) {
       fmin = std::min(fmin, g.floor_y_[k]);
       fmax = std::max(fmax, g.floor_y_[k]);
     }
   if (std::isfinite(fmin)) {
     std::vector<float> levels;
-    const float y0 = fmin + cfg.max_climb + 0.03f, y1 = fmax + cfg.agent_height - 0.03f;
-    const int nl = std::clamp(static_cast<int>(std::ceil((y1 - y0) / 0.25f)) + 1, 2, 16);
-    for (int l = 0; l < nl; ++l) levels.push_back(y0 + (y1 - y0) * static_cast<float>(l) / static_cast<float>(nl - 1));
+    const float y0 = fmin + cfg.max_climb + 0.03f;
+    const float span = (fmin + cfg.agent_height - 0.03f) - y0;  // one floor's body heights
+    const int steps = std::max(1, static_cast<int>(std::ceil(span / 0.25f)));
+    const float y1 = fmax + cfg.agent_height - 0.03f;
+    constexpr int kMaxLevels = 32;
+    for (int l = 0; l < kMaxLevels; ++l) {
+      const float y = y0 + span * static_cast<float>(l) / static_cast<float>(steps);
+      if (y > y1 + 1e-4f) break;
+      levels.push_back(y);
+    }
     auto mark = [&](const Eigen::Vector3f& p) {
       const Eigen::Vector2i c = g.cell_of(p.x(), p.z());
       if (!g.in_bounds(c.x(), c.y())) return;
@@ -333,7 +320,10 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
     }
   }
 
-  // 3. Ledges: neighbours whose floors differ by more than max_climb block each other.
+  // 3. Ledges, as Recast's filterLedgeSpans: a cell with a drop of more than max_climb to a
+  //    neighbour is blocked (the top of a step, a table top's rim). The cell at the foot of
+  //    the drop stays: the blocked rim above it keeps it at the clearance distance, as a wall
+  //    would. Blocking both made every raised surface a cell wider.
   std::vector<char> ledge(n, 0);
   for (int j = 0; j < g.height_; ++j)
     for (int i = 0; i < g.width_; ++i) {
@@ -344,7 +334,9 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
         if (!g.in_bounds(ni[q], nj[q])) continue;
         const std::size_t b = static_cast<std::size_t>(g.index(ni[q], nj[q]));
         if (g.states_[b] == CellState::Void) continue;
-        if (std::abs(g.floor_y_[a] - g.floor_y_[b]) > cfg.max_climb) ledge[a] = ledge[b] = 1;
+        const float rise = g.floor_y_[b] - g.floor_y_[a];
+        if (rise > cfg.max_climb) ledge[b] = 1;
+        if (-rise > cfg.max_climb) ledge[a] = 1;
       }
     }
   for (std::size_t k = 0; k < n; ++k)

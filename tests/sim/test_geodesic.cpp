@@ -37,7 +37,7 @@ TEST(Geodesic, OpenRoomMatchesEuclideanInAllDirections) {
   EXPECT_NEAR(f.distance(goal), 0.0f, 1e-4f);
 }
 
-TEST(Geodesic, LShapedCorridorWithinTwoPercentOfAnalytic) {
+TEST(Geodesic, LShapedCorridorWithinOnePercentOfAnalytic) {
   Built b = build(l_corridor());
   const Eigen::Vector3f S(0.5f, 0, 0.4f), G(7.6f, 0, 7.5f), C(6.8f, 0, 1.2f);
   ASSERT_TRUE(b.grid.is_navigable(S));
@@ -50,7 +50,7 @@ TEST(Geodesic, LShapedCorridorWithinTwoPercentOfAnalytic) {
   const float arc = free_angle - std::acos(rho / ls) - std::acos(rho / lg);
   const float analytic = std::sqrt(ls * ls - rho * rho) + std::sqrt(lg * lg - rho * rho) + rho * arc;
   const float d = geodesic_distance(b.grid, S, G);
-  EXPECT_NEAR(d, analytic, 0.02f * analytic) << "analytic " << analytic << " fmm " << d;
+  EXPECT_NEAR(d, analytic, 0.01f * analytic) << "analytic " << analytic << " fmm " << d;
   // Axis-aligned legs too (start and goal in the corridor centres).
   const Eigen::Vector3f S2(0.6f, 0, 0.6f), G2(7.4f, 0, 7.4f);
   const float d2 = geodesic_distance(b.grid, S2, G2);
@@ -58,7 +58,7 @@ TEST(Geodesic, LShapedCorridorWithinTwoPercentOfAnalytic) {
   const float fa = 2 * 3.14159265f - std::acos(a.dot(c) / (a.norm() * c.norm()));
   const float an2 = std::sqrt(a.squaredNorm() - rho * rho) + std::sqrt(c.squaredNorm() - rho * rho) +
                     rho * (fa - std::acos(rho / a.norm()) - std::acos(rho / c.norm()));
-  EXPECT_NEAR(d2, an2, 0.02f * an2) << "analytic " << an2 << " fmm " << d2;
+  EXPECT_NEAR(d2, an2, 0.01f * an2) << "analytic " << an2 << " fmm " << d2;
   // Symmetric within the same tolerance.
   EXPECT_NEAR(geodesic_distance(b.grid, G, S), d, 0.01f * d);
 }
@@ -71,4 +71,31 @@ TEST(Geodesic, UnreachableAndInvalidGoalAreInfinite) {
   GeodesicField g(b.grid, Eigen::Vector3f(1, 0, 1));
   EXPECT_TRUE(std::isinf(g.distance(Eigen::Vector3f(5, 0, 1))));
   EXPECT_TRUE(std::isinf(g.distance(Eigen::Vector3f(NAN, 0, 1))));
+}
+
+// Through a door and a 0.25 m gap (which a 0.1 m agent just passes): the taut
+// string through the gap's passable part, within 1 %.
+TEST(Geodesic, ThroughADoorAndANarrowGapWithinOnePercentOfAnalytic) {
+  auto s = std::make_shared<Scene>();
+  add_floor(*s, 0, 0, 8, 4);
+  add_box(*s, {-0.1f, 0, -0.1f}, {8.1f, 2.5f, 0.0f});
+  add_box(*s, {-0.1f, 0, 4.0f}, {8.1f, 2.5f, 4.1f});
+  add_box(*s, {-0.1f, 0, -0.1f}, {0.0f, 2.5f, 4.1f});
+  add_box(*s, {8.0f, 0, -0.1f}, {8.1f, 2.5f, 4.1f});
+  // x = 4 wall: a 0.9 m door at z in [0.5, 1.4] and a 0.25 m gap at z in [3.0, 3.25].
+  add_box(*s, {3.95f, 0, 0.0f}, {4.05f, 2.5f, 0.5f});
+  add_box(*s, {3.95f, 0, 1.4f}, {4.05f, 2.5f, 3.0f});
+  add_box(*s, {3.95f, 0, 3.25f}, {4.05f, 2.5f, 4.0f});
+  Built b = build(s);
+  // Through the door: the straight line from S to G crosses x = 4 inside it.
+  const Eigen::Vector3f S(0.6f, 0, 0.4f), G(7.4f, 0, 1.6f);
+  const float straight = (G - S).norm();
+  EXPECT_NEAR(geodesic_distance(b.grid, S, G), straight, 0.01f * straight);
+  // Through the gap: its passable part is the row of cell centres at z = 3.125 (0.125 m
+  // from both posts' cells), from x = 3.825 to 4.175; start and goal are off that line.
+  const Eigen::Vector3f S2(2.0f, 0, 3.6f), G2(6.0f, 0, 2.7f);
+  const Eigen::Vector3f in(3.825f, 0, 3.125f), out(4.175f, 0, 3.125f);
+  const float taut = (in - S2).norm() + (out - in).norm() + (G2 - out).norm();
+  const float d = geodesic_distance(b.grid, S2, G2);
+  EXPECT_NEAR(d, taut, 0.01f * taut) << "analytic " << taut << " fmm " << d;
 }

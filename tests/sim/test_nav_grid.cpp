@@ -136,3 +136,55 @@ TEST(NavGrid, ACeilingIsNeverWalkedOnAndHeadRoomCountsEverythingAbove) {
   EXPECT_TRUE(b.grid.is_navigable(1, 8));
   EXPECT_EQ(b.grid.island_count(), 1);
 }
+
+// The documented rule on a mesh, checked against an independent computation: a
+// cell is navigable when its centre is on the floor, in no solid, and at least
+// radius + cell / 2 from the centre of every cell that is in a solid or off the
+// floor. Walls in every direction, a 0.25 m gap (a 0.1 m agent passes) and a
+// 0.15 m gap (it does not), a pillar; faces on cell boundaries, so that the
+// "in a solid" test is exact.
+TEST(NavGrid, MeshNavigableCellsAreExactlyTheClearanceRule) {
+  struct Box {
+    Eigen::Vector3f lo, hi;
+  };
+  const std::vector<Box> solids = {
+      {{-0.1f, 0, -0.1f}, {6.1f, 2.5f, 0.0f}}, {{-0.1f, 0, 4.0f}, {6.1f, 2.5f, 4.1f}},
+      {{-0.1f, 0, -0.1f}, {0.0f, 2.5f, 4.1f}}, {{6.0f, 0, -0.1f}, {6.1f, 2.5f, 4.1f}},
+      // x = 3 wall: gaps z in [1.0, 1.25] and [3.0, 3.15]
+      {{2.95f, 0, 0.0f}, {3.05f, 2.5f, 1.0f}}, {{2.95f, 0, 1.25f}, {3.05f, 2.5f, 3.0f}},
+      {{2.95f, 0, 3.15f}, {3.05f, 2.5f, 4.0f}},
+      {{0.8f, 0, 2.5f}, {2.0f, 2.5f, 2.6f}},   // a wall stub along x
+      {{4.5f, 0, 2.0f}, {4.65f, 2.5f, 2.2f}},  // a pillar
+  };
+  auto s = std::make_shared<Scene>();
+  add_floor(*s, 0, 0, 6, 4);
+  for (const Box& b : solids) add_box(*s, b.lo, b.hi);
+  const NavGridConfig cfg;
+  Built built = build(s, cfg);
+  const NavGrid& g = built.grid;
+
+  const float need = cfg.agent_radius + 0.5f * cfg.cell_size;
+  auto obstacle = [&](float x, float z) {
+    if (x < 0 || x > 6 || z < 0 || z > 4) return true;  // off the floor
+    for (const Box& b : solids)
+      if (x > b.lo.x() && x < b.hi.x() && z > b.lo.z() && z < b.hi.z()) return true;
+    return false;
+  };
+  const int reach = static_cast<int>(std::ceil(need / cfg.cell_size));
+  int expected = 0, wrong = 0;
+  for (int j = 0; j < g.height(); ++j)
+    for (int i = 0; i < g.width(); ++i) {
+      const Eigen::Vector3f c = g.cell_center(i, j);
+      bool rule = !obstacle(c.x(), c.z());
+      for (int dj = -reach; rule && dj <= reach; ++dj)
+        for (int di = -reach; rule && di <= reach; ++di) {
+          const float qx = c.x() + di * cfg.cell_size, qz = c.z() + dj * cfg.cell_size;
+          if (obstacle(qx, qz) && std::hypot(qx - c.x(), qz - c.z()) < need - 1e-4f) rule = false;
+        }
+      expected += rule;
+      wrong += g.navigable_cell(i, j) != rule;
+    }
+  EXPECT_EQ(wrong, 0) << "of " << expected << " cells the rule makes navigable";
+  EXPECT_EQ(g.island_count(), 1) << "the 0.25 m gap joins the halves";
+  EXPECT_FALSE(g.is_navigable(3.0f, 3.075f)) << "the 0.15 m gap is too narrow";
+}

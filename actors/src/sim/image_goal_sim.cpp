@@ -62,7 +62,8 @@ class ImageGoalSim : public Actor {
     }
     episode_ = &(*list_)[index];
     assets_ = scene_assets(*resources_, sim::scene_spec_for(episode_->scene_id), camera_);
-    field_ = std::make_unique<sim::GeodesicField>(assets_->grid, episode_->goal_position);
+    grid_ = &assets_->grid_at(episode_->start_position.y());
+    field_ = std::make_unique<sim::GeodesicField>(*grid_, episode_->goal_position);
     if (!std::isfinite(field_->distance(episode_->start_position)))
       throw std::runtime_error("episode " + episode_->episode_id + " of " + *episodes + ": the goal cannot be reached from the start on " +
                                episode_->scene_id + " (were the episodes made for another version of the scene? "
@@ -88,7 +89,7 @@ class ImageGoalSim : public Actor {
       if (a->code == 0) {
         stopped_ = true;
       } else {
-        const auto r = sim::step(assets_->grid, state_, sim::Action(a->code), agent_config_, &rng_);
+        const auto r = sim::step(*grid_, state_, sim::Action(a->code), agent_config_, &rng_);
         state_ = r.state;
         path_length_ += r.distance_moved;
       }
@@ -143,6 +144,7 @@ class ImageGoalSim : public Actor {
   sim::AgentConfig agent_config_;
   const sim::Episode* episode_ = nullptr;
   std::shared_ptr<const SceneAssets> assets_;
+  const sim::NavGrid* grid_ = nullptr;  ///< the storey of the episode's start, in assets_
   std::unique_ptr<sim::GeodesicField> field_;
   sim::ShortestPathPlanner planner_;  ///< the oracle's action in the ground truth: the follower's whole plans
   sim::AgentState state_;

@@ -16,13 +16,18 @@ std::shared_ptr<const SceneAssets> scene_assets(Resources& resources, const std:
     auto assets = std::make_shared<SceneAssets>();
     assets->rays = std::make_shared<const sim::RayScene>(sim::load_scene(scene_spec));
     assets->renderer = std::make_unique<sim::Renderer>(assets->rays, camera);
-    try {
-      assets->grid = sim::NavGrid::build(*assets->rays);
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error(scene_spec + ": " + e.what());  // the file, not only the scene's name
-    }
+    assets->grids = std::make_unique<sim::FloorGrids>(assets->rays);
+    assets->spec = scene_spec;
     return std::shared_ptr<const SceneAssets>(assets);
   });
+}
+
+const sim::NavGrid& SceneAssets::grid_at(float y) const {
+  try {
+    return grids->at(y);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(spec + ": " + e.what());  // the file, not only the scene's name
+  }
 }
 
 namespace {

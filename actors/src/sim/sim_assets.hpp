@@ -1,5 +1,6 @@
 // Read-only simulator state shared by every pipeline through fn::Resources:
-// a scene's BVH, renderer and navigation grid, and parsed episode files.
+// a scene's BVH, renderer and navigation grids (one per storey), and parsed
+// episode files.
 #pragma once
 
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "feudalnav/framework/resources.hpp"
 #include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
 
@@ -16,7 +18,13 @@ namespace fn::actors {
 struct SceneAssets {
   std::shared_ptr<const sim::RayScene> rays;
   std::unique_ptr<sim::Renderer> renderer;
-  sim::NavGrid grid;
+  /// The grid of each storey, built when an episode on it first starts.
+  std::unique_ptr<sim::FloorGrids> grids;
+  std::string spec;  ///< the scene spec it was loaded from (for messages)
+
+  /// The grid of the storey at height y. Throws naming the scene file when the
+  /// scene cannot be gridded.
+  const sim::NavGrid& grid_at(float y) const;
 };
 
 /// The assets of `scene_spec` rendered with `camera`, built once per executor.

@@ -10,8 +10,9 @@
 //   3. its centre is at least `agent_radius + cell_size / 2` from the centre of
 //      every blocked cell (clearance; walls, furniture and other obstacles at
 //      body height are found by vertical and horizontal rays).
-// The grid has one walkable layer: the lowest floor (or the one nearest to
-// `floor_level` when given). Islands are the 4-connected components of
+// The grid has one walkable layer: the lowest floor, or, when `floor_level` is
+// given, the walkable surface nearest that height within `floor_band` of it
+// (one storey of a multi-storey scene; floors.hpp finds the storeys). Islands are the 4-connected components of
 // navigable cells, with Habitat's island radius (largest distance from the
 // island's centroid to any of its cells).
 // A built NavGrid is immutable; its const methods may be called from any
@@ -35,6 +36,9 @@ struct NavGridConfig {
   float max_climb = 0.2f;      ///< largest step between neighbouring cells
   float max_slope_deg = 45.0f; ///< walkable-surface test for scenes without Floor meshes (habitat-sim agentMaxSlope)
   std::optional<float> floor_level;  ///< pick the floor nearest this height (default: lowest)
+  /// With floor_level: only surfaces within this height of it are stood on, so that
+  /// other storeys are left out (they are at least agent_height + a slab away).
+  float floor_band = 1.0f;
 };
 
 /// What a cell is, for maps and statistics.

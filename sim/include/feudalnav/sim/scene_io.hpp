@@ -49,8 +49,16 @@ Scene load_mesh_file(const std::string& path, MeshUp up = MeshUp::Auto);
 /// Writes Wavefront OBJ + MTL + one PNG per texture (procedural materials are
 /// baked to PNG tiles). `path` ends in .obj; the rest go beside it.
 void export_obj(const Scene& scene, const std::string& path);
-/// Writes a binary glTF 2.0 file (Y-up, metres) with textures embedded as PNG.
-void export_glb(const Scene& scene, const std::string& path);
+/// How export_glb writes a scene.
+enum class GlbStyle {
+  FeudalNav,  ///< Y-up, marked as ours, with each mesh's kind and room and the room list
+  Gibson,     ///< as a Gibson/MP3D scan for Habitat: gravity along -Z, no marks, kinds or rooms
+};
+
+/// Writes a binary glTF 2.0 file (metres) with textures embedded as PNG. A Gibson-style
+/// file loads through the same path as a real scan (MeshUp::Auto rotates it to Y-up and
+/// the walkable surfaces are found from the geometry alone).
+void export_glb(const Scene& scene, const std::string& path, GlbStyle style = GlbStyle::FeudalNav);
 
 /// The specs of a split: same as split_scene_specs() (house_generator.hpp).
 std::vector<std::string> list_scene_specs(const std::string& split);
