@@ -7,6 +7,7 @@
 #include <random>
 
 #include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/follower.hpp"
 #include "feudalnav/sim/geodesic.hpp"
 #include "feudalnav/sim/navigation.hpp"
@@ -42,6 +43,13 @@ void BM_NavGridBuild(benchmark::State& st) {
   st.counters["navigable_m2"] = static_cast<double>(h.grid.navigable_cell_count()) * 0.0025;
 }
 BENCHMARK(BM_NavGridBuild)->DenseRange(0, 13)->Unit(benchmark::kMillisecond);
+
+// The storey search every scene load now does (floors.hpp): against the grid build above.
+void BM_NavFindFloorLevels(benchmark::State& st) {
+  House& h = house(static_cast<int>(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(find_floor_levels(*h.rays));
+}
+BENCHMARK(BM_NavFindFloorLevels)->DenseRange(0, 13, 13)->Unit(benchmark::kMillisecond);
 
 void BM_NavGeodesicField(benchmark::State& st) {
   House& h = house(static_cast<int>(st.range(0)));

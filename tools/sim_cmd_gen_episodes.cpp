@@ -191,7 +191,11 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
           quota[static_cast<std::size_t>(c)] -= static_cast<int>(st.per_category[static_cast<std::size_t>(c)]);
         }
         std::string where = spec;
-        if (grid.config().floor_level) where += " (storey at " + std::to_string(*grid.config().floor_level).substr(0, 5) + " m)";
+        if (grid.config().floor_level) {
+          char storey[48];
+          std::snprintf(storey, sizeof storey, " (storey at %.2f m)", *grid.config().floor_level);
+          where += storey;
+        }
         std::fprintf(stderr, "[%zu/%zu] %s: %zu navigable cells, %d islands, load+grid %.2f s; %zu episodes (", h + 1,
                      specs.size(), where.c_str(), grid.navigable_cell_count(), grid.island_count(), grid_s,
                      episodes.size());

@@ -62,7 +62,7 @@ std::vector<FloorLevel> find_floor_levels(const RayScene& rays, const NavGridCon
       }
     if (a < kMinFloorLevelArea) break;  // the largest peak left is too small: so are the rest
     FloorLevel level;
-    level.y = static_cast<float>(sy / a);
+    level.y = static_cast<float>(std::round(sy / a * 1000.0) / 1000.0) + 0.0f;  // to the mm; never -0
     level.area_m2 = static_cast<float>(a);
     level.covered_share = static_cast<float>(c / a);
     levels.push_back(level);
