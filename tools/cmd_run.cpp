@@ -141,6 +141,7 @@ int run_run(const std::vector<std::string>& argv) {
     for (std::string a; std::getline(names, a, ',');)
       if (!a.empty()) eo.replay_actors.push_back(a);
     if (eo.replay_actors.empty() != eo.replay_path.empty()) throw UsageError("--replay and --replace go together");
+    eo.run_settings = {{"seed", std::to_string(o.seed)}};
     eo.dds_domain = o.domain;
     eo.peer_timeout = std::chrono::milliseconds(int(o.peer_timeout * 1000));
     const std::vector<EpisodeInfo> episodes = episodes_from(o);

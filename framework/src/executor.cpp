@@ -9,6 +9,7 @@
 #include "feudalnav/framework/core_gate.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/recorder.hpp"
+#include "feudalnav/framework/run_agreement.hpp"
 
 namespace fn {
 
@@ -31,6 +32,7 @@ void add_thread_budget_hook(std::function<void(int)> hook) { budget_hooks().push
 struct Executor::Shared {
   std::unique_ptr<DdsContext> dds;
   std::unique_ptr<Liveness> liveness;
+  std::unique_ptr<RunAgreement> agreement;  ///< this process's claim on its group, while it runs
   std::unique_ptr<Recorder> recorder;
   std::unique_ptr<CoreGate> gate;  ///< in-process runs: the pipelines share the cores through it
 };
@@ -57,6 +59,7 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   for (auto& hook : budget_hooks()) hook(std::max(1, cores / std::min(threads_, k)));
   if (needs_dds(graph_, options_)) shared_->dds = std::make_unique<DdsContext>(options_.dds_domain);
   const std::string run_id = options_.run_id.empty() ? graph_.name : options_.run_id;
+  run_id_ = run_id;
   if (!options_.group.empty())
     shared_->liveness = std::make_unique<Liveness>(*shared_->dds, run_id, options_.group, graph_.groups());
   if (options_.group.empty()) {
@@ -104,6 +107,18 @@ std::vector<EpisodeResult> Executor::run(const std::vector<EpisodeInfo>& episode
   };
 
   if (!options_.group.empty()) {
+    // Every process of the run agrees on what it runs before the first episode.
+    RunSettings settings = options_.run_settings;
+    settings.emplace_back("episodes", std::to_string(episodes.size()) + " (" + episodes_digest(episodes) + ")");
+    settings.emplace_back("pipelines", std::to_string(pipelines_.size()));
+    settings.emplace_back("graph", graph_digest(graph_));
+    std::string replaced;
+    for (const auto& a : options_.replay_actors) replaced += (replaced.empty() ? "" : ",") + a;
+    settings.emplace_back("replayed actors", replaced.empty() ? "(none)" : replaced);
+    shared_->agreement.reset();  // a previous run()'s claim
+    shared_->agreement = std::make_unique<RunAgreement>(*shared_->dds, run_id_, options_.group, graph_.groups(),
+                                                        std::move(settings));
+    shared_->agreement->agree(options_.peer_timeout);
     shared_->liveness->wait_for_peers(options_.peer_timeout);
     std::vector<std::thread> threads;
     for (auto& p : pipelines_) {

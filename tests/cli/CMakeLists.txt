@@ -1,5 +1,5 @@
 # End-to-end checks of the `feudalnav` command line, as a user would run it.
-foreach(script validate_and_run tap_and_replay)
+foreach(script validate_and_run tap_and_replay deploy_agreement)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()

@@ -33,6 +33,10 @@ struct ExecutorOptions {
   std::string record_path;  ///< record every channel to this file when set
   std::string replay_path;  ///< recording to replay ...
   std::vector<std::string> replay_actors;  ///< ... in place of these actors
+  /// Settings of the caller that change results (e.g. the seed), compared
+  /// before the executor's own (graph, episodes, pipelines) when the deploy
+  /// groups of a run agree (run_agreement.hpp).
+  std::vector<std::pair<std::string, std::string>> run_settings;
 };
 
 /// Called before pipelines start with the number of threads each library may
@@ -67,6 +71,7 @@ class Executor {
   std::unique_ptr<Shared> shared_;
   std::vector<std::unique_ptr<Pipeline>> pipelines_;
   std::string aborted_;
+  std::string run_id_;  ///< the run id shared by the processes of a deployed run
 };
 
 /// `count` episodes with ids first_id.. and seeds derived from `seed`.

@@ -1,0 +1,201 @@
+// RunAgreement: claims on a transient-local topic, compared setting by setting.
+#include "feudalnav/framework/run_agreement.hpp"
+
+#include <dds/dds.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "feudalnav/framework/dds_transport.hpp"
+#include "feudalnav/framework/messages.hpp"
+
+namespace fn {
+
+namespace {
+
+/// FNV-1a, 64 bits: agreement between honest processes, not a defence against
+/// forgery (that is DDS Security's job).
+class Fnv {
+ public:
+  void add(const std::string& s) {
+    for (unsigned char c : s) h_ = (h_ ^ c) * 0x100000001b3ull;
+    h_ = (h_ ^ 0xff) * 0x100000001b3ull;  // field separator
+  }
+  std::string hex() const {
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h_));
+    return b;
+  }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+std::string param_text(const ParamValue& v) {
+  if (!v.is_list) return v.scalar;
+  std::string s = "[";
+  for (const auto& e : v.list) s += e + ",";
+  return s + "]";
+}
+
+std::string settings_text(const RunSettings& settings) {
+  std::string s;
+  for (const auto& [name, value] : settings) s += name + "=" + value + "\n";
+  return s;
+}
+
+RunSettings parse_settings(const std::string& text) {
+  RunSettings out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) out.emplace_back(line.substr(0, eq), line.substr(eq + 1));
+  }
+  return out;
+}
+
+std::uint64_t fresh_nonce() {
+  std::random_device rd;
+  std::uint64_t n = 0;
+  while (n == 0) n = (std::uint64_t(rd()) << 32) ^ rd();
+  return n;
+}
+
+}  // namespace
+
+std::string graph_digest(const GraphSpec& g) {
+  Fnv h;
+  h.add(g.mode);
+  h.add(g.transport);
+  for (const ActorSpec& a : g.actors) {
+    h.add(a.name);
+    h.add(a.type);
+    for (const auto& [k, v] : a.params) {
+      h.add(k);
+      h.add(param_text(v));
+    }
+    h.add(std::to_string(a.clock.every) + "/" + std::to_string(a.clock.offset) + "/" + a.clock.on + "/" +
+          std::to_string(a.clock.hz));
+    h.add(a.agent ? (*a.agent ? "agent" : "not agent") : "");
+  }
+  for (const ConnectionSpec& c : g.connections) {
+    h.add(c.from.str() + ">" + c.to.str());
+    h.add(std::to_string(c.delay) + "/" + c.transport + "/" + std::to_string(c.depth) + "/" +
+          std::to_string(int(c.policy)) + "/" + std::to_string(c.qos.reliable) + std::to_string(c.qos.keep_all) + "/" +
+          std::to_string(c.qos.history_depth));
+  }
+  for (const auto& [group, actors] : g.deploy) {
+    h.add(group);
+    for (const auto& a : actors) h.add(a);
+  }
+  return h.hex();
+}
+
+std::string episodes_digest(const std::vector<EpisodeInfo>& episodes) {
+  Fnv h;
+  for (const EpisodeInfo& e : episodes) {
+    h.add(std::to_string(e.id) + "/" + std::to_string(e.seed));
+    h.add(e.spec);
+  }
+  return h.hex();
+}
+
+RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string group, std::vector<std::string> groups,
+                           RunSettings settings)
+    : dds_(dds), run_id_(std::move(run_id)), group_(std::move(group)), groups_(std::move(groups)),
+      settings_(std::move(settings)), settings_text_(settings_text(settings_)), nonce_(fresh_nonce()) {
+  const dds_entity_t topic = dds_.topic(&fn_RunAnnounce_desc, "fn_" + topic_safe(run_id_) + "_announce");
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  writer_ = dds_create_writer(dds_.participant(), topic, q, nullptr);
+  reader_ = dds_create_reader(dds_.participant(), topic, q, nullptr);
+  dds_delete_qos(q);
+  if (writer_ < 0 || reader_ < 0) throw std::runtime_error("cannot create the run announcement writer/reader for run '" + run_id_ + "'");
+  fn_RunAnnounce claim{};
+  claim.nonce = nonce_;
+  claim.run_id = const_cast<char*>(run_id_.c_str());
+  claim.group = const_cast<char*>(group_.c_str());
+  claim.settings = const_cast<char*>(settings_text_.c_str());
+  const dds_return_t rc = dds_write(writer_, &claim);
+  if (rc != DDS_RETCODE_OK) throw std::runtime_error(std::string("cannot announce this process: ") + dds_strretcode(rc));
+}
+
+RunAgreement::~RunAgreement() {
+  // The claim stays while the process lives (late processes of another run with
+  // this id must see it); deleting the writer withdraws it.
+  dds_delete(reader_);
+  dds_delete(writer_);
+}
+
+void RunAgreement::read_claims() {
+  constexpr int kMaxClaims = 256;
+  void* samples[kMaxClaims] = {nullptr};
+  dds_sample_info_t infos[kMaxClaims];
+  // read, not take: the claims are state, kept for the whole agreement.
+  const dds_return_t n = dds_read(reader_, samples, infos, kMaxClaims, kMaxClaims);
+  if (n < 0) throw std::runtime_error(std::string("reading run announcements: ") + dds_strretcode(n));
+  std::string refusal;
+  for (int i = 0; i < n && refusal.empty(); ++i) {
+    if (!infos[i].valid_data) continue;
+    const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
+    if (c->nonce == nonce_ || !c->run_id || !c->group || !c->settings || run_id_ != c->run_id) continue;
+    const std::string group = c->group;
+    // A claim whose process has gone (it was refused, or it stopped) still tells
+    // of different settings, so that both sides say why; otherwise it is ignored.
+    const bool alive = infos[i].instance_state == DDS_IST_ALIVE;
+    const std::string who = alive ? "deploy group '" + group + "'" : "a process for deploy group '" + group + "' (gone)";
+    if (alive && group == group_) {
+      refusal = "another process already runs deploy group '" + group + "' of run '" + run_id_ +
+                "': two runs with the same --run-id are never mixed; give this run its own --run-id";
+      break;
+    }
+    if (alive && std::find(groups_.begin(), groups_.end(), group) == groups_.end()) {
+      refusal = "a process of run '" + run_id_ + "' runs deploy group '" + group +
+                "', which this graph does not have (another graph under the same --run-id?)";
+      break;
+    }
+    if (auto it = heard_.find(group); alive && it != heard_.end() && it->second != c->nonce) {
+      refusal = "two processes run deploy group '" + group + "' of run '" + run_id_ +
+                "': two runs with the same --run-id are never mixed; give each run its own --run-id";
+      break;
+    }
+    const RunSettings theirs = parse_settings(c->settings);
+    for (std::size_t k = 0; k < settings_.size() && refusal.empty(); ++k) {
+      std::string their_value = "(not set)";
+      for (const auto& [name, value] : theirs)
+        if (name == settings_[k].first) their_value = value;
+      if (their_value != settings_[k].second)
+        refusal = who + " of run '" + run_id_ + "' runs with " + settings_[k].first + " = " + their_value +
+                  ", this process (group '" + group_ + "') with " + settings_[k].first + " = " + settings_[k].second +
+                  ": start every group of a run with the same settings";
+    }
+    if (refusal.empty() && theirs.size() != settings_.size())
+      refusal = who + " of run '" + run_id_ + "' compares other settings than this process (another version of feudalnav?)";
+    if (refusal.empty() && alive) heard_[group] = c->nonce;
+  }
+  if (n > 0) dds_return_loan(reader_, samples, n);
+  if (!refusal.empty()) throw RunRefused(refusal);
+}
+
+void RunAgreement::agree(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    read_claims();
+    std::string missing;
+    for (const auto& g : groups_)
+      if (g != group_ && !heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
+    if (missing.empty()) return;
+    if (std::chrono::steady_clock::now() > deadline)
+      throw PeerLost("no process for deploy group(s) " + missing + " of run '" + run_id_ + "' appeared within " +
+                     std::to_string(timeout.count() / 1000.0).substr(0, 4) +
+                     " s (start them with `feudalnav run GRAPH --group NAME`)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+}  // namespace fn
