@@ -90,6 +90,12 @@ std::vector<TakenSample> take_all(dds_entity_t reader, const MessageType& type) 
   return out;
 }
 
+PeerLost groups_not_seen(const std::string& missing, const std::string& run_id, std::chrono::milliseconds timeout) {
+  return PeerLost("no process for deploy group(s) " + missing + " of run '" + run_id + "' appeared within " +
+                  std::to_string(timeout.count() / 1000.0).substr(0, 4) +
+                  " s (start them with `feudalnav run GRAPH --group NAME`)");
+}
+
 Liveness::Liveness(DdsContext& dds, std::string run_id, std::string self, std::vector<std::string> groups,
                    std::chrono::milliseconds period, std::chrono::milliseconds lease)
     : dds_(dds), run_id_(std::move(run_id)), self_(std::move(self)), groups_(std::move(groups)), period_(period),
@@ -152,10 +158,7 @@ void Liveness::wait_for_peers(std::chrono::milliseconds timeout) {
         if (g != self_ && !last_heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
     }
     if (missing.empty()) return;
-    if (std::chrono::steady_clock::now() > deadline)
-      throw PeerLost("no process for deploy group(s) " + missing + " of run '" + run_id_ + "' appeared within " +
-                     std::to_string(timeout.count() / 1000.0).substr(0, 4) +
-                     " s (start them with `feudalnav run GRAPH --group NAME`)");
+    if (std::chrono::steady_clock::now() > deadline) throw groups_not_seen(missing, run_id_, timeout);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }

@@ -190,10 +190,7 @@ void RunAgreement::agree(std::chrono::milliseconds timeout) {
     for (const auto& g : groups_)
       if (g != group_ && !heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
     if (missing.empty()) return;
-    if (std::chrono::steady_clock::now() > deadline)
-      throw PeerLost("no process for deploy group(s) " + missing + " of run '" + run_id_ + "' appeared within " +
-                     std::to_string(timeout.count() / 1000.0).substr(0, 4) +
-                     " s (start them with `feudalnav run GRAPH --group NAME`)");
+    if (std::chrono::steady_clock::now() > deadline) throw groups_not_seen(missing, run_id_, timeout);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }

@@ -5,6 +5,7 @@
 //   fn_<run>_p<pipeline>_<from>_<port>_to_<to>_<port>   one per data connection
 //   fn_<run>_p<pipeline>_control                        lockstep control
 //   fn_<run>_heartbeat                                  liveness
+//   fn_<run>_announce                                   run agreement (run_agreement.hpp)
 //   fn_tap_<run>_<actor>_<port>                         taps
 // `run` is the run id shared by every process of one run (default: the graph
 // name); <pipeline> is the pipeline index an episode runs on, which depends on
@@ -32,6 +33,10 @@ namespace fn {
 struct PeerLost : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// The error for deploy groups (`missing`, comma-separated) of `run_id` that no
+/// process has come up for within `timeout`.
+PeerLost groups_not_seen(const std::string& missing, const std::string& run_id, std::chrono::milliseconds timeout);
 
 /// Makes a string safe for a DDS topic name.
 std::string topic_safe(const std::string& s);
