@@ -169,13 +169,15 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       const auto rays = std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene(spec));
       const fn::sim::FloorGrids grids(rays, grid_cfg);
       const std::vector<float> storeys = chosen_storeys(grids.levels(), floor_arg, spec);
+      const double load_s = seconds_since(th);  // the scene and its storey search
       const int houses_left = static_cast<int>(specs.size() - h);
       std::array<int, 6> quota;
       for (int c = 0; c < 6; ++c)
         quota[static_cast<std::size_t>(c)] = (remaining[static_cast<std::size_t>(c)] + houses_left - 1) / houses_left;
       for (std::size_t f = 0; f < storeys.size(); ++f) {
+        const auto tg = std::chrono::steady_clock::now();
         const fn::sim::NavGrid& grid = grids.at(storeys[f]);
-        const double grid_s = seconds_since(th);
+        const double grid_s = (f == 0 ? load_s : 0.0) + seconds_since(tg);  // printed as load+grid
         // The scene's quota, shared over its storeys; what one cannot give goes to the next.
         const int storeys_left = static_cast<int>(storeys.size() - f);
         std::array<int, 6> share;

@@ -114,7 +114,7 @@ int run_render(const std::vector<std::string>& argv) {
       pose.position = *spot;
     } else {
       auto spot = fn::sim::default_spot(*rs);
-      if (!spot) spot = navigable_spot(grids.at(grids.levels().empty() ? 0.0f : grids.levels().front().y));  // the lowest storey
+      if (!spot) spot = navigable_spot(grids.lowest());
       if (!spot) throw std::runtime_error(scene_spec + ": the scene has no navigable cell to stand on; give --position");
       pose.position = *spot;
     }

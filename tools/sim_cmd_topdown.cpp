@@ -77,10 +77,9 @@ int run_topdown(const std::vector<std::string>& argv) {
     const fn::sim::FloorGrids grids(rays, cfg);
     const auto& levels = grids.levels();
     if (ep && floor_opt->count() > 0) throw fn::tools::UsageError("--floor-level and --episodes: the episode decides the storey");
-    const float storey_y = ep ? ep->start_position.y()
-                              : floor_opt->count() > 0 ? static_cast<float>(floor_level)
-                                                       : levels.empty() ? 0.0f : levels.front().y;
-    const fn::sim::NavGrid& grid = grids.at(storey_y);
+    const fn::sim::NavGrid& grid = ep                      ? grids.at(ep->start_position.y())
+                                   : floor_opt->count() > 0 ? grids.at(static_cast<float>(floor_level))
+                                                            : grids.lowest();
     if (list_levels) {
       // Navigable cells of the drawn grid within NRNS's 0.35 m of each level: the floor's own
       // area, without furniture tops (a bed is 0.5 m above its floor).

@@ -128,7 +128,8 @@ const NavGrid& FloorGrids::at(float y) const {
 
 const NavGrid& FloorGrids::lowest() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return grid_locked(base_);
+  const auto& levels = levels_locked();
+  return grid_locked(floor_config(levels, levels.empty() ? 0.0f : levels.front().y, base_));
 }
 
 }  // namespace fn::sim

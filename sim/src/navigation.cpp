@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -12,6 +14,27 @@
 #include "nav_columns.hpp"
 
 namespace fn::sim {
+
+namespace {
+
+/// The commonest floor height of a grid's cells (5 cm bins), as the lowest height
+/// in that bin; nullopt when every cell is void.
+std::optional<float> main_floor_height(const std::vector<CellState>& states, const std::vector<float>& floor_y) {
+  std::map<long, std::size_t> cells_per_bin;
+  for (std::size_t k = 0; k < states.size(); ++k)
+    if (states[k] != CellState::Void) ++cells_per_bin[std::lround(std::floor(floor_y[k] / 0.05f))];
+  if (cells_per_bin.empty()) return std::nullopt;
+  const long mode = std::max_element(cells_per_bin.begin(), cells_per_bin.end(), [](const auto& p, const auto& q) {
+                      return p.second < q.second;
+                    })->first;
+  float lowest = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < states.size(); ++k)
+    if (states[k] != CellState::Void && std::lround(std::floor(floor_y[k] / 0.05f)) == mode)
+      lowest = std::min(lowest, floor_y[k]);
+  return lowest;
+}
+
+}  // namespace
 
 
 Eigen::Vector2i NavGrid::cell_of(float x, float z) const {
@@ -230,36 +253,15 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
 
   // 2. Horizontal rays along every row and column of cell centres, at several
   //    body heights: they catch thin vertical geometry the vertical rays miss.
-  //    The heights are a fixed ladder from the main floor's knee height up to body
-  //    height over the highest surface within agent_height of it: the floor's own
+  //    The heights are a fixed ladder from knee height over the lowest floor within
+  //    agent_height of the main (commonest) floor up to body height over the highest: the floor's own
   //    rays do not move when a scan's table and bed tops are walkable surfaces too
   //    (the same house gives the same floor with or without surface kinds), and
   //    wall tops or another storey do not stretch the ladder.
-  float main_floor = 0.0f;
-  bool any_floor = false;
-  {
-    std::vector<std::pair<long, std::size_t>> bins;  // (floor height in 5 cm bins, cells)
-    std::vector<long> keys;
-    for (std::size_t k = 0; k < n; ++k)
-      if (g.states_[k] != CellState::Void) keys.push_back(std::lround(std::floor(g.floor_y_[k] / 0.05f)));
-    std::sort(keys.begin(), keys.end());
-    for (long key : keys)
-      if (bins.empty() || bins.back().first != key) bins.push_back({key, 1});
-      else ++bins.back().second;
-    if (!bins.empty()) {
-      any_floor = true;
-      const long mode = std::max_element(bins.begin(), bins.end(), [](const auto& a, const auto& b) {
-                          return a.second < b.second;
-                        })->first;
-      main_floor = std::numeric_limits<float>::infinity();
-      for (std::size_t k = 0; k < n; ++k)
-        if (g.states_[k] != CellState::Void && std::lround(std::floor(g.floor_y_[k] / 0.05f)) == mode)
-          main_floor = std::min(main_floor, g.floor_y_[k]);
-    }
-  }
+  const std::optional<float> main_floor = main_floor_height(g.states_, g.floor_y_);
   float fmin = std::numeric_limits<float>::infinity(), fmax = -fmin;
   for (std::size_t k = 0; k < n; ++k)
-    if (any_floor && g.states_[k] != CellState::Void && std::abs(g.floor_y_[k] - main_floor) < cfg.agent_height) {
+    if (main_floor && g.states_[k] != CellState::Void && std::abs(g.floor_y_[k] - *main_floor) < cfg.agent_height) {
       fmin = std::min(fmin, g.floor_y_[k]);
       fmax = std::max(fmax, g.floor_y_[k]);
     }

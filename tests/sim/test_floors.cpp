@@ -127,7 +127,8 @@ TEST(Floors, TwoStoreysHaveAGridEachAndEpisodesStayOnOne) {
   EXPECT_TRUE(upper.is_navigable(7.5f, 2.5f)) << "the part over nothing belongs to the upper storey";
   EXPECT_FALSE(ground.is_navigable(7.5f, 2.5f));
   // One lowest-floor grid would hold both storeys (the overhang at 2.8 m beside the ground floor).
-  EXPECT_NEAR(grids.lowest().floor_height(7.5f, 2.5f), 2.8f, 0.01f);
+  EXPECT_NEAR(b.grid.floor_height(7.5f, 2.5f), 2.8f, 0.01f);
+  EXPECT_EQ(&grids.lowest(), &ground) << "without a height, the lowest storey";
 
   int reached = 0, total = 0;
   for (const auto& [grid, y] : {std::pair{&ground, 0.0f}, std::pair{&upper, 2.8f}}) {
@@ -174,9 +175,8 @@ TEST(Floors, TablesBedsAndRugsBelongToTheFloorAndStartsAreOnIt) {
   EXPECT_NEAR(b.grid.floor_height(2.0f, 4.75f), 0.01f, 1e-3f);
   // A bed top, as in Habitat's navmesh, is walkable but a small island: no start there.
   const int bed = b.grid.island_of(6.0f, 3.8f);
-  if (bed >= 0) {
-    EXPECT_LT(b.grid.island_radius(bed), 1.5f);
-  }
+  ASSERT_GE(bed, 0) << "the bed top is walkable";
+  EXPECT_LT(b.grid.island_radius(bed), 1.5f);
   const auto eps = episodes_on(b.grid, 9);
   ASSERT_GT(eps.size(), 10u);
   for (const Episode& e : eps) {

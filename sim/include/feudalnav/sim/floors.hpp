@@ -63,7 +63,7 @@ class FloorGrids {
   const std::vector<FloorLevel>& levels() const;
   /// The grid of the storey nearest height y (see floor_config).
   const NavGrid& at(float y) const;
-  /// The grid of every column's lowest floor (what a single-storey scene uses).
+  /// The grid of the lowest storey (what is drawn or stood on when no height is given).
   const NavGrid& lowest() const;
 
  private:
