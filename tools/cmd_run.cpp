@@ -166,6 +166,9 @@ int run_run(const std::vector<std::string>& argv) {
     });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     print_summary(all);
+    for (const auto& [channel, n] : ex.ignored())
+      std::cerr << "ignored " << n << " DDS sample(s) on " << channel
+                << " (for episodes this process does not run next, or ticks far ahead: another writer on the run's topics?)\n";
     std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
     if (!ex.aborted().empty()) {
       std::cerr << "run aborted: " << ex.aborted() << std::endl;

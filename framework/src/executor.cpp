@@ -122,6 +122,11 @@ std::vector<EpisodeResult> Executor::run(const std::vector<EpisodeInfo>& episode
     shared_->liveness->wait_for_peers(options_.peer_timeout);
     std::vector<std::thread> threads;
     for (auto& p : pipelines_) {
+      std::vector<std::uint64_t> plan;
+      for (std::size_t e = p->index(); e < episodes.size(); e += pipelines_.size()) plan.push_back(episodes[e].id);
+      p->set_episode_plan(std::move(plan));
+    }
+    for (auto& p : pipelines_) {
       Pipeline* pipe = p.get();
       threads.emplace_back([&, pipe] {
         try {
@@ -170,6 +175,13 @@ std::vector<EpisodeResult> Executor::run(const std::vector<EpisodeInfo>& episode
   std::sort(results.begin(), results.end(),
             [](const EpisodeResult& a, const EpisodeResult& b) { return a.episode.id < b.episode.id; });
   return results;
+}
+
+std::map<std::string, std::uint64_t> Executor::ignored() const {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& p : pipelines_)
+    for (const auto& [channel, n] : p->ignored()) out[channel] += n;
+  return out;
 }
 
 std::map<std::string, std::uint64_t> Executor::dropped() const {

@@ -127,6 +127,8 @@ struct Pipeline::Impl {
     std::shared_ptr<InputMailbox> mailbox;
     std::map<TickKey, std::shared_ptr<const void>> received;
     std::map<TickKey, std::string> rejected;
+    std::set<std::uint32_t> consumed;  ///< ticks of the current episode already delivered
+    std::string name() const { return spec->from.str() + " -> " + spec->to.str(); }
   };
   std::vector<DdsIn> dds_inputs;
   std::vector<std::vector<int>> dds_inputs_of;  // per node
@@ -152,6 +154,18 @@ struct Pipeline::Impl {
   std::map<std::uint64_t, std::vector<std::shared_ptr<void>>> future_control;  // by episode
   std::uint64_t current_episode = 0;
   bool in_episode = false;
+  /// Episode ids this pipeline runs, in order (set by the executor of a deployed
+  /// run), and the index of the next one to start: DDS samples are kept only for
+  /// the current episode and that next one, so a flood of others cannot pile up.
+  std::vector<std::uint64_t> plan;
+  std::size_t plan_next = 0;
+  /// Samples dropped on arrival, per channel: for episodes this pipeline does not
+  /// run next, or ticks far ahead of its own.
+  std::map<std::string, std::uint64_t> ignored;
+  /// A second sample for a tick already delivered in this episode: fails it.
+  std::string conflict;
+  /// Time this episode's DDS writes have taken (blocked by full reader queues).
+  std::chrono::steady_clock::duration blocked_in_episode{};
 
   // Per-episode observation of outputs.
   std::map<std::string, std::uint64_t> digests, counts;
@@ -234,7 +248,8 @@ struct Pipeline::Impl {
       if (prod.local) {
         dds_entity_t w = dds->writer(topic, c.qos);
         dds_outputs.push_back({w, 1, topic_name});
-        prod.actor->find_output(c.from.port)->add_sink([this, w](const std::shared_ptr<const void>& m) { write(w, m.get()); });
+        prod.actor->find_output(c.from.port)->add_sink(
+            [this, w, topic_name](const std::shared_ptr<const void>& m) { write(w, m.get(), topic_name); });
       }
       if (cons.local) {
         DdsIn in;
@@ -306,16 +321,45 @@ struct Pipeline::Impl {
   }
 
   // --- DDS polling -------------------------------------------------------
+  /// How far ahead of this pipeline's tick a peer can be in lockstep, with room to spare.
+  static constexpr std::uint32_t kMaxTicksAhead = 16;
+
+  /// Whether a sample stamped `st` can be for this pipeline: its current episode
+  /// near its tick, or the next episode of its plan near its start.
+  bool wanted(const fn_Stamp& st) const {
+    if (in_episode && st.episode == current_episode) return st.tick <= tick + kMaxTicksAhead;
+    if (plan.empty()) return !in_episode || st.episode > current_episode;  // no plan: any later episode
+    return plan_next < plan.size() && st.episode == plan[plan_next] && st.tick <= kMaxTicksAhead;
+  }
+
   void poll() {
     for (auto& in : dds_inputs) {
       for (auto& s : take_all(in.reader, *in.type)) {
         const fn_Stamp st = stamp_of(s.message.get());
-        if (in_episode && st.episode < current_episode) continue;
-        if (!s.valid) {
-          in.rejected[{st.episode, st.tick}] = s.why;
+        if (in_episode && st.episode < current_episode) continue;  // a finished episode's: late, harmless
+        if (!wanted(st)) {
+          ++ignored[in.name()];
           continue;
         }
-        in.received[{st.episode, st.tick}] = std::move(s.message);
+        const TickKey key{st.episode, st.tick};
+        if (!s.valid) {
+          in.rejected[key] = s.why;
+          continue;
+        }
+        const bool delivered = in_episode && st.episode == current_episode && in.consumed.count(st.tick);
+        if (delivered || in.received.count(key)) {
+          const std::string why = "a second sample for episode " + std::to_string(st.episode) + ", tick " +
+                                  std::to_string(st.tick) + " on DDS channel " + in.name() +
+                                  " (another writer on the run's topic?)";
+          if (delivered) {
+            if (conflict.empty()) conflict = why;
+          } else {
+            in.received.erase(key);
+            in.rejected[key] = why;
+          }
+          continue;
+        }
+        in.received[key] = std::move(s.message);
       }
     }
     if (control_reader) {
@@ -323,6 +367,10 @@ struct Pipeline::Impl {
         if (!s.valid) continue;
         const auto* d = static_cast<const fn_ActorDone*>(s.message.get());
         if (in_episode && d->stamp.episode < current_episode) continue;
+        if (!wanted(d->stamp)) {
+          ++ignored["control"];
+          continue;
+        }
         if (!in_episode || d->stamp.episode > current_episode) {
           future_control[d->stamp.episode].push_back(s.message);
           continue;
@@ -366,6 +414,7 @@ struct Pipeline::Impl {
   }
 
   void gather_dds_inputs(int node, std::uint32_t k) {
+    if (!conflict.empty()) throw std::runtime_error(conflict);
     for (int i : dds_inputs_of[node]) {
       DdsIn& in = dds_inputs[i];
       if (int(k) - in.spec->delay < 0) continue;
@@ -379,18 +428,49 @@ struct Pipeline::Impl {
                                  ": " + r->second);
       in.mailbox->push(in.received[key]);
       in.received.erase(key);
+      in.consumed.insert(source);
     }
   }
 
-  /// A reliable write that waits while the reader's queue is full, but
-  /// notices a dead peer instead of blocking for ever.
-  void write(dds_entity_t writer, const void* sample) {
+  /// A reliable write that waits while a reader's queue is full, but notices a
+  /// dead peer, and gives up once writes have been blocked for the peer timeout
+  /// in one episode: a reader that never takes its samples (an outside program,
+  /// a stuck process) fails the run, named, instead of stalling or crawling it.
+  /// (Cyclone lets such a writer through now and then, after a wait, so every
+  /// write's time is summed; an episode's unblocked writes take milliseconds.)
+  void write(dds_entity_t writer, const void* sample, const std::string& topic) {
     for (;;) {
+      const auto attempt = std::chrono::steady_clock::now();
       const dds_return_t rc = dds_write(writer, sample);
+      blocked_in_episode += std::chrono::steady_clock::now() - attempt;
+      if (rc != DDS_RETCODE_OK && rc != DDS_RETCODE_TIMEOUT)
+        throw std::runtime_error("DDS write on " + topic + " failed: " + dds_strretcode(rc));
+      if (blocked_in_episode > options.peer_timeout)
+        throw PeerLost("writing on DDS topic " + topic + " has been blocked for " +
+                       std::to_string(options.peer_timeout.count() / 1000) +
+                       " s in this episode by a reader that takes no samples (" + stalled_readers(writer) + ")");
       if (rc == DDS_RETCODE_OK) return;
-      if (rc != DDS_RETCODE_TIMEOUT) throw std::runtime_error(std::string("DDS write failed: ") + dds_strretcode(rc));
       if (liveness) liveness->check();
     }
+  }
+
+  /// The readers matched to `writer`, by participant, for the message above.
+  static std::string stalled_readers(dds_entity_t writer) {
+    dds_instance_handle_t handles[16];
+    const dds_return_t n = dds_get_matched_subscriptions(writer, handles, 16);
+    if (n <= 0) return "no reader matched now";
+    std::string out = std::to_string(n) + " matched reader(s), participants";
+    for (int i = 0; i < std::min<int>(n, 16); ++i) {
+      dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, handles[i]);
+      if (!ep) continue;
+      char guid[40];
+      const unsigned char* b = ep->participant_key.v;
+      std::snprintf(guid, sizeof guid, " %02x%02x%02x%02x%02x%02x%02x%02x%02x%02x%02x%02x", b[0], b[1], b[2], b[3], b[4],
+                    b[5], b[6], b[7], b[8], b[9], b[10], b[11]);
+      out += guid;
+      dds_builtintopic_free_endpoint(ep);
+    }
+    return out;
   }
 
   void announce(int node, std::uint32_t k, std::uint64_t bits, bool end, bool failed, const std::string& error) {
@@ -403,7 +483,7 @@ struct Pipeline::Impl {
     d.end_episode = end;
     d.failed = failed;
     d.error = const_cast<char*>(error.c_str());
-    write(control_writer, &d);
+    write(control_writer, &d, topic_prefix() + "_control");
   }
 
   bool scheduled(const Node& n, std::uint32_t k) const {
@@ -421,12 +501,17 @@ struct Pipeline::Impl {
     const double episode_cpu0 = options.profile ? thread_cpu_seconds() : 0.0;
     current_episode = ep.id;
     in_episode = true;
+    conflict.clear();
+    blocked_in_episode = {};
+    if (auto at = std::find(plan.begin(), plan.end(), ep.id); at != plan.end())
+      plan_next = std::size_t(at - plan.begin()) + 1;
     done.clear();
     digests.clear();
     counts.clear();
     pending.clear();
     for (auto& b : mailboxes) b->clear();
     for (auto& in : dds_inputs) {
+      in.consumed.clear();
       for (auto it = in.received.begin(); it != in.received.end();)
         it = it->first.first < ep.id ? in.received.erase(it) : std::next(it);
       for (auto it = in.rejected.begin(); it != in.rejected.end();)
@@ -588,6 +673,15 @@ void Pipeline::wait_for_readers(std::chrono::milliseconds timeout) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
+}
+
+void Pipeline::set_episode_plan(std::vector<std::uint64_t> episode_ids) {
+  impl_->plan = std::move(episode_ids);
+  impl_->plan_next = 0;
+}
+
+std::map<std::string, std::uint64_t> Pipeline::ignored() const {
+  return impl_->ignored;
 }
 
 std::map<std::string, std::uint64_t> Pipeline::dropped() const {

@@ -1,11 +1,13 @@
-// Test main. With `--group-runner GRAPH GROUP RUN_ID EPISODES SEED` the binary
+// Test main. With `--group-runner GRAPH GROUP RUN_ID EPISODES SEED [PEER_TIMEOUT_MS]` the binary
 // instead runs one deploy group of a graph and prints each result as a JSON
 // line: the multi-process tests start two of these.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <string>
 
 #include "feudalnav/framework/executor.hpp"
 
@@ -18,10 +20,15 @@ int main(int argc, char** argv) {
       o.run_id = argv[4];
       o.digest = true;
       o.pipelines = 2;
-      o.peer_timeout = std::chrono::milliseconds(20000);
+      o.peer_timeout = std::chrono::milliseconds(argc >= 8 ? std::atoi(argv[7]) : 20000);
       fn::Executor ex(g, o);
       auto results = ex.run(fn::make_episodes(std::atoi(argv[5]), std::strtoull(argv[6], nullptr, 10)),
                             [](const fn::EpisodeResult& r) { std::cout << r.to_json() << std::endl; });
+      for (const auto& [channel, n] : ex.ignored()) std::cout << "ignored " << channel << " " << n << std::endl;
+      // Peak resident memory, for the tests that bound it.
+      std::ifstream status("/proc/self/status");
+      for (std::string line; std::getline(status, line);)
+        if (line.rfind("VmHWM:", 0) == 0) std::cout << "peak_rss_kb " << std::atol(line.c_str() + 6) << std::endl;
       if (!ex.aborted().empty()) {
         std::cerr << "aborted: " << ex.aborted() << std::endl;
         std::_Exit(3);  // as `feudalnav run`: no lingering for a dead peer

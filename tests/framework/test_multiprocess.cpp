@@ -1,6 +1,7 @@
 // One graph deployed over processes: the same results as in one process, in
 // two processes on this machine, and in two network namespaces joined by a
-// veth pair (two "hosts"); a peer that dies is reported within 5 s.
+// veth pair (two "hosts"); a peer that dies is reported within 5 s; an outside
+// writer's duplicates fail their episodes and its flood is dropped and counted.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -10,11 +11,14 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <thread>
 
+#include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/executor.hpp"
+#include "feudalnav/framework/messages.hpp"
 
 namespace {
 
@@ -87,9 +91,9 @@ struct Child {
 };
 
 FILE* start(const std::string& prefix, const std::string& graph, const std::string& group, const std::string& run_id,
-            int episodes) {
+            int episodes, int peer_timeout_ms = 20000) {
   const std::string cmd = prefix + "'" + self_exe() + "' --group-runner '" + graph + "' " + group + " " + run_id + " " +
-                          std::to_string(episodes) + " 99 2>&1";
+                          std::to_string(episodes) + " 99 " + std::to_string(peer_timeout_ms) + " 2>&1";
   return popen(cmd.c_str(), "r");
 }
 
@@ -180,3 +184,163 @@ TEST(MultiProcess, ADeadPeerIsReportedWithinFiveSeconds) {
 }
 
 }  // namespace
+
+// --- An outside participant on a run's topics (issue "Multi-process runs") ---
+
+namespace intruder {
+
+/// Writes well-formed frames on the camera -> consumer channel of pipeline `p`
+/// of run `run_id`, stamped (episode, tick) by `stamp(k)` for k < count, once
+/// the run's reader is there and its episodes have begun.
+void write_frames(const std::string& run_id, int p, int count,
+                  const std::function<std::pair<std::uint64_t, std::uint32_t>(int)>& stamp) {
+  fn::DdsContext dds;
+  const std::string topic = "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_" +
+                            fn::topic_safe("camera_frame_to_consumer_frame");
+  const dds_entity_t w = dds.writer(dds.topic(fn::message_type<fn_Image>(), topic), fn::QosSpec{});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  dds_publication_matched_status_t st{};
+  while ((dds_get_publication_matched_status(w, &st) != DDS_RETCODE_OK || st.current_count == 0) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_GT(st.current_count, 0u) << "the run's reader on " << topic << " never appeared";
+  // Write once the run is in its episodes (its first lockstep record), as an
+  // intruder on a running deployment would.
+  const dds_entity_t control = dds.reader(
+      dds.topic(fn::message_type<fn_ActorDone>(), "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_control"),
+      fn::QosSpec{});
+  bool running = false;
+  while (!running && std::chrono::steady_clock::now() < deadline) {
+    running = !fn::take_all(control, fn::message_type<fn_ActorDone>()).empty();
+    if (!running) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  dds_delete(control);
+  ASSERT_TRUE(running) << "the run never started its episodes";
+  auto img = fn::make_image(320, 240, 4, 0);
+  for (int k = 0; k < count; ++k) {
+    std::tie(img->stamp.episode, img->stamp.tick) = stamp(k);
+    img->data._buffer[0] = 0xEE;  // a checksum no genuine frame gives
+    dds_return_t rc;
+    while ((rc = dds_write(w, img.get())) == DDS_RETCODE_TIMEOUT && std::chrono::steady_clock::now() < deadline) {
+    }  // the run's reader queue is full (64 samples): it takes them as it goes
+    ASSERT_EQ(rc, DDS_RETCODE_OK);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let reliable delivery finish
+  dds_delete(w);
+}
+
+}  // namespace intruder
+
+// A second sample for an (episode, tick) that a run already has, or gets later,
+// fails that episode with a clear error; no episode reports `ok` with another
+// writer's data in it.
+TEST(MultiProcess, ADuplicateSampleFailsItsEpisodeNotSilently) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 25");
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 40");
+  const auto reference = in_process(yaml);
+  const std::string graph = write_graph("dup", yaml);
+  const std::string run_id = "mp_dup_" + std::to_string(getpid());
+  FILE* left = start("", graph, "left", run_id, 4);
+  FILE* right = start("", graph, "right", run_id, 4);
+  // Every tick of the first two episodes of each pipeline (0, 2 on p0; 1, 3 on p1).
+  std::thread t0([&] { intruder::write_frames(run_id, 0, 52, [](int k) { return std::pair{std::uint64_t(k / 26 * 2), std::uint32_t(k % 26)}; }); });
+  intruder::write_frames(run_id, 1, 52, [](int k) { return std::pair{std::uint64_t(k / 26 * 2 + 1), std::uint32_t(k % 26)}; });
+  t0.join();
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  int failed_by_duplicate = 0;
+  std::istringstream lines(out_r);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("{\"episode\":", 0) != 0) continue;
+    if (line.find("\"status\":\"ok\"") != std::string::npos) {
+      // An ok episode must be the genuine one, channel digests and numbers alike.
+      Fingerprint fp;
+      add_lines(fp, line);
+      for (const auto& [key, value] : fp) EXPECT_EQ(reference.at(key), value) << line;
+    } else {
+      EXPECT_NE(line.find("a second sample for episode"), std::string::npos) << line;
+      ++failed_by_duplicate;
+    }
+  }
+  EXPECT_GT(failed_by_duplicate, 0) << out_r;
+}
+
+// Frames stamped for an episode no pipeline runs, or ticks far ahead, are
+// dropped on arrival and counted: the run's results are untouched and the
+// consumer's peak memory stays within 40 MB of a run without the flood (600
+// frames of 300 KB, 184 MB: kept, they would add more than that).
+TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 60");
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 80");
+  const auto reference = in_process(yaml);
+  const std::string graph = write_graph("flood", yaml);
+  const std::string run_id = "mp_flood_" + std::to_string(getpid());
+  FILE* left = start("", graph, "left", run_id, 4);
+  FILE* right = start("", graph, "right", run_id, 4);
+  std::thread t0([&] { intruder::write_frames(run_id, 0, 300, [](int k) { return std::pair{std::uint64_t(1e12) + k, 0u}; }); });
+  intruder::write_frames(run_id, 1, 300, [](int k) { return std::pair{std::uint64_t(1), std::uint32_t(1000 + k)}; });
+  t0.join();
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  EXPECT_EQ(sl, 0) << out_l.substr(out_l.size() > 1500 ? out_l.size() - 1500 : 0);
+  EXPECT_EQ(sr, 0) << out_r.substr(out_r.size() > 1500 ? out_r.size() - 1500 : 0);
+  Fingerprint fp;
+  add_lines(fp, out_l);
+  add_lines(fp, out_r);
+  EXPECT_EQ(fp, reference);
+  // The same run without the flood: the consumer's peak memory.
+  FILE* left2 = start("", graph, "left", run_id + "_quiet", 4);
+  FILE* right2 = start("", graph, "right", run_id + "_quiet", 4);
+  int s2l = 0, s2r = 0;
+  finish(left2, &s2l);
+  const std::string quiet_r = finish(right2, &s2r);
+  auto peak_kb = [](const std::string& out) {
+    const auto p = out.find("peak_rss_kb ");
+    return p == std::string::npos ? -1L : std::stol(out.substr(p + 12));
+  };
+  ASSERT_GT(peak_kb(quiet_r), 0) << quiet_r;
+  // Measured here: 3-6 MB above the quiet run (a channel's reader holds at most 64 samples, 20 MB).
+  EXPECT_LT(peak_kb(out_r), peak_kb(quiet_r) + 40 * 1024) << "the flood is 184 MB; it must not be kept";
+  const auto at = out_r.find("ignored camera.frame -> consumer.frame ");
+  ASSERT_NE(at, std::string::npos) << out_r;
+  // Those that arrive after the last episode stay in the reader, uncounted.
+  const unsigned long ignored = std::stoul(out_r.substr(at + std::strlen("ignored camera.frame -> consumer.frame ")));
+  EXPECT_GE(ignored, 300u) << out_r;
+  EXPECT_LE(ignored, 600u) << out_r;
+  std::printf("consumer peak memory: %.1f MB without the flood, %.1f MB with it; %lu frames dropped and counted\n",
+              peak_kb(quiet_r) / 1024.0, peak_kb(out_r) / 1024.0, ignored);
+}
+
+// A reliable outside reader that never takes its samples stalls the channel's
+// writer: the run fails once its writes have been blocked for the peer timeout
+// (4 s here), naming the topic, instead of stalling or crawling for ever.
+TEST(MultiProcess, AReaderThatNeverTakesFailsTheRunNamingTheTopic) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 3000");  // about 2 s a episode when nothing stalls
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: -1");
+  const std::string graph = write_graph("stall", yaml);
+  const std::string run_id = "mp_stall_" + std::to_string(getpid());
+  fn::DdsContext dds;
+  const std::string topic = "fn_" + fn::topic_safe(run_id) + "_p0_" + fn::topic_safe("camera_frame_to_consumer_frame");
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_resource_limits(q, 2, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);  // full after two frames
+  const dds_entity_t stuck = dds_create_reader(dds.participant(), dds.topic(fn::message_type<fn_Image>(), topic), q, nullptr);
+  dds_delete_qos(q);
+  ASSERT_GT(stuck, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  FILE* left = start("", graph, "left", run_id, 2, 4000);
+  FILE* right = start("", graph, "right", run_id, 2, 4000);
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string out_r = finish(right, &sr);
+  dds_delete(stuck);
+  EXPECT_NE(sl, 0);
+  EXPECT_NE(out_l.find("writing on DDS topic " + topic + " has been blocked"), std::string::npos)
+      << out_l.substr(out_l.size() > 2000 ? out_l.size() - 2000 : 0);
+  EXPECT_LT(seconds, 15.0) << "the writing side's exit";
+}

@@ -61,6 +61,9 @@ class Executor {
   int pipelines() const { return int(pipelines_.size()); }
   /// Queue drops per channel summed over pipelines.
   std::map<std::string, std::uint64_t> dropped() const;
+  /// DDS samples dropped on arrival in a deployed run (for episodes no pipeline
+  /// here runs next, or ticks far ahead), per channel, summed over pipelines.
+  std::map<std::string, std::uint64_t> ignored() const;
 
  private:
   struct Shared;

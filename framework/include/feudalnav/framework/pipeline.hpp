@@ -81,6 +81,14 @@ class Pipeline {
   std::uint32_t index() const { return index_; }
   /// Messages dropped by full queues, per channel, over the pipeline's life.
   std::map<std::string, std::uint64_t> dropped() const;
+  /// In a deployed run: the ids of the episodes this pipeline will run, in
+  /// order. DDS samples are then kept only for the current episode (up to 16
+  /// ticks ahead) and the next one of the plan; others are dropped on arrival
+  /// and counted in ignored(), so that a flood leaves memory flat.
+  void set_episode_plan(std::vector<std::uint64_t> episode_ids);
+  /// DDS samples dropped on arrival, per channel ("control" for lockstep
+  /// records), over the pipeline's life. Not thread-safe with run_episode().
+  std::map<std::string, std::uint64_t> ignored() const;
 
   struct Impl;
 
