@@ -318,7 +318,7 @@ TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
 // (4 s here), naming the topic, instead of stalling or crawling for ever.
 TEST(MultiProcess, AReaderThatNeverTakesFailsTheRunNamingTheTopic) {
   std::string yaml = kGraph;
-  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 3000");  // about 2 s a episode when nothing stalls
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 3000");  // the run takes 12 s when nothing stalls
   yaml.replace(yaml.find("end_at: 20"), 10, "end_at: -1");
   const std::string graph = write_graph("stall", yaml);
   const std::string run_id = "mp_stall_" + std::to_string(getpid());
@@ -342,5 +342,7 @@ TEST(MultiProcess, AReaderThatNeverTakesFailsTheRunNamingTheTopic) {
   EXPECT_NE(sl, 0);
   EXPECT_NE(out_l.find("writing on DDS topic " + topic + " has been blocked"), std::string::npos)
       << out_l.substr(out_l.size() > 2000 ? out_l.size() - 2000 : 0);
-  EXPECT_LT(seconds, 15.0) << "the writing side's exit";
+  // About 7 s in a plain build, 48 s under TSan, which slows every step: the bound
+  // only says that it ends; the message says why.
+  EXPECT_LT(seconds, 120.0) << "the writing side's exit";
 }
