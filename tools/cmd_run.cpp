@@ -169,6 +169,9 @@ int run_run(const std::vector<std::string>& argv) {
     for (const auto& [channel, n] : ex.ignored())
       std::cerr << "ignored " << n << " DDS sample(s) on " << channel
                 << " (for episodes this process does not run next, or ticks far ahead: another writer on the run's topics?)\n";
+    for (const auto& [channel, n] : ex.foreign())
+      std::cerr << "ignored " << n << " DDS sample(s) on " << channel
+                << " written by a participant that is not the run's process for that channel (an outside writer)\n";
     std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
     if (!ex.aborted().empty()) {
       std::cerr << "run aborted: " << ex.aborted() << std::endl;

@@ -87,8 +87,12 @@ class FrameSource : public Actor {
   Param<int> channels{this, "channels", 4, "values per pixel", Range{1, 64}};
   Param<bool> float_values{this, "float", false, "float32 values (depth) instead of uint8"};
   Param<int> end_at{this, "end_at", -1, "end the episode at this tick (-1: never)", Range{-1, 1e9}};
+  Param<int> twice_at{this, "twice_at", -1,
+                      "write a second frame at this tick (-1: never): over DDS, two samples for one tick",
+                      Range{-1, 1e9}};
   Output<fn_Image> frame{this, "frame"};
   void fire(FireContext& ctx) override {
+    if (int(ctx.tick()) == *twice_at) frame.write(make_image(1, 1, 1, 0));
     auto img = make_image(std::uint32_t(*width), std::uint32_t(*height), std::uint32_t(*channels),
                           *float_values ? 1 : 0);
     // Fill a few bytes per row from the RNG: cheap, yet seed-dependent.

@@ -1,6 +1,7 @@
 #include "feudalnav/framework/dds_transport.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <stdexcept>
 
 #include "feudalnav/framework/messages.hpp"
@@ -19,8 +20,18 @@ std::string topic_safe(const std::string& s) {
   return out;
 }
 
-DdsContext::DdsContext(int domain) {
-  participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+std::string guid_text(const dds_guid_t& guid) {
+  std::string out;
+  char b[3];
+  for (unsigned char c : guid.v) {
+    std::snprintf(b, sizeof b, "%02x", c);
+    out += b;
+  }
+  return out;
+}
+
+DdsContext::DdsContext(int domain, const dds_qos_t* qos) {
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), qos, nullptr);
   check(participant_, "cannot create participant");
 }
 
@@ -84,6 +95,7 @@ std::vector<TakenSample> take_all(dds_entity_t reader, const MessageType& type) 
     TakenSample s;
     s.why = type.validate(msg.get());
     s.valid = s.why.empty();
+    s.publication = info.publication_handle;
     s.message = std::move(msg);
     out.push_back(std::move(s));
   }
@@ -94,84 +106,6 @@ PeerLost groups_not_seen(const std::string& missing, const std::string& run_id, 
   return PeerLost("no process for deploy group(s) " + missing + " of run '" + run_id + "' appeared within " +
                   std::to_string(timeout.count() / 1000.0).substr(0, 4) +
                   " s (start them with `feudalnav run GRAPH --group NAME`)");
-}
-
-Liveness::Liveness(DdsContext& dds, std::string run_id, std::string self, std::vector<std::string> groups,
-                   std::chrono::milliseconds period, std::chrono::milliseconds lease)
-    : dds_(dds), run_id_(std::move(run_id)), self_(std::move(self)), groups_(std::move(groups)), period_(period),
-      lease_(lease) {
-  const dds_entity_t t = dds_.topic(&fn_Heartbeat_desc, "fn_" + topic_safe(run_id_) + "_heartbeat");
-  QosSpec q;
-  q.reliable = false;
-  q.keep_all = false;
-  q.history_depth = 16;
-  writer_ = dds_.writer(t, q);
-  reader_ = dds_.reader(t, q);
-  thread_ = std::thread([this] { beat(); });
-}
-
-Liveness::~Liveness() {
-  stop_ = true;
-  if (thread_.joinable()) thread_.join();
-  dds_delete(writer_);
-  dds_delete(reader_);
-}
-
-void Liveness::beat() {
-  fn_Heartbeat hb{};
-  hb.run_id = const_cast<char*>(run_id_.c_str());
-  hb.group = const_cast<char*>(self_.c_str());
-  while (!stop_) {
-    ++hb.sequence_number;
-    dds_write(writer_, &hb);
-    std::this_thread::sleep_for(period_);
-  }
-}
-
-void Liveness::poll() const {
-  for (;;) {
-    void* samples[8] = {nullptr};
-    dds_sample_info_t infos[8];
-    const dds_return_t n = dds_take(reader_, samples, infos, 8, 8);
-    if (n <= 0) break;
-    const auto now = std::chrono::steady_clock::now();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (int i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        const auto* hb = static_cast<const fn_Heartbeat*>(samples[i]);
-        if (hb->run_id && hb->group && run_id_ == hb->run_id && self_ != hb->group) last_heard_[hb->group] = now;
-      }
-    }
-    dds_return_loan(reader_, samples, n);
-  }
-}
-
-void Liveness::wait_for_peers(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  for (;;) {
-    poll();
-    std::string missing;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (const auto& g : groups_)
-        if (g != self_ && !last_heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
-    }
-    if (missing.empty()) return;
-    if (std::chrono::steady_clock::now() > deadline) throw groups_not_seen(missing, run_id_, timeout);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-}
-
-void Liveness::check() const {
-  poll();
-  const auto now = std::chrono::steady_clock::now();
-  std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& [group, when] : last_heard_)
-    if (now - when > lease_)
-      throw PeerLost("peer group '" + group + "' of run '" + run_id_ + "' stopped responding (no heartbeat for " +
-                     std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now - when).count()) +
-                     " ms)");
 }
 
 }  // namespace fn

@@ -31,7 +31,6 @@ void add_thread_budget_hook(std::function<void(int)> hook) { budget_hooks().push
 
 struct Executor::Shared {
   std::unique_ptr<DdsContext> dds;
-  std::unique_ptr<Liveness> liveness;
   std::unique_ptr<RunAgreement> agreement;  ///< this process's claim on its group, while it runs
   std::unique_ptr<Recorder> recorder;
   std::unique_ptr<CoreGate> gate;  ///< in-process runs: the pipelines share the cores through it
@@ -60,8 +59,6 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   if (needs_dds(graph_, options_)) shared_->dds = std::make_unique<DdsContext>(options_.dds_domain);
   const std::string run_id = options_.run_id.empty() ? graph_.name : options_.run_id;
   run_id_ = run_id;
-  if (!options_.group.empty())
-    shared_->liveness = std::make_unique<Liveness>(*shared_->dds, run_id, options_.group, graph_.groups());
   if (options_.group.empty()) {
     shared_->gate = std::make_unique<CoreGate>(threads_);
     resources_.set_core_gate(shared_->gate.get());
@@ -84,8 +81,7 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
     po.replay.actors.insert(options_.replay_actors.begin(), options_.replay_actors.end());
   }
   for (int i = 0; i < k; ++i)
-    pipelines_.push_back(std::make_unique<Pipeline>(graph_, std::uint32_t(i), resources_, shared_->dds.get(),
-                                                    shared_->liveness.get(), po));
+    pipelines_.push_back(std::make_unique<Pipeline>(graph_, std::uint32_t(i), resources_, shared_->dds.get(), po));
 }
 
 Executor::~Executor() = default;
@@ -119,12 +115,12 @@ std::vector<EpisodeResult> Executor::run(const std::vector<EpisodeInfo>& episode
     shared_->agreement = std::make_unique<RunAgreement>(*shared_->dds, run_id_, options_.group, graph_.groups(),
                                                         std::move(settings));
     shared_->agreement->agree(options_.peer_timeout);
-    shared_->liveness->wait_for_peers(options_.peer_timeout);
     std::vector<std::thread> threads;
     for (auto& p : pipelines_) {
       std::vector<std::uint64_t> plan;
       for (std::size_t e = p->index(); e < episodes.size(); e += pipelines_.size()) plan.push_back(episodes[e].id);
       p->set_episode_plan(std::move(plan));
+      p->set_run_agreement(shared_->agreement.get());
     }
     for (auto& p : pipelines_) {
       Pipeline* pipe = p.get();
@@ -181,6 +177,13 @@ std::map<std::string, std::uint64_t> Executor::ignored() const {
   std::map<std::string, std::uint64_t> out;
   for (const auto& p : pipelines_)
     for (const auto& [channel, n] : p->ignored()) out[channel] += n;
+  return out;
+}
+
+std::map<std::string, std::uint64_t> Executor::foreign() const {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& p : pipelines_)
+    for (const auto& [channel, n] : p->foreign()) out[channel] += n;
   return out;
 }
 

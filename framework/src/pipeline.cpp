@@ -7,12 +7,14 @@
 #include <functional>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "feudalnav/framework/cdr.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/messages.hpp"
 #include "feudalnav/framework/recorder.hpp"
 #include "feudalnav/framework/registry.hpp"
+#include "feudalnav/framework/run_agreement.hpp"
 
 namespace fn {
 
@@ -103,7 +105,7 @@ struct Pipeline::Impl {
   std::uint32_t index;
   PipelineOptions options;
   DdsContext* dds;
-  Liveness* liveness;
+  RunAgreement* agreement = nullptr;  ///< set for a deployed run
 
   struct Node {
     const ActorSpec* spec = nullptr;
@@ -122,6 +124,7 @@ struct Pipeline::Impl {
   struct DdsIn {
     const ConnectionSpec* spec;
     int producer, output_index;
+    std::string producer_group;  ///< the deploy group whose process writes this channel
     const MessageType* type;
     dds_entity_t reader = 0, readcond = 0;
     std::shared_ptr<InputMailbox> mailbox;
@@ -162,6 +165,8 @@ struct Pipeline::Impl {
   /// Samples dropped on arrival, per channel: for episodes this pipeline does not
   /// run next, or ticks far ahead of its own.
   std::map<std::string, std::uint64_t> ignored;
+  /// Samples dropped on arrival because no process of the run wrote them, per channel.
+  std::map<std::string, std::uint64_t> foreign;
   /// A second sample for a tick already delivered in this episode: fails it.
   std::string conflict;
   /// Time this episode's DDS writes have taken (blocked by full reader queues).
@@ -171,8 +176,8 @@ struct Pipeline::Impl {
   std::map<std::string, std::uint64_t> digests, counts;
   std::uint32_t tick = 0;
 
-  Impl(const GraphSpec& g, std::uint32_t i, PipelineOptions o, DdsContext* d, Liveness* l)
-      : graph(g), index(i), options(std::move(o)), dds(d), liveness(l) {}
+  Impl(const GraphSpec& g, std::uint32_t i, PipelineOptions o, DdsContext* d)
+      : graph(g), index(i), options(std::move(o)), dds(d) {}
 
   bool is_local(const std::string& actor) const {
     return options.group.empty() || graph.group_of(actor) == options.group;
@@ -255,6 +260,7 @@ struct Pipeline::Impl {
         DdsIn in;
         in.spec = &c;
         in.producer = node_index.at(c.from.actor);
+        in.producer_group = graph.group_of(c.from.actor);
         in.type = type;
         in.mailbox = box;
         in.reader = dds->reader(topic, c.qos);
@@ -335,6 +341,10 @@ struct Pipeline::Impl {
   void poll() {
     for (auto& in : dds_inputs) {
       for (auto& s : take_all(in.reader, *in.type)) {
+        if (agreement && !agreement->writes_for(in.producer_group, in.reader, s.publication)) {
+          ++foreign[in.name()];
+          continue;
+        }
         const fn_Stamp st = stamp_of(s.message.get());
         if (in_episode && st.episode < current_episode) continue;  // a finished episode's: late, harmless
         if (!wanted(st)) {
@@ -366,6 +376,12 @@ struct Pipeline::Impl {
       for (auto& s : take_all(control_reader, message_type<fn_ActorDone>())) {
         if (!s.valid) continue;
         const auto* d = static_cast<const fn_ActorDone*>(s.message.get());
+        // A record counts only from the process of the actor's own group.
+        if (agreement && (!d->actor || !node_index.count(d->actor) ||
+                          !agreement->writes_for(graph.group_of(d->actor), control_reader, s.publication))) {
+          ++foreign["control"];
+          continue;
+        }
         if (in_episode && d->stamp.episode < current_episode) continue;
         if (!wanted(d->stamp)) {
           ++ignored["control"];
@@ -383,6 +399,14 @@ struct Pipeline::Impl {
   void apply_control(const fn_ActorDone* d) {
     auto it = node_index.find(d->actor ? d->actor : "");
     if (it == node_index.end() || nodes[it->second].local) return;  // our own echo, or junk
+    if (done[it->second].count(d->stamp.tick)) {
+      // Its process announced this (actor, tick) already: one of the two is not the run's.
+      if (conflict.empty())
+        conflict = "a second lockstep record for actor '" + nodes[it->second].spec->name + "' in episode " +
+                   std::to_string(d->stamp.episode) + ", tick " + std::to_string(d->stamp.tick) + " on DDS topic " +
+                   topic_prefix() + "_control";
+      return;
+    }
     DoneRecord r;
     r.bits = d->outputs_written;
     r.end = d->end_episode;
@@ -397,7 +421,7 @@ struct Pipeline::Impl {
     while (!ready()) {
       dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(20));
       poll();
-      if (liveness) liveness->check();
+      if (agreement) agreement->check_peers();
       if (std::chrono::steady_clock::now() - start > options.peer_timeout)
         throw PeerLost("pipeline " + std::to_string(index) + " waited " +
                        std::to_string(options.peer_timeout.count() / 1000) + " s for " + what);
@@ -450,7 +474,7 @@ struct Pipeline::Impl {
                        std::to_string(options.peer_timeout.count() / 1000) +
                        " s in this episode by a reader that takes no samples (" + stalled_readers(writer) + ")");
       if (rc == DDS_RETCODE_OK) return;
-      if (liveness) liveness->check();
+      if (agreement) agreement->check_peers();
     }
   }
 
@@ -612,7 +636,12 @@ struct Pipeline::Impl {
       }
       for (auto& b : mailboxes) b->fresh = false;
     }
+    if (distributed) poll();  // a conflicting sample or record that came with the last tick's
     in_episode = false;
+    if (!conflict.empty() && !failed) {
+      failed = true;
+      error = conflict;
+    }
     result.ticks = k;
     if (failed) {
       result.status = "failed";
@@ -628,8 +657,8 @@ struct Pipeline::Impl {
 };
 
 Pipeline::Pipeline(const GraphSpec& graph, std::uint32_t index, Resources& resources, DdsContext* dds,
-                   Liveness* liveness, PipelineOptions options)
-    : index_(index), impl_(std::make_unique<Impl>(graph, index, std::move(options), dds, liveness)) {
+                   PipelineOptions options)
+    : index_(index), impl_(std::make_unique<Impl>(graph, index, std::move(options), dds)) {
   impl_->build(resources);
 }
 
@@ -669,7 +698,7 @@ void Pipeline::wait_for_readers(std::chrono::milliseconds timeout) {
       if (std::chrono::steady_clock::now() > deadline)
         throw PeerLost("no reader appeared for DDS topic " + out.name + " within " +
                        std::to_string(timeout.count() / 1000) + " s: is every deploy group running?");
-      if (impl_->liveness) impl_->liveness->check();
+      if (impl_->agreement) impl_->agreement->check_peers();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
@@ -679,6 +708,10 @@ void Pipeline::set_episode_plan(std::vector<std::uint64_t> episode_ids) {
   impl_->plan = std::move(episode_ids);
   impl_->plan_next = 0;
 }
+
+void Pipeline::set_run_agreement(RunAgreement* agreement) { impl_->agreement = agreement; }
+
+std::map<std::string, std::uint64_t> Pipeline::foreign() const { return impl_->foreign; }
 
 std::map<std::string, std::uint64_t> Pipeline::ignored() const {
   return impl_->ignored;

@@ -4,6 +4,7 @@
 #include <dds/dds.h>
 
 #include <algorithm>
+#include <cstring>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -54,6 +55,19 @@ RunSettings parse_settings(const std::string& text) {
     const auto eq = line.find('=');
     if (eq != std::string::npos) out.emplace_back(line.substr(0, eq), line.substr(eq + 1));
   }
+  return out;
+}
+
+/// Claims read at once, and kept by the reader at most.
+constexpr int kMaxClaims = 256;
+
+/// How long an agreed process's claim may be gone before check_peers reports it:
+/// what it wrote before exiting may still be on its way.
+constexpr std::chrono::milliseconds kGoneGrace{500};
+
+std::array<unsigned char, 16> guid_bytes(const dds_guid_t& g) {
+  std::array<unsigned char, 16> out{};
+  std::memcpy(out.data(), g.v, out.size());
   return out;
 }
 
@@ -112,8 +126,16 @@ RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string grou
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  // Claims of others kept: bounded, so that a flood of claims cannot grow memory.
+  dds_qset_resource_limits(q, kMaxClaims, kMaxClaims, 1);
+  dds_listener_t* listener = dds_create_listener(this);
+  dds_lset_liveliness_changed(listener, &RunAgreement::on_liveliness_changed);
+  reader_ = dds_create_reader(dds_.participant(), topic, q, listener);
+  dds_delete_listener(listener);
+  // The writer's liveliness is the process's: asserted by DDS itself (automatic),
+  // lost when the process stops answering for the lease.
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(kLease.count()));
   writer_ = dds_create_writer(dds_.participant(), topic, q, nullptr);
-  reader_ = dds_create_reader(dds_.participant(), topic, q, nullptr);
   dds_delete_qos(q);
   if (writer_ < 0 || reader_ < 0) throw std::runtime_error("cannot create the run announcement writer/reader for run '" + run_id_ + "'");
   fn_RunAnnounce claim{};
@@ -123,6 +145,8 @@ RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string grou
   claim.settings = const_cast<char*>(settings_text_.c_str());
   const dds_return_t rc = dds_write(writer_, &claim);
   if (rc != DDS_RETCODE_OK) throw std::runtime_error(std::string("cannot announce this process: ") + dds_strretcode(rc));
+  dds_guid_t self{};
+  if (dds_get_guid(dds_.participant(), &self) == DDS_RETCODE_OK) owner_[group_] = guid_bytes(self);
 }
 
 RunAgreement::~RunAgreement() {
@@ -133,7 +157,6 @@ RunAgreement::~RunAgreement() {
 }
 
 void RunAgreement::read_claims() {
-  constexpr int kMaxClaims = 256;
   void* samples[kMaxClaims] = {nullptr};
   dds_sample_info_t infos[kMaxClaims];
   // read, not take: the claims are state, kept for the whole agreement.
@@ -159,6 +182,13 @@ void RunAgreement::read_claims() {
                 "', which this graph does not have (another graph under the same --run-id?)";
       break;
     }
+    if (auto w = claim_writer_.find(group); alive && w != claim_writer_.end() && heard_[group] == c->nonce &&
+                                             w->second != infos[i].publication_handle) {
+      refusal = "the claim of deploy group '" + group + "' of run '" + run_id_ +
+                "' comes from two DDS participants: an outside participant repeats this run's claims "
+                "(deploy with DDS Security to keep it out)";
+      break;
+    }
     if (auto it = heard_.find(group); alive && it != heard_.end() && it->second != c->nonce) {
       refusal = "two processes run deploy group '" + group + "' of run '" + run_id_ +
                 "': two runs with the same --run-id are never mixed; give each run its own --run-id";
@@ -176,16 +206,73 @@ void RunAgreement::read_claims() {
     }
     if (refusal.empty() && theirs.size() != settings_.size())
       refusal = who + " of run '" + run_id_ + "' compares other settings than this process (another version of feudalnav?)";
-    if (refusal.empty() && alive) heard_[group] = c->nonce;
+    if (refusal.empty() && alive && !heard_.count(group)) {
+      // Who the group is: the participant of the writer that published this claim.
+      if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader_, infos[i].publication_handle)) {
+        heard_[group] = c->nonce;
+        owner_[group] = guid_bytes(ep->participant_key);
+        claim_writer_[group] = infos[i].publication_handle;
+        dds_builtintopic_free_endpoint(ep);
+      }
+    }
   }
   if (n > 0) dds_return_loan(reader_, samples, n);
   if (!refusal.empty()) throw RunRefused(refusal);
+}
+
+void RunAgreement::on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status, void* self) {
+  auto* a = static_cast<RunAgreement*>(self);
+  std::lock_guard<std::mutex> lock(a->liveliness_mutex_);
+  if (status.alive_count_change > 0) a->writer_alive_[status.last_publication_handle] = true;
+  if (status.alive_count_change < 0) a->writer_alive_[status.last_publication_handle] = false;
+}
+
+void RunAgreement::check_peers() {
+  std::map<std::string, bool> alive;
+  {
+    std::lock_guard<std::mutex> lock(liveliness_mutex_);
+    for (const auto& [group, writer] : claim_writer_) {
+      const auto it = writer_alive_.find(writer);
+      alive[group] = it == writer_alive_.end() || it->second;  // not reported yet: it was alive when read
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  for (const auto& [group, is_alive] : alive) {
+    if (is_alive) {
+      gone_since_.erase(group);
+      continue;
+    }
+    const auto since = gone_since_.emplace(group, now).first->second;
+    if (now - since > kGoneGrace)
+      throw PeerLost("peer group '" + group + "' of run '" + run_id_ +
+                     "' has gone: DDS reports its process's writer not alive (the process exited, or was killed, "
+                     "hung or cut off for longer than the " +
+                     std::to_string(kLease.count() / 1000.0).substr(0, 3) + " s liveliness lease)");
+  }
+}
+
+bool RunAgreement::writes_for(const std::string& group, std::int32_t reader, std::uint64_t publication) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto key = std::make_pair(reader, publication);
+  auto it = writer_group_.find(key);
+  if (it == writer_group_.end()) {
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+    if (!ep) return false;  // a writer no longer matched: not one of the run's
+    std::string whose;
+    for (const auto& [g, guid] : owner_)
+      if (guid == guid_bytes(ep->participant_key)) whose = g;
+    dds_builtintopic_free_endpoint(ep);
+    it = writer_group_.emplace(key, whose).first;
+  }
+  return it->second == group;
 }
 
 void RunAgreement::agree(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     read_claims();
+    check_peers();  // a process that announced and then went is not waited for
     std::string missing;
     for (const auto& g : groups_)
       if (g != group_ && !heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       auto results = ex.run(fn::make_episodes(std::atoi(argv[5]), std::strtoull(argv[6], nullptr, 10)),
                             [](const fn::EpisodeResult& r) { std::cout << r.to_json() << std::endl; });
       for (const auto& [channel, n] : ex.ignored()) std::cout << "ignored " << channel << " " << n << std::endl;
+      for (const auto& [channel, n] : ex.foreign()) std::cout << "foreign " << channel << " " << n << std::endl;
       // Peak resident memory, for the tests that bound it.
       std::ifstream status("/proc/self/status");
       for (std::string line; std::getline(status, line);)

@@ -1,12 +1,15 @@
 // One graph deployed over processes: the same results as in one process, in
 // two processes on this machine, and in two network namespaces joined by a
-// veth pair (two "hosts"); a peer that dies is reported within 5 s; an outside
-// writer's duplicates fail their episodes and its flood is dropped and counted.
+// veth pair (two "hosts"); a peer that dies is reported within 5 s, even when
+// an outsider repeats its claim, and even before the run has started; an
+// outside writer's frames and lockstep records are dropped and counted, never
+// used; a second sample from a channel's own process fails its episode.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -19,6 +22,26 @@
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/messages.hpp"
+
+namespace intruder {
+
+/// Waits (up to 30 s) until run `run_id` is in its episodes: its first
+/// lockstep record on pipeline `p`'s control topic.
+bool wait_for_episodes(fn::DdsContext& dds, const std::string& run_id, int p) {
+  const dds_entity_t control = dds.reader(
+      dds.topic(fn::message_type<fn_ActorDone>(), "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_control"),
+      fn::QosSpec{});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  bool running = false;
+  while (!running && std::chrono::steady_clock::now() < deadline) {
+    running = !fn::take_all(control, fn::message_type<fn_ActorDone>()).empty();
+    if (!running) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  dds_delete(control);
+  return running;
+}
+
+}  // namespace intruder
 
 namespace {
 
@@ -183,6 +206,104 @@ TEST(MultiProcess, ADeadPeerIsReportedWithinFiveSeconds) {
   EXPECT_LT(seconds, 5.0);
 }
 
+// A group's claim repeated by an outsider (same nonce, group and settings, as
+// forged heartbeats used to be) does not hide that group's death: liveliness
+// is the claim's own writer's, kept by DDS.
+TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimDoesNotHideItsDeath) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 100000");
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: -1");
+  const std::string graph = write_graph("claim", yaml);
+  const std::string run_id = "mp_claim_" + std::to_string(getpid());
+  const pid_t left = fork();
+  if (left == 0) {
+    execl(self_exe().c_str(), self_exe().c_str(), "--group-runner", graph.c_str(), "left", run_id.c_str(), "1000", "99",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  FILE* right = start("", graph, "right", run_id, 1000);
+  // The outsider reads left's claim (the topic is transient-local) and repeats it.
+  fn::DdsContext dds;
+  const dds_entity_t topic = dds.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  const dds_entity_t reader = dds_create_reader(dds.participant(), topic, q, nullptr);
+  const dds_entity_t writer = dds_create_writer(dds.participant(), topic, q, nullptr);
+  dds_delete_qos(q);
+  fn_RunAnnounce copy{};
+  std::string group, settings;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (group.empty() && std::chrono::steady_clock::now() < deadline) {
+    void* samples[8] = {nullptr};
+    dds_sample_info_t infos[8];
+    const dds_return_t n = dds_read(reader, samples, infos, 8, 8);
+    for (int i = 0; i < n; ++i) {
+      const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
+      if (infos[i].valid_data && c->group && std::string(c->group) == "left") {
+        copy.nonce = c->nonce;
+        group = c->group;
+        settings = c->settings;
+      }
+    }
+    if (n > 0) dds_return_loan(reader, samples, n);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_FALSE(group.empty()) << "left's claim never appeared";
+  ASSERT_TRUE(intruder::wait_for_episodes(dds, run_id, 0));
+  copy.run_id = const_cast<char*>(run_id.c_str());
+  copy.group = group.data();
+  copy.settings = settings.data();
+  std::atomic<bool> stop{false};
+  std::thread repeater([&] {
+    while (!stop) {
+      dds_write(writer, &copy);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));  // under way
+  kill(left, SIGKILL);
+  waitpid(left, nullptr, 0);
+  const auto killed_at = std::chrono::steady_clock::now();
+  int status = 0;
+  const std::string out = finish(right, &status);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  stop = true;
+  repeater.join();
+  EXPECT_NE(status, 0);
+  EXPECT_NE(out.find("peer group 'left'"), std::string::npos) << out.substr(out.size() > 2000 ? out.size() - 2000 : 0);
+  EXPECT_LT(seconds, 5.0);
+}
+
+// A process that announced itself and died before the run began (here while
+// the run waits for a third group that never comes) is reported within 5 s,
+// not at the start-up timeout (20 s).
+TEST(MultiProcess, APeerThatDiesBeforeTheRunBeginsIsReportedWithinFiveSeconds) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("  right: [consumer, sum]"), 24, "  right: [consumer]\n  late: [sum]");
+  const std::string graph = write_graph("early", yaml);
+  const std::string run_id = "mp_early_" + std::to_string(getpid());
+  const pid_t left = fork();
+  if (left == 0) {
+    execl(self_exe().c_str(), self_exe().c_str(), "--group-runner", graph.c_str(), "left", run_id.c_str(), "4", "99",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  FILE* right = start("", graph, "right", run_id, 4);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // both have announced; "late" never will
+  kill(left, SIGKILL);
+  waitpid(left, nullptr, 0);
+  const auto killed_at = std::chrono::steady_clock::now();
+  int status = 0;
+  const std::string out = finish(right, &status);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  EXPECT_NE(status, 0);
+  EXPECT_NE(out.find("peer group 'left'"), std::string::npos) << out;
+  EXPECT_NE(out.find("has gone"), std::string::npos) << out;
+  EXPECT_LT(seconds, 5.0);
+}
+
 }  // namespace
 
 // --- An outside participant on a run's topics (issue "Multi-process runs") ---
@@ -204,18 +325,8 @@ void write_frames(const std::string& run_id, int p, int count,
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_GT(st.current_count, 0u) << "the run's reader on " << topic << " never appeared";
-  // Write once the run is in its episodes (its first lockstep record), as an
-  // intruder on a running deployment would.
-  const dds_entity_t control = dds.reader(
-      dds.topic(fn::message_type<fn_ActorDone>(), "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_control"),
-      fn::QosSpec{});
-  bool running = false;
-  while (!running && std::chrono::steady_clock::now() < deadline) {
-    running = !fn::take_all(control, fn::message_type<fn_ActorDone>()).empty();
-    if (!running) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  dds_delete(control);
-  ASSERT_TRUE(running) << "the run never started its episodes";
+  // Write once the run is in its episodes, as an intruder on a running deployment would.
+  ASSERT_TRUE(wait_for_episodes(dds, run_id, p)) << "the run never started its episodes";
   auto img = fn::make_image(320, 240, 4, 0);
   for (int k = 0; k < count; ++k) {
     std::tie(img->stamp.episode, img->stamp.tick) = stamp(k);
@@ -231,45 +342,115 @@ void write_frames(const std::string& run_id, int p, int count,
 
 }  // namespace intruder
 
-// A second sample for an (episode, tick) that a run already has, or gets later,
-// fails that episode with a clear error; no episode reports `ok` with another
-// writer's data in it.
-TEST(MultiProcess, ADuplicateSampleFailsItsEpisodeNotSilently) {
+// Counts "foreign CHANNEL N" lines of a group runner's output for `channel`.
+unsigned long foreign_count(const std::string& out, const std::string& channel) {
+  const std::string key = "foreign " + channel + " ";
+  const auto at = out.find(key);
+  return at == std::string::npos ? 0 : std::stoul(out.substr(at + key.size()));
+}
+
+// Frames from a participant that is not the run's process for the channel
+// (here: for every tick of the first two episodes of each pipeline) are
+// dropped on arrival and counted; every episode is the genuine one.
+TEST(MultiProcess, AnOutsideWritersFramesAreDroppedAndCountedNeverUsed) {
   std::string yaml = kGraph;
   yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 25");
   yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 40");
   const auto reference = in_process(yaml);
-  const std::string graph = write_graph("dup", yaml);
-  const std::string run_id = "mp_dup_" + std::to_string(getpid());
+  const std::string graph = write_graph("outside", yaml);
+  const std::string run_id = "mp_outside_" + std::to_string(getpid());
   FILE* left = start("", graph, "left", run_id, 4);
   FILE* right = start("", graph, "right", run_id, 4);
-  // Every tick of the first two episodes of each pipeline (0, 2 on p0; 1, 3 on p1).
   std::thread t0([&] { intruder::write_frames(run_id, 0, 52, [](int k) { return std::pair{std::uint64_t(k / 26 * 2), std::uint32_t(k % 26)}; }); });
   intruder::write_frames(run_id, 1, 52, [](int k) { return std::pair{std::uint64_t(k / 26 * 2 + 1), std::uint32_t(k % 26)}; });
   t0.join();
   int sl = 0, sr = 0;
   const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
-  int failed_by_duplicate = 0;
+  EXPECT_EQ(sl, 0) << out_l;
+  EXPECT_EQ(sr, 0) << out_r;
+  Fingerprint fp;
+  add_lines(fp, out_l);
+  add_lines(fp, out_r);
+  EXPECT_EQ(fp, reference) << out_r;
+  EXPECT_GT(foreign_count(out_r, "camera.frame -> consumer.frame"), 0u) << out_r;
+  EXPECT_LE(foreign_count(out_r, "camera.frame -> consumer.frame"), 104u) << out_r;
+}
+
+// Lockstep records written by an outsider in an actor's name (the camera
+// ending or failing the episode at every tick) are dropped and counted: no
+// episode ends early or fails, none deadlocks.
+TEST(MultiProcess, ForgedLockstepRecordsAreDroppedAndCountedNeverBelieved) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 60");
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 80");
+  const auto reference = in_process(yaml);
+  const std::string graph = write_graph("forged", yaml);
+  const std::string run_id = "mp_forged_" + std::to_string(getpid());
+  FILE* left = start("", graph, "left", run_id, 4);
+  FILE* right = start("", graph, "right", run_id, 4);
+  {
+    fn::DdsContext dds;
+    std::vector<dds_entity_t> writers;
+    for (int p = 0; p < 2; ++p)
+      writers.push_back(dds.writer(dds.topic(fn::message_type<fn_ActorDone>(),
+                                             "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_control"),
+                                   fn::QosSpec{}));
+    // As an intruder on a running deployment: once the run is in its episodes.
+    // (A flood before then is in docs/FRAMEWORK.md, "What a process takes from DDS".)
+    ASSERT_TRUE(intruder::wait_for_episodes(dds, run_id, 0));
+    fn_ActorDone d{};
+    d.actor = const_cast<char*>("camera");
+    d.error = const_cast<char*>("forged");
+    for (std::uint64_t e = 0; e < 4; ++e)
+      for (std::uint32_t t = 0; t < 61; ++t) {
+        d.stamp = {e, t};
+        d.end_episode = t % 2 == 0;
+        d.failed = t % 2 == 1;
+        ASSERT_EQ(dds_write(writers[e % 2], &d), DDS_RETCODE_OK);
+      }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  EXPECT_EQ(sl, 0) << out_l;
+  EXPECT_EQ(sr, 0) << out_r;
+  Fingerprint fp;
+  add_lines(fp, out_l);
+  add_lines(fp, out_r);
+  EXPECT_EQ(fp, reference) << out_r;
+  EXPECT_GT(foreign_count(out_l, "control") + foreign_count(out_r, "control"), 0u) << out_l << out_r;
+}
+
+// Two samples for one (episode, tick) from the channel's own process (the
+// camera writes twice at tick 5) fail that episode with a clear error, in every
+// episode; the same graph in one process simply delivers both.
+TEST(MultiProcess, ASecondSampleForATickFromItsOwnProcessFailsTheEpisode) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 20, twice_at: 5");
+  const auto in_one = in_process(yaml);
+  for (const auto& [key, value] : in_one) EXPECT_EQ(key.find("status"), std::string::npos) << value;
+  const std::string graph = write_graph("twice", yaml);
+  const std::string run_id = "mp_twice_" + std::to_string(getpid());
+  FILE* left = start("", graph, "left", run_id, 4);
+  FILE* right = start("", graph, "right", run_id, 4);
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  int failed = 0;
   std::istringstream lines(out_r);
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("{\"episode\":", 0) != 0) continue;
-    if (line.find("\"status\":\"ok\"") != std::string::npos) {
-      // An ok episode must be the genuine one, channel digests and numbers alike.
-      Fingerprint fp;
-      add_lines(fp, line);
-      for (const auto& [key, value] : fp) EXPECT_EQ(reference.at(key), value) << line;
-    } else {
-      EXPECT_NE(line.find("a second sample for episode"), std::string::npos) << line;
-      ++failed_by_duplicate;
-    }
+    EXPECT_NE(line.find("\"status\":\"failed\""), std::string::npos) << line;
+    EXPECT_NE(line.find("a second sample for episode"), std::string::npos) << line;
+    EXPECT_NE(line.find("tick 5 on DDS channel camera.frame -> consumer.frame"), std::string::npos) << line;
+    ++failed;
   }
-  EXPECT_GT(failed_by_duplicate, 0) << out_r;
+  EXPECT_EQ(failed, 4) << out_r;
 }
 
-// Frames stamped for an episode no pipeline runs, or ticks far ahead, are
-// dropped on arrival and counted: the run's results are untouched and the
-// consumer's peak memory stays within 40 MB of a run without the flood (600
-// frames of 300 KB, 184 MB: kept, they would add more than that).
+// An outsider's flood of frames stamped for an episode no pipeline runs, or
+// ticks far ahead, is dropped on arrival and counted: the run's results are
+// untouched and the consumer's peak memory stays within 40 MB of a run without
+// the flood (600 frames of 300 KB, 184 MB: kept, they would add more than that).
 TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
   std::string yaml = kGraph;
   yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 60");
@@ -303,10 +484,8 @@ TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
   ASSERT_GT(peak_kb(quiet_r), 0) << quiet_r;
   // Measured here: 3-6 MB above the quiet run (a channel's reader holds at most 64 samples, 20 MB).
   EXPECT_LT(peak_kb(out_r), peak_kb(quiet_r) + 40 * 1024) << "the flood is 184 MB; it must not be kept";
-  const auto at = out_r.find("ignored camera.frame -> consumer.frame ");
-  ASSERT_NE(at, std::string::npos) << out_r;
   // Those that arrive after the last episode stay in the reader, uncounted.
-  const unsigned long ignored = std::stoul(out_r.substr(at + std::strlen("ignored camera.frame -> consumer.frame ")));
+  const unsigned long ignored = foreign_count(out_r, "camera.frame -> consumer.frame");
   EXPECT_GE(ignored, 300u) << out_r;
   EXPECT_LE(ignored, 600u) << out_r;
   std::printf("consumer peak memory: %.1f MB without the flood, %.1f MB with it; %lu frames dropped and counted\n",

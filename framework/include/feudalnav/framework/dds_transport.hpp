@@ -1,27 +1,27 @@
-// The DDS side of channels: one Cyclone participant per process, a topic per
-// channel, and liveness of the other processes of a deployed graph.
+// The DDS side of channels: one Cyclone participant per process and a topic
+// per channel. Liveness and the identity of a run's processes are the run
+// agreement's (run_agreement.hpp).
 //
-// Topic names (each part made DDS-safe by topic_safe):
+// Topic names (each part made DDS-safe by topic_safe; docs/FRAMEWORK.md has
+// their types and QoS):
 //   fn_<run>_p<pipeline>_<from>_<port>_to_<to>_<port>   one per data connection
 //   fn_<run>_p<pipeline>_control                        lockstep control
-//   fn_<run>_heartbeat                                  liveness
-//   fn_<run>_announce                                   run agreement (run_agreement.hpp)
+//   fn_<run>_announce                                   run agreement and liveliness
 //   fn_tap_<run>_<actor>_<port>                         taps
 // `run` is the run id shared by every process of one run (default: the graph
-// name); <pipeline> is the pipeline index an episode runs on, which depends on
-// the pipeline count (default: the machine's cores), so every process of a
-// run must be given the same --pipelines.
+// name); <pipeline> is the pipeline index an episode runs on: episode i of the
+// run's list runs on pipeline i mod the pipeline count, which the agreement
+// makes the same in every process.
 #pragma once
 
 #include <dds/dds.h>
 
-#include <atomic>
 #include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "feudalnav/framework/graph.hpp"
@@ -38,13 +38,18 @@ struct PeerLost : std::runtime_error {
 /// process has come up for within `timeout`.
 PeerLost groups_not_seen(const std::string& missing, const std::string& run_id, std::chrono::milliseconds timeout);
 
+/// A participant's GUID (16 bytes) in hex, as Cyclone's tools print it.
+std::string guid_text(const dds_guid_t& guid);
+
 /// Makes a string safe for a DDS topic name.
 std::string topic_safe(const std::string& s);
 
 /// A process's DDS participant and topics.
 class DdsContext {
  public:
-  explicit DdsContext(int domain = 0);
+  /// A participant on `domain`; `qos` (may be null) carries its properties,
+  /// such as DDS Security's (security.hpp).
+  explicit DdsContext(int domain = 0, const dds_qos_t* qos = nullptr);
   ~DdsContext();
   DdsContext(const DdsContext&) = delete;
   DdsContext& operator=(const DdsContext&) = delete;
@@ -69,35 +74,9 @@ class DdsContext {
 struct TakenSample {
   std::shared_ptr<void> message;
   bool valid = true;
-  std::string why;  ///< for invalid samples
+  std::string why;                       ///< for invalid samples
+  dds_instance_handle_t publication = 0;  ///< the writer, as the reader knows it
 };
 std::vector<TakenSample> take_all(dds_entity_t reader, const MessageType& type);
-
-/// Publishes this process's heartbeat and watches the other groups'.
-class Liveness {
- public:
-  /// `groups`: every group of the run; `self`: ours. Starts a heartbeat thread.
-  Liveness(DdsContext& dds, std::string run_id, std::string self, std::vector<std::string> groups,
-           std::chrono::milliseconds period = std::chrono::milliseconds(250),
-           std::chrono::milliseconds lease = std::chrono::milliseconds(3000));
-  ~Liveness();
-  /// Blocks until every other group has been heard from; throws PeerLost after `timeout`.
-  void wait_for_peers(std::chrono::milliseconds timeout);
-  /// Throws PeerLost if a group that was heard has been silent for longer than the lease.
-  void check() const;
-
- private:
-  void poll() const;
-  void beat();
-  DdsContext& dds_;
-  std::string run_id_, self_;
-  std::vector<std::string> groups_;
-  std::chrono::milliseconds period_, lease_;
-  dds_entity_t writer_ = 0, reader_ = 0;
-  mutable std::mutex mutex_;
-  mutable std::map<std::string, std::chrono::steady_clock::time_point> last_heard_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
 
 }  // namespace fn

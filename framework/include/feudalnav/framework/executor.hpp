@@ -64,6 +64,10 @@ class Executor {
   /// DDS samples dropped on arrival in a deployed run (for episodes no pipeline
   /// here runs next, or ticks far ahead), per channel, summed over pipelines.
   std::map<std::string, std::uint64_t> ignored() const;
+  /// DDS samples and lockstep records dropped on arrival in a deployed run
+  /// because no process of the run wrote them, per channel ("control" for
+  /// lockstep records), summed over pipelines.
+  std::map<std::string, std::uint64_t> foreign() const;
 
  private:
   struct Shared;

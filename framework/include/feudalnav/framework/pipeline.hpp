@@ -27,7 +27,7 @@
 namespace fn {
 
 class DdsContext;
-class Liveness;
+class RunAgreement;
 class Recorder;
 
 /// The outcome of one episode.
@@ -66,7 +66,7 @@ class Pipeline {
  public:
   /// Instantiates, parameterises, configures and wires the actors of
   /// `options.group`. `dds` may be null when the graph needs no DDS.
-  Pipeline(const GraphSpec& graph, std::uint32_t index, Resources& resources, DdsContext* dds, Liveness* liveness,
+  Pipeline(const GraphSpec& graph, std::uint32_t index, Resources& resources, DdsContext* dds,
            PipelineOptions options);
   ~Pipeline();
   Pipeline(const Pipeline&) = delete;
@@ -86,9 +86,18 @@ class Pipeline {
   /// ticks ahead) and the next one of the plan; others are dropped on arrival
   /// and counted in ignored(), so that a flood leaves memory flat.
   void set_episode_plan(std::vector<std::uint64_t> episode_ids);
+  /// In a deployed run: the processes the run agreed on. A DDS sample or
+  /// lockstep record is then accepted only from the process of the deploy
+  /// group that writes it (others are dropped and counted in foreign()), and
+  /// waits notice a process that has gone. Not owned; outlives the episodes.
+  void set_run_agreement(RunAgreement* agreement);
   /// DDS samples dropped on arrival, per channel ("control" for lockstep
   /// records), over the pipeline's life. Not thread-safe with run_episode().
   std::map<std::string, std::uint64_t> ignored() const;
+  /// DDS samples dropped on arrival because no process of the run wrote them
+  /// (an outside participant on the run's topics), per channel ("control" for
+  /// lockstep records), over the pipeline's life. Not thread-safe with run_episode().
+  std::map<std::string, std::uint64_t> foreign() const;
 
   struct Impl;
 

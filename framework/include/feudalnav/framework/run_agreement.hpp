@@ -9,11 +9,21 @@
 // Topic: fn_<run>_announce, type fn::RunAnnounce (framework.idl), reliable,
 // transient-local, keep-last 1 per nonce, so that a process starting late
 // still sees every earlier claim.
+//
+// After the agreement, the claims are also who is who and who is alive:
+// - each group is the DDS participant whose writer published its claim, and a
+//   pipeline accepts data and lockstep records only from the writers of that
+//   participant (writes_for);
+// - the claim's writer has automatic liveliness with a 3 s lease, kept up by
+//   DDS itself, so a killed, hung or cut-off process is noticed within the
+//   lease (check_peers), and no sample written by anyone else can hide it.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -60,6 +70,20 @@ class RunAgreement {
 
   std::uint64_t nonce() const { return nonce_; }
 
+  /// After agree(): throws PeerLost (dds_transport.hpp) when the process of an
+  /// agreed group has gone: its claim is no longer alive (its liveliness
+  /// lapsed, or it deleted its writer on exit) for longer than a short grace,
+  /// which lets samples it wrote before exiting arrive. Thread-safe.
+  void check_peers();
+
+  /// After agree(): whether the writer `publication` (a sample's
+  /// publication_handle), matched by `reader`, belongs to the process that
+  /// runs `group` in this run. Thread-safe; answers are cached per writer.
+  bool writes_for(const std::string& group, std::int32_t reader, std::uint64_t publication);
+
+  /// How long a claim's writer may be silent before DDS declares it not alive.
+  static constexpr std::chrono::milliseconds kLease{3000};
+
  private:
   /// Reads every claim so far into heard_; throws RunRefused on a conflict.
   void read_claims();
@@ -72,6 +96,16 @@ class RunAgreement {
   std::uint64_t nonce_;
   std::int32_t writer_ = 0, reader_ = 0;  // dds_entity_t
   std::map<std::string, std::uint64_t> heard_;  ///< group -> nonce of its process
+  std::map<std::string, std::array<unsigned char, 16>> owner_;  ///< group -> GUID of its participant
+  std::map<std::string, std::uint64_t> claim_writer_;  ///< group -> its claim's writer, as reader_ knows it
+  std::mutex mutex_;  ///< guards writer_group_ and gone_since_, for the pipelines' threads
+  std::map<std::pair<std::int32_t, std::uint64_t>, std::string> writer_group_;  ///< (reader, writer) -> group, "" if none
+  std::map<std::string, std::chrono::steady_clock::time_point> gone_since_;
+  /// Writers on the announce topic that DDS reports alive (true) or not (false),
+  /// set from DDS's liveliness-changed listener; its own lock, never held over a DDS call.
+  std::mutex liveliness_mutex_;
+  std::map<std::uint64_t, bool> writer_alive_;
+  static void on_liveliness_changed(std::int32_t reader, const struct dds_liveliness_changed_status status, void* self);
 };
 
 }  // namespace fn
