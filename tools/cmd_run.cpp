@@ -18,7 +18,7 @@ namespace fn::tools {
 namespace {
 
 struct RunOptions {
-  std::string graph, episodes_file, group, run_id, out = "results.jsonl", record, replay, replace;
+  std::string graph, episodes_file, group, run_id, security, out = "results.jsonl", record, replay, replace;
   int episodes = 4, threads = 0, pipelines = 0, domain = 0;
   std::uint64_t seed = 1;
   double peer_timeout = 30, duration = 5;
@@ -95,6 +95,9 @@ int run_run(const std::vector<std::string>& argv) {
   cli::pipelines(*app, o.pipelines);
   app->add_option("--group", o.group, "deploy group to run in this process");
   app->add_option("--run-id", o.run_id, "shared by the processes of one run (default: graph name)");
+  app->add_option("--security", o.security,
+                  "DDS Security directory (from `feudalnav security init`) for a deployed run; overrides the "
+                  "graph's security:");
   cli::out(*app, o.out, "results file (JSON lines)");
   app->add_option("--record", o.record, "record every channel of the run to this file");
   app->add_option("--replay", o.replay, "replay this recording in place of the --replace actors");
@@ -143,6 +146,7 @@ int run_run(const std::vector<std::string>& argv) {
     if (eo.replay_actors.empty() != eo.replay_path.empty()) throw UsageError("--replay and --replace go together");
     eo.run_settings = {{"seed", std::to_string(o.seed)}};
     eo.dds_domain = o.domain;
+    eo.security_dir = o.security;
     eo.peer_timeout = std::chrono::milliseconds(int(o.peer_timeout * 1000));
     const std::vector<EpisodeInfo> episodes = episodes_from(o);
     Executor ex(g, eo);

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "feudalnav/framework/core_gate.hpp"
+#include "feudalnav/framework/dds_security.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/recorder.hpp"
 #include "feudalnav/framework/run_agreement.hpp"
@@ -56,7 +57,21 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   // its peer pipeline in another process, and must not hold up the others.
   if (!options_.group.empty()) threads_ = k;
   for (auto& hook : budget_hooks()) hook(std::max(1, cores / std::min(threads_, k)));
-  if (needs_dds(graph_, options_)) shared_->dds = std::make_unique<DdsContext>(options_.dds_domain);
+  if (needs_dds(graph_, options_)) {
+    // Security is a deployment's: a run in one process keeps its channels inside it.
+    const std::string security =
+        options_.group.empty() ? "" : options_.security_dir.empty() ? graph_.security_dir : options_.security_dir;
+    dds_qos_t* qos = security.empty() ? nullptr : security_qos(security, options_.group);
+    try {
+      shared_->dds = std::make_unique<DdsContext>(options_.dds_domain, qos);
+    } catch (const std::exception& e) {
+      if (qos) dds_delete_qos(qos);
+      if (qos) throw std::runtime_error(std::string(e.what()) + " with DDS Security from " + security +
+                                        " (are its certificates valid and signed by its ca.pem?)");
+      throw;
+    }
+    if (qos) dds_delete_qos(qos);
+  }
   const std::string run_id = options_.run_id.empty() ? graph_.name : options_.run_id;
   run_id_ = run_id;
   if (options_.group.empty()) {

@@ -3,10 +3,10 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
-#include <filesystem>
-#include <fstream>
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -285,7 +285,8 @@ class Loader {
       diags_.push_back({{file_, 1, 1}, "a graph file must be a YAML map", "start with `name:` and `actors:`"});
       throw GraphError(diags_);
     }
-    check_keys(root, {"name", "mode", "max_ticks", "transport", "actors", "connect", "deploy", "plugins"}, "graph");
+    check_keys(root, {"name", "mode", "max_ticks", "transport", "actors", "connect", "deploy", "plugins", "security"},
+               "graph");
     g.name = root["name"] ? root["name"].Scalar() : std::string("graph");
     if (root["mode"]) {
       g.mode = root["mode"].Scalar();
@@ -378,6 +379,15 @@ class Loader {
           }
           for (const auto& a : members) g.deploy[group].push_back(a.Scalar());
         }
+      }
+    }
+    if (const YAML::Node sec = root["security"]) {
+      if (!sec.IsScalar() || sec.Scalar().empty()) {
+        error(sec, "security must name a DDS Security directory", "write security: secure/ (made by `feudalnav security init`)");
+      } else {
+        std::filesystem::path dir = sec.Scalar();
+        if (dir.is_relative() && !g.file.empty()) dir = std::filesystem::path(g.file).parent_path() / dir;
+        g.security_dir = dir.lexically_normal().string();
       }
     }
     if (!diags_.empty()) throw GraphError(diags_);

@@ -1,6 +1,8 @@
-// Test main. With `--group-runner GRAPH GROUP RUN_ID EPISODES SEED [PEER_TIMEOUT_MS]` the binary
-// instead runs one deploy group of a graph and prints each result as a JSON
-// line: the multi-process tests start two of these.
+// Test main. With `--group-runner GRAPH GROUP RUN_ID EPISODES SEED [PEER_TIMEOUT_MS [SECURITY_DIR]]`
+// the binary instead runs one deploy group of a graph and prints each result as
+// a JSON line: the multi-process tests start two of these. With
+// `--secure-reader DIR IDENTITY TOPIC` it joins DDS as IDENTITY of a security
+// directory and tries to read an image topic, printing what DDS allowed.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,7 +11,10 @@
 #include <iostream>
 #include <string>
 
+#include "feudalnav/framework/dds_security.hpp"
+#include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/executor.hpp"
+#include "feudalnav/framework/messages.hpp"
 
 int main(int argc, char** argv) {
   if (argc >= 7 && std::strcmp(argv[1], "--group-runner") == 0) {
@@ -21,6 +26,7 @@ int main(int argc, char** argv) {
       o.digest = true;
       o.pipelines = 2;
       o.peer_timeout = std::chrono::milliseconds(argc >= 8 ? std::atoi(argv[7]) : 20000);
+      if (argc >= 9) o.security_dir = argv[8];
       fn::Executor ex(g, o);
       auto results = ex.run(fn::make_episodes(std::atoi(argv[5]), std::strtoull(argv[6], nullptr, 10)),
                             [](const fn::EpisodeResult& r) { std::cout << r.to_json() << std::endl; });
@@ -37,6 +43,22 @@ int main(int argc, char** argv) {
       return 0;
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << std::endl;
+      return 1;
+    }
+  }
+  if (argc == 5 && std::strcmp(argv[1], "--secure-reader") == 0) {
+    try {
+      dds_qos_t* qos = fn::security_qos(argv[2], argv[3]);
+      fn::DdsContext dds(0, qos);
+      dds_delete_qos(qos);
+      // Access control may refuse the topic itself, or the reader on it.
+      const dds_entity_t t = dds_create_topic(dds.participant(), &fn_Image_desc, argv[4], nullptr, nullptr);
+      const dds_entity_t r = t < 0 ? t : dds_create_reader(dds.participant(), t, nullptr, nullptr);
+      std::cout << (r < 0 ? std::string("reader refused: ") + dds_strretcode(r) : std::string("reader created"))
+                << std::endl;
+      return 0;
+    } catch (const std::exception& e) {
+      std::cout << "error: " << e.what() << std::endl;
       return 1;
     }
   }

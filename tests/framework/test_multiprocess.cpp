@@ -13,12 +13,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 #include <thread>
 
+#include "feudalnav/framework/dds_security.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/messages.hpp"
@@ -114,9 +116,10 @@ struct Child {
 };
 
 FILE* start(const std::string& prefix, const std::string& graph, const std::string& group, const std::string& run_id,
-            int episodes, int peer_timeout_ms = 20000) {
+            int episodes, int peer_timeout_ms = 20000, const std::string& security = "") {
   const std::string cmd = prefix + "'" + self_exe() + "' --group-runner '" + graph + "' " + group + " " + run_id + " " +
-                          std::to_string(episodes) + " 99 " + std::to_string(peer_timeout_ms) + " 2>&1";
+                          std::to_string(episodes) + " 99 " + std::to_string(peer_timeout_ms) +
+                          (security.empty() ? "" : " '" + security + "'") + " 2>&1";
   return popen(cmd.c_str(), "r");
 }
 
@@ -524,4 +527,79 @@ TEST(MultiProcess, AReaderThatNeverTakesFailsTheRunNamingTheTopic) {
   // About 7 s in a plain build, 48 s under TSan, which slows every step: the bound
   // only says that it ends; the message says why.
   EXPECT_LT(seconds, 120.0) << "the writing side's exit";
+}
+
+// --- DDS Security ---------------------------------------------------------
+
+// With DDS Security (a directory from make_security_dir, as `feudalnav
+// security init` makes it), a participant without a certificate neither reads
+// a channel nor injects a sample: its reader receives nothing and its writer
+// matches no reader. The results are bit-identical to a run in one process.
+TEST(MultiProcess, SecureRunKeepsOutParticipantsWithoutACertificate) {
+  if (std::system("command -v openssl > /dev/null") != 0) GTEST_SKIP() << "openssl is not installed; skipped";
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 100");
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 120");
+  const auto reference = in_process(yaml);
+  const std::string graph = write_graph("secure", yaml);
+  const std::string dir = ::testing::TempDir() + "/mp_secure_" + std::to_string(getpid());
+  fn::SecurityInit init;
+  init.dir = dir;
+  init.observers = {"watcher"};
+  fn::make_security_dir(fn::load_graph_file(graph), init);
+  const std::string run_id = "mp_secure_" + std::to_string(getpid());
+  FILE* left = start("", graph, "left", run_id, 4, 20000, dir);
+  FILE* right = start("", graph, "right", run_id, 4, 20000, dir);
+  std::size_t read = 0;
+  std::uint32_t matched_readers = 0;
+  {
+    fn::DdsContext plain;
+    const std::string topic = "fn_" + fn::topic_safe(run_id) + "_p0_" + fn::topic_safe("camera_frame_to_consumer_frame");
+    const dds_entity_t t = plain.topic(fn::message_type<fn_Image>(), topic);
+    const dds_entity_t r = plain.reader(t, fn::QosSpec{});
+    const dds_entity_t w = plain.writer(t, fn::QosSpec{});
+    auto img = fn::make_image(320, 240, 4, 0);
+    img->data._buffer[0] = 0xEE;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    dds_instance_handle_t own_writer = 0, own_reader = 0;
+    dds_get_instance_handle(w, &own_writer);
+    dds_get_instance_handle(r, &own_reader);
+    for (std::uint32_t k = 0; std::chrono::steady_clock::now() < until; ++k) {
+      // The outsider's own reader and writer match each other: only the run's count.
+      for (const auto& s : fn::take_all(r, fn::message_type<fn_Image>())) read += s.publication != own_writer;
+      dds_instance_handle_t readers[8];
+      const dds_return_t n = dds_get_matched_subscriptions(w, readers, 8);
+      std::uint32_t others = 0;
+      for (int i = 0; i < std::min<int>(n, 8); ++i) others += readers[i] != own_reader;
+      matched_readers = std::max(matched_readers, others);
+      img->stamp = {k % 4, k % 100};
+      dds_write(w, img.get());
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  EXPECT_EQ(sl, 0) << out_l;
+  EXPECT_EQ(sr, 0) << out_r;
+  Fingerprint fp;
+  add_lines(fp, out_l);
+  add_lines(fp, out_r);
+  EXPECT_EQ(fp, reference) << out_r;
+  EXPECT_EQ(read, 0u) << "a participant without a certificate read the run's frames";
+  EXPECT_EQ(matched_readers, 0u) << "a participant without a certificate matched the run's reader";
+  EXPECT_EQ(foreign_count(out_r, "camera.frame -> consumer.frame"), 0u) << out_r;
+
+  // A certified identity without permission for the channel cannot read it;
+  // the consumer's own identity can.
+  auto probe = [&](const std::string& identity) {
+    int status = 0;
+    FILE* p = popen(("'" + self_exe() + "' --secure-reader '" + dir + "' " + identity + " fn_" + run_id +
+                     "_p0_camera_frame_to_consumer_frame 2>&1")
+                        .c_str(),
+                    "r");
+    return finish(p, &status);
+  };
+  EXPECT_NE(probe("watcher").find("reader refused: "), std::string::npos) << probe("watcher");
+  EXPECT_NE(probe("right").find("reader created"), std::string::npos) << probe("right");
+  std::filesystem::remove_all(dir);
 }

@@ -29,6 +29,9 @@ struct ExecutorOptions {
   bool profile = false;  ///< per-actor CPU seconds in each result (PipelineOptions::profile)
   bool taps = false;
   int dds_domain = 0;
+  /// DDS Security directory (dds_security.hpp) for a deployed run; "" = the
+  /// graph's `security:`, if any. This process uses the identity of its group.
+  std::string security_dir;
   std::chrono::milliseconds peer_timeout{30000};
   std::string record_path;  ///< record every channel to this file when set
   std::string replay_path;  ///< recording to replay ...

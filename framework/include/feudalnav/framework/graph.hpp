@@ -82,6 +82,9 @@ struct GraphSpec {
   std::map<std::string, std::vector<std::string>> deploy;  ///< group -> actor names
   std::vector<std::string> plugins;
   SourceLocation deploy_where;
+  /// `security:` of the graph file: the DDS Security directory of a deployment
+  /// (dds_security.hpp), resolved against the graph file's folder; "" = none.
+  std::string security_dir;
 
   const ActorSpec* find_actor(const std::string& name) const;
   /// The deploy group of an actor; actors in no group belong to "main".

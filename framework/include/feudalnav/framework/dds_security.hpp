@@ -1,0 +1,62 @@
+// DDS Security for deployed runs: what a small deployment needs, and the
+// participant settings that turn it on.
+//
+// A security directory holds (made by make_security_dir, i.e.
+// `feudalnav security init`):
+//   ca.pem, ca.key               the identity and permissions CA (keep ca.key away from the hosts)
+//   <identity>.pem, .key         a certificate and private key per deploy group (and per extra identity)
+//   governance.xml, .p7s         the domain's rules, signed by the CA
+//   <identity>.permissions.xml, .p7s   what each identity may publish and subscribe, signed
+// Every process of a secure run must be given the same directory (or copies
+// of it holding its own identity). With security on, Cyclone DDS authenticates
+// every participant against the CA, refuses those without a certificate,
+// checks each writer and reader against the permissions, and encrypts (or
+// signs) discovery, liveliness and data as the governance says.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <string>
+#include <vector>
+
+#include "feudalnav/framework/graph.hpp"
+
+namespace fn {
+
+/// How a secure deployment protects the data of its topics.
+enum class DataProtection {
+  Encrypt,  ///< AES-GCM: confidential and tamper-proof (the default)
+  Sign,     ///< GMAC: tamper-proof, readable on the wire
+  None,     ///< authenticated and access-controlled participants, data in the clear
+};
+
+/// Parses "encrypt", "sign" or "none"; throws std::invalid_argument otherwise.
+DataProtection parse_data_protection(const std::string& text);
+
+/// What `feudalnav security init` makes.
+struct SecurityInit {
+  std::string dir;                      ///< created if missing; existing files are refused
+  std::vector<std::string> observers;   ///< identities that may join the domain but use no run topic
+  DataProtection protection = DataProtection::Encrypt;
+  int days = 365;                       ///< validity of certificates and permissions
+};
+
+/// The topic patterns (fnmatch, any run id) that deploy group `group` of
+/// `graph` publishes and subscribes: the run's announce and control topics,
+/// its data channels from and to the group's actors, and its actors' taps.
+struct TopicGrants {
+  std::vector<std::string> publish, subscribe;
+};
+TopicGrants topic_grants(const GraphSpec& graph, const std::string& group);
+
+/// Writes a security directory for every deploy group of `graph` and each
+/// observer, with the `openssl` command. Throws std::runtime_error naming the
+/// step and file that failed.
+void make_security_dir(const GraphSpec& graph, const SecurityInit& init);
+
+/// A participant QoS (delete with dds_delete_qos) that turns DDS Security on
+/// for `identity` with the files of `dir`. Throws std::runtime_error naming
+/// a missing file or plugin.
+dds_qos_t* security_qos(const std::string& dir, const std::string& identity);
+
+}  // namespace fn

@@ -1,0 +1,247 @@
+// DDS Security: the files of a deployment (made with the openssl command) and
+// the participant properties that point Cyclone DDS's plugins at them.
+#include "feudalnav/framework/dds_security.hpp"
+
+#include <dlfcn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "feudalnav/framework/dds_transport.hpp"
+
+namespace fn {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// Runs `openssl ARGS`; throws with its output when it fails.
+void openssl(const std::string& args, const std::string& what) {
+  const std::string cmd = "openssl " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run openssl (install Debian's openssl package) to " + what);
+  std::string out;
+  char buf[512];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int status = pclose(p);
+  if (status != 0) {
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+      throw std::runtime_error("the openssl command is not installed (Debian's openssl package): needed to " + what);
+    throw std::runtime_error("openssl failed to " + what + ": " + out);
+  }
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string kind_text(DataProtection p) {
+  return p == DataProtection::Encrypt ? "ENCRYPT" : p == DataProtection::Sign ? "SIGN" : "NONE";
+}
+
+// Every domain id a run may use (DDSI allows 0-232).
+const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
+
+std::string governance_xml(DataProtection protection) {
+  const std::string k = kind_text(protection);
+  return std::string(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- The rules of a FeudalNav secure deployment (feudalnav security init). -->
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      )") + kDomains + R"(
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>)" + k + R"(</metadata_protection_kind>
+          <data_protection_kind>)" + k + R"(</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+)";
+}
+
+std::string subject_of(const std::string& identity) { return "CN=" + identity + ",O=FeudalNav"; }
+
+std::string topics_xml(const std::vector<std::string>& topics) {
+  std::string out = "<topics>";
+  for (const auto& t : topics) out += "<topic>" + t + "</topic>";
+  return out + "</topics>";
+}
+
+std::string permissions_xml(const std::string& identity, const TopicGrants& grants, int days) {
+  // The grant is valid from yesterday (clock skew between hosts) for `days`.
+  char from[32], to[32];
+  const std::time_t now = std::time(nullptr);
+  const std::time_t a = now - 86400, b = now + std::time_t(days) * 86400;
+  std::strftime(from, sizeof from, "%Y-%m-%dT%H:%M:%S", std::gmtime(&a));
+  std::strftime(to, sizeof to, "%Y-%m-%dT%H:%M:%S", std::gmtime(&b));
+  std::string rule = std::string("<allow_rule>") + kDomains;
+  if (!grants.publish.empty()) rule += "<publish>" + topics_xml(grants.publish) + "</publish>";
+  if (!grants.subscribe.empty()) rule += "<subscribe>" + topics_xml(grants.subscribe) + "</subscribe>";
+  rule += "</allow_rule>";
+  return std::string(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- What ')") + identity + R"(' may publish and subscribe (feudalnav security init). -->
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
+  <permissions>
+    <grant name=")" + identity + R"(">
+      <subject_name>)" + subject_of(identity) + R"(</subject_name>
+      <validity><not_before>)" + from + "</not_before><not_after>" + to + R"(</not_after></validity>
+      )" + rule + R"(
+      <default>DENY</default>
+    </grant>
+  </permissions>
+</dds>
+)";
+}
+
+/// Where Debian (and a plain build) put Cyclone's security plugins: beside
+/// libddsc, or in its libddsc0debian folder.
+std::string plugin_path(const std::string& name) {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&dds_create_participant), &info) && info.dli_fname) {
+    const fs::path dir = fs::path(info.dli_fname).parent_path();
+    for (const fs::path& p : {dir / "libddsc0debian" / ("lib" + name + ".so"), dir / ("lib" + name + ".so")})
+      if (fs::exists(p)) return p.string();
+  }
+  throw std::runtime_error("Cyclone DDS's security plugin lib" + name +
+                           ".so was not found beside libddsc (Debian ships it in libddsc0debian)");
+}
+
+}  // namespace
+
+DataProtection parse_data_protection(const std::string& text) {
+  if (text == "encrypt") return DataProtection::Encrypt;
+  if (text == "sign") return DataProtection::Sign;
+  if (text == "none") return DataProtection::None;
+  throw std::invalid_argument("data protection must be encrypt, sign or none, not '" + text + "'");
+}
+
+TopicGrants topic_grants(const GraphSpec& graph, const std::string& group) {
+  std::set<std::string> pub{"fn_*_announce", "fn_*_p*_control"}, sub = pub;
+  for (const auto& c : graph.connections) {
+    const std::string from = graph.group_of(c.from.actor), to = graph.group_of(c.to.actor);
+    if (from == to && c.transport != "dds") continue;  // in-process only
+    const std::string topic =
+        "fn_*_p*_" + topic_safe(c.from.actor + "_" + c.from.port + "_to_" + c.to.actor + "_" + c.to.port);
+    if (from == group) pub.insert(topic);
+    if (to == group) sub.insert(topic);
+  }
+  for (const auto& a : graph.actors)
+    if (graph.group_of(a.name) == group) pub.insert("fn_tap_*_" + topic_safe(a.name) + "_*");
+  return {{pub.begin(), pub.end()}, {sub.begin(), sub.end()}};
+}
+
+void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
+  const fs::path dir = init.dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  if (fs::exists(dir / "ca.pem"))
+    throw std::runtime_error(dir.string() + " already holds a deployment (ca.pem); choose an empty directory");
+  std::vector<std::string> identities = graph.groups();
+  if (identities.size() < 2)
+    throw std::runtime_error("graph " + graph.file + " has no deploy groups: nothing to secure");
+  for (const auto& o : init.observers) {
+    if (o.empty() || o.find_first_of("/\\'\" ,=") != std::string::npos)
+      throw std::runtime_error("observer name '" + o + "' must be a plain word");
+    identities.push_back(o);
+  }
+  const std::string days = std::to_string(init.days);
+  const std::string ca = quoted((dir / "ca.pem").string()), ca_key = quoted((dir / "ca.key").string());
+  openssl("ecparam -name prime256v1 -genkey -noout -out " + ca_key, "make the CA's key");
+  openssl("req -x509 -new -sha256 -key " + ca_key + " -days " + days + " -subj '/O=FeudalNav/CN=FeudalNav CA' -out " + ca,
+          "make the CA certificate");
+  write_text(dir / "governance.xml", governance_xml(init.protection));
+  openssl("smime -sign -text -in " + quoted((dir / "governance.xml").string()) + " -out " +
+              quoted((dir / "governance.p7s").string()) + " -signer " + ca + " -inkey " + ca_key,
+          "sign governance.xml");
+  for (const auto& id : identities) {
+    const fs::path key = dir / (id + ".key"), csr = dir / (id + ".csr"), cert = dir / (id + ".pem");
+    openssl("ecparam -name prime256v1 -genkey -noout -out " + quoted(key.string()), "make " + id + "'s key");
+    openssl("req -new -sha256 -key " + quoted(key.string()) + " -subj '/O=FeudalNav/CN=" + id + "' -out " +
+                quoted(csr.string()),
+            "make " + id + "'s certificate request");
+    openssl("x509 -req -sha256 -in " + quoted(csr.string()) + " -CA " + ca + " -CAkey " + ca_key +
+                " -CAcreateserial -days " + days + " -out " + quoted(cert.string()),
+            "sign " + id + "'s certificate");
+    fs::remove(csr);
+    const bool observer = std::find(init.observers.begin(), init.observers.end(), id) != init.observers.end();
+    // An observer joins the domain and may see that runs exist (their announcements), nothing else.
+    const TopicGrants grants = observer ? TopicGrants{{}, {"fn_*_announce"}} : topic_grants(graph, id);
+    const fs::path xml = dir / (id + ".permissions.xml");
+    write_text(xml, permissions_xml(id, grants, init.days));
+    openssl("smime -sign -text -in " + quoted(xml.string()) + " -out " +
+                quoted((dir / (id + ".permissions.p7s")).string()) + " -signer " + ca + " -inkey " + ca_key,
+            "sign " + xml.filename().string());
+  }
+  fs::remove(dir / "ca.srl");
+  fs::permissions(dir / "ca.key", fs::perms::owner_read | fs::perms::owner_write, ec);
+  for (const auto& id : identities)
+    fs::permissions(dir / (id + ".key"), fs::perms::owner_read | fs::perms::owner_write, ec);
+}
+
+dds_qos_t* security_qos(const std::string& dir, const std::string& identity) {
+  const fs::path d = dir;
+  const std::vector<std::pair<const char*, fs::path>> files = {
+      {"dds.sec.auth.identity_ca", d / "ca.pem"},
+      {"dds.sec.auth.identity_certificate", d / (identity + ".pem")},
+      {"dds.sec.auth.private_key", d / (identity + ".key")},
+      {"dds.sec.access.permissions_ca", d / "ca.pem"},
+      {"dds.sec.access.governance", d / "governance.p7s"},
+      {"dds.sec.access.permissions", d / (identity + ".permissions.p7s")}};
+  for (const auto& [prop, path] : files) {
+    if (!fs::is_regular_file(path))
+      throw std::runtime_error("DDS Security: " + path.string() + " is missing (for '" + identity +
+                               "'; make the directory with `feudalnav security init`)");
+  }
+  dds_qos_t* qos = dds_create_qos();
+  const std::pair<const char*, const char*> plugins[] = {{"auth", "dds_security_auth"},
+                                                         {"crypto", "dds_security_crypto"},
+                                                         {"access", "dds_security_ac"}};
+  const char* init_names[] = {"init_authentication", "init_crypto", "init_access_control"};
+  const char* finalize_names[] = {"finalize_authentication", "finalize_crypto", "finalize_access_control"};
+  try {
+    for (int i = 0; i < 3; ++i) {
+      const std::string base = std::string("dds.sec.") + plugins[i].first + ".library.";
+      dds_qset_prop(qos, (base + "path").c_str(), plugin_path(plugins[i].second).c_str());
+      dds_qset_prop(qos, (base + "init").c_str(), init_names[i]);
+      dds_qset_prop(qos, (base + "finalize").c_str(), finalize_names[i]);
+    }
+  } catch (...) {
+    dds_delete_qos(qos);
+    throw;
+  }
+  for (const auto& [prop, path] : files)
+    dds_qset_prop(qos, prop, ("file:" + fs::absolute(path).lexically_normal().string()).c_str());
+  return qos;
+}
+
+}  // namespace fn
