@@ -7,8 +7,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
 #include <thread>
 
+#include "feudalnav/framework/dds_security.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/messages.hpp"
@@ -123,8 +127,20 @@ BENCHMARK(BM_ExecutorScaling)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 // binary, re-executed: forking a process with DDS threads is unsafe) reads them.
 constexpr int kFrames = 1500;
 
-int dds_reader_child(const char* topic, int frames) {
-  fn::DdsContext dds;
+/// The participant of a benchmark process: plain, or with DDS Security as
+/// `identity` of `security_dir` on its own domain (one per protection).
+std::unique_ptr<fn::DdsContext> bench_participant(const std::string& security_dir, const std::string& identity,
+                                                  int domain) {
+  if (security_dir.empty()) return std::make_unique<fn::DdsContext>();
+  dds_qos_t* qos = fn::security_qos(security_dir, identity);
+  auto dds = std::make_unique<fn::DdsContext>(domain, qos);
+  dds_delete_qos(qos);
+  return dds;
+}
+
+int dds_reader_child(const char* topic, int frames, const std::string& security_dir = "", int domain = 0) {
+  auto owned = bench_participant(security_dir, "reader", domain);
+  fn::DdsContext& dds = *owned;
   const auto& type = fn::message_type<fn_Image>();
   const auto r = dds.reader(dds.topic(type, topic), fn::QosSpec{});
   std::printf("ready\n");
@@ -155,17 +171,23 @@ std::string self_exe() {
   return std::string(buf, n > 0 ? std::size_t(n) : 0);
 }
 
-void BM_DdsFrameTwoProcesses(benchmark::State& state) {
-  // A 640x480 image of state.range(0) bytes per pixel (7 = RGB8 + float depth).
-  const std::uint32_t channels = std::uint32_t(state.range(0));
+/// Frames from this process to a child, plain or (with `security_dir`) secured
+/// on `domain`. The topic is named as a run's channel w.frame -> r.frame, which
+/// the security directory's permissions grant.
+void dds_frames(benchmark::State& state, std::uint32_t channels, const std::string& security_dir, int domain) {
   const std::size_t bytes = std::size_t(640) * 480 * channels;
-  fn::DdsContext dds;
+  auto owned = bench_participant(security_dir, "writer", domain);
+  fn::DdsContext& dds = *owned;
   int round = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    const std::string topic = "fn_bench_frames_" + std::to_string(getpid()) + "_" + std::to_string(round++);
+    const std::string topic =
+        "fn_bench" + std::to_string(getpid()) + "x" + std::to_string(round++) + "_p0_w_frame_to_r_frame";
     const auto w = dds.writer(dds.topic(fn::message_type<fn_Image>(), topic), fn::QosSpec{});
-    FILE* child = popen(("'" + self_exe() + "' --dds-reader " + topic + " " + std::to_string(kFrames)).c_str(), "r");
+    FILE* child = popen(("'" + self_exe() + "' --dds-reader " + topic + " " + std::to_string(kFrames) +
+                         (security_dir.empty() ? "" : " '" + security_dir + "' " + std::to_string(domain)))
+                            .c_str(),
+                        "r");
     char line[64];
     if (!child || !std::fgets(line, sizeof line, child)) state.SkipWithError("reader process failed");
     for (;;) {
@@ -188,16 +210,60 @@ void BM_DdsFrameTwoProcesses(benchmark::State& state) {
   }
   state.counters["frames_per_s"] = benchmark::Counter(double(kFrames) * double(state.iterations()), benchmark::Counter::kIsRate);
   state.SetBytesProcessed(std::int64_t(kFrames) * std::int64_t(bytes) * state.iterations());
-  state.SetLabel("reliable keep-all, 640x480x" + std::to_string(channels) + " fn::Image (" + std::to_string(bytes) + " B)");
+  state.SetLabel("reliable keep-all, 640x480x" + std::to_string(channels) + " fn::Image (" + std::to_string(bytes) +
+                 " B)" + (security_dir.empty() ? "" : ", DDS Security"));
+}
+
+void BM_DdsFrameTwoProcesses(benchmark::State& state) {
+  // A 640x480 image of state.range(0) bytes per pixel (7 = RGB8 + float depth).
+  dds_frames(state, std::uint32_t(state.range(0)), "", 0);
 }
 BENCHMARK(BM_DdsFrameTwoProcesses)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+/// A security directory per data protection (0 none, 1 sign, 2 encrypt), made
+/// once per benchmark process for a two-group graph writer -> reader.
+std::map<int, std::string>& security_dirs() {
+  static std::map<int, std::string> dirs;  // removed by main when the benchmarks are done
+  return dirs;
+}
+
+std::string security_dir_for(int protection) {
+  auto& dirs = security_dirs();
+  if (auto it = dirs.find(protection); it != dirs.end()) return it->second;
+  const fn::GraphSpec g = fn::parse_graph(R"(
+name: bench
+actors: {w: {type: FrameSource}, r: {type: FrameSink}}
+connect: [w.frame -> r.frame]
+deploy: {writer: [w], reader: [r]}
+)", "bench.yaml");
+  fn::SecurityInit init;
+  init.dir = std::filesystem::temp_directory_path() / ("fn_bench_security_" + std::to_string(getpid()) + "_" +
+                                                       std::to_string(protection));
+  std::filesystem::remove_all(init.dir);
+  init.protection = protection == 0 ? fn::DataProtection::None
+                    : protection == 1 ? fn::DataProtection::Sign
+                                      : fn::DataProtection::Encrypt;
+  fn::make_security_dir(g, init);
+  return dirs[protection] = init.dir;
+}
+
+void BM_DdsFrameTwoProcessesSecure(benchmark::State& state) {
+  // 640x480 RGB-D frames with DDS Security; range(0): 0 = data unprotected
+  // (authenticated, access-controlled), 1 = signed, 2 = encrypted.
+  const int protection = int(state.range(0));
+  dds_frames(state, 7, security_dir_for(protection), 11 + protection);
+}
+BENCHMARK(BM_DdsFrameTwoProcessesSecure)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::string(argv[1]) == "--dds-reader") return dds_reader_child(argv[2], std::atoi(argv[3]));
+  if (argc == 6 && std::string(argv[1]) == "--dds-reader")
+    return dds_reader_child(argv[2], std::atoi(argv[3]), argv[4], std::atoi(argv[5]));
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  for (const auto& [protection, dir] : security_dirs()) std::filesystem::remove_all(dir);
   return 0;
 }

@@ -4,6 +4,11 @@ foreach(script validate_and_run tap_and_replay deploy_agreement)
   set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
 
+# An outside C program reading a deployed run (framework/examples/outside_reader.c).
+add_test(NAME cli.outside_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outside_reader.sh $<TARGET_FILE:feudalnav>
+         ${CMAKE_SOURCE_DIR} $<TARGET_FILE:feudalnav_outside_reader>)
+set_tests_properties(cli.outside_reader PROPERTIES LABELS cli TIMEOUT 120)
+
 # `feudalnav bench` (bench_common.sh holds their shared helpers).
 if(FEUDALNAV_BUILD_SIM)
   foreach(script bench_resume bench_shards bench_errors bench_any_graph agent_graphs episode_sets gibson_scene storeys)
