@@ -25,7 +25,7 @@ int run_security(const std::vector<std::string>& argv) {
   app->add_option("DIR", init.dir, "directory to create (must not hold a deployment already)")->required();
   app->add_option("--graph", graph_file, "the deployed graph (its deploy groups and channels)")->required();
   app->add_option("--observer", observers,
-                  "an extra identity that may join the domain but read or write no channel (repeatable)");
+                  "an extra identity that may tap the run (`tap --as`) but read or write no channel (repeatable)");
   app->add_option("--protection", protection, "data protection: encrypt (default), sign or none");
   cli::integer(*app, "--days", init.days, "validity of certificates and permissions in days (default 365)");
   return cli::run("security", *app, argv, [&] {

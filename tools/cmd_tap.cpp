@@ -14,6 +14,7 @@
 #include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/framework/cdr.hpp"
+#include "feudalnav/framework/dds_security.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/registry.hpp"
 
@@ -45,7 +46,7 @@ void save_png(const MessageType& type, const void* msg, const std::string& dir, 
 }
 
 int run_tap(const std::vector<std::string>& argv) {
-  std::string graph, channel, run_id_arg, save;
+  std::string graph, channel, run_id_arg, save, security, identity;
   int max_count = 0, domain = 0;
   double max_secs = 0;
   auto app = cli::make_app("tap",
@@ -59,6 +60,8 @@ int run_tap(const std::vector<std::string>& argv) {
   cli::number(*app, "--duration", max_secs, "stop after this many seconds (0 = no limit)");
   app->add_option("--save", save, "write image payloads as PNG into this directory");
   cli::domain(*app, domain);
+  app->add_option("--security", security, "DDS Security directory of a secure run (with --as)");
+  app->add_option("--as", identity, "the identity to tap as: an observer of `security init --observer`");
   return cli::run("tap", *app, argv, [&] {
     GraphSpec g = load_graph_file(graph);
     validate_graph(g);
@@ -71,7 +74,10 @@ int run_tap(const std::vector<std::string>& argv) {
     if (!out) throw UsageError("actor '" + a->name + "' has no output '" + channel.substr(dot + 1) + "'");
     const MessageType& type = out->type();
     const std::string run_id = run_id_arg.empty() ? g.name : run_id_arg;
-    DdsContext dds(domain);
+    if (security.empty() != identity.empty()) throw UsageError("--security and --as go together");
+    dds_qos_t* qos = security.empty() ? nullptr : security_qos(security, identity);
+    DdsContext dds(domain, qos);
+    if (qos) dds_delete_qos(qos);
     QosSpec q;
     q.reliable = false;
     q.keep_all = false;

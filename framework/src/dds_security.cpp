@@ -194,8 +194,9 @@ void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
             "sign " + id + "'s certificate");
     fs::remove(csr);
     const bool observer = std::find(init.observers.begin(), init.observers.end(), id) != init.observers.end();
-    // An observer joins the domain and may see that runs exist (their announcements), nothing else.
-    const TopicGrants grants = observer ? TopicGrants{{}, {"fn_*_announce"}} : topic_grants(graph, id);
+    // An observer joins the domain and may see that runs exist (their announcements)
+    // and tap them (`feudalnav tap --as`), but reads no channel and writes nothing.
+    const TopicGrants grants = observer ? TopicGrants{{}, {"fn_*_announce", "fn_tap_*"}} : topic_grants(graph, id);
     const fs::path xml = dir / (id + ".permissions.xml");
     write_text(xml, permissions_xml(id, grants, init.days));
     openssl("smime -sign -text -in " + quoted(xml.string()) + " -out " +

@@ -9,6 +9,9 @@ add_test(NAME cli.outside_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outsid
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:feudalnav_outside_reader>)
 set_tests_properties(cli.outside_reader PROPERTIES LABELS cli TIMEOUT 120)
 
+add_test(NAME cli.security COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.security PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
 # `feudalnav bench` (bench_common.sh holds their shared helpers).
 if(FEUDALNAV_BUILD_SIM)
   foreach(script bench_resume bench_shards bench_errors bench_any_graph agent_graphs episode_sets gibson_scene storeys)

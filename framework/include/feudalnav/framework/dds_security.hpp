@@ -36,7 +36,7 @@ DataProtection parse_data_protection(const std::string& text);
 /// What `feudalnav security init` makes.
 struct SecurityInit {
   std::string dir;                      ///< created if missing; existing files are refused
-  std::vector<std::string> observers;   ///< identities that may join the domain but use no run topic
+  std::vector<std::string> observers;   ///< identities that may tap runs (fn_tap_*) but use no channel
   DataProtection protection = DataProtection::Encrypt;
   int days = 365;                       ///< validity of certificates and permissions
 };
