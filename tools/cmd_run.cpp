@@ -26,6 +26,18 @@ struct RunOptions {
   bool digest = false, tap = false, quiet = false, profile = false;
 };
 
+/// Deployed runs move frames of megabytes over UDP: with the kernel's default
+/// cap on socket receive buffers (about 200 KB on Debian) every frame loses
+/// fragments and waits for their repair, many times slower (docs/FRAMEWORK.md).
+void warn_small_socket_buffers() {
+  std::ifstream in("/proc/sys/net/core/rmem_max");
+  long bytes = 0;
+  if (!(in >> bytes) || bytes >= 4 * 1024 * 1024 || std::getenv("CYCLONEDDS_URI")) return;
+  std::cerr << "note: net.core.rmem_max is " << bytes / 1024
+            << " KB: DDS channels carrying images will be slow; raise it on each host with "
+               "`sysctl -w net.core.rmem_max=8388608` (docs/FRAMEWORK.md, \"Socket buffers\")\n";
+}
+
 std::vector<EpisodeInfo> episodes_from(const RunOptions& o) {
   if (o.episodes_file.empty()) return make_episodes(o.episodes, o.seed);
   std::ifstream in(o.episodes_file);
@@ -149,6 +161,7 @@ int run_run(const std::vector<std::string>& argv) {
     eo.security_dir = o.security;
     eo.peer_timeout = std::chrono::milliseconds(int(o.peer_timeout * 1000));
     const std::vector<EpisodeInfo> episodes = episodes_from(o);
+    if (!eo.group.empty()) warn_small_socket_buffers();
     Executor ex(g, eo);
     std::ofstream out(o.out, std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write results file " + o.out);

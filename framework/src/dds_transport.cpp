@@ -2,6 +2,9 @@
 
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 
 #include "feudalnav/framework/messages.hpp"
@@ -30,7 +33,29 @@ std::string guid_text(const dds_guid_t& guid) {
   return out;
 }
 
+namespace {
+/// Cyclone's configuration of a domain this process creates, unless the user
+/// gives one (CYCLONEDDS_URI): a socket receive buffer of up to 8 MB, which
+/// the kernel caps at net.core.rmem_max. With the default (about 200 KB) a
+/// 640x480 RGB-D frame (2.15 MB) in lockstep loses fragments at nearly every
+/// tick and waits for their repair: 16x slower (docs/BENCHMARKS.md).
+constexpr const char* kDomainConfig = "<Internal><SocketReceiveBufferSize max=\"8MB\"/></Internal>";
+
+/// Creates `domain` with kDomainConfig once per process, and keeps it for the
+/// process's life: deleting a domain deletes every participant on it, which
+/// another DdsContext of this process may still use.
+void configure_domain_once(dds_domainid_t domain) {
+  static std::mutex mutex;
+  static std::set<dds_domainid_t> done;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!done.insert(domain).second || std::getenv("CYCLONEDDS_URI")) return;
+  // Fails harmlessly (precondition not met) when the domain exists already.
+  dds_create_domain(domain, kDomainConfig);
+}
+}  // namespace
+
 DdsContext::DdsContext(int domain, const dds_qos_t* qos) {
+  configure_domain_once(static_cast<dds_domainid_t>(domain));
   participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), qos, nullptr);
   check(participant_, "cannot create participant");
 }
