@@ -23,13 +23,15 @@ int run_security(const std::vector<std::string>& argv) {
       "DIR` (or `security: DIR` in the graph). Keep ca.key off the hosts; copy each host its own key.");
   app->add_option("ACTION", action, "init")->required();
   app->add_option("DIR", init.dir, "directory to create (must not hold a deployment already)")->required();
-  app->add_option("--graph", graph_file, "the deployed graph (its deploy groups and channels)")->required();
+  // Checked in the body, so that an unknown option is the error reported first.
+  app->add_option("--graph", graph_file, "the deployed graph (its deploy groups and channels); required");
   app->add_option("--observer", observers,
                   "an extra identity that may tap the run (`tap --as`) but read or write no channel (repeatable)");
   app->add_option("--protection", protection, "data protection: encrypt (default), sign or none");
   cli::integer(*app, "--days", init.days, "validity of certificates and permissions in days (default 365)");
   return cli::run("security", *app, argv, [&] {
     if (action != "init") throw UsageError("unknown action '" + action + "' (the action is: init)");
+    if (graph_file.empty()) throw UsageError("--graph is required: the deployed graph");
     try {
       init.protection = parse_data_protection(protection);
     } catch (const std::invalid_argument& e) {

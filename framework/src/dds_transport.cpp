@@ -3,8 +3,8 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <mutex>
-#include <set>
 #include <stdexcept>
 
 #include "feudalnav/framework/messages.hpp"
@@ -41,26 +41,53 @@ namespace {
 /// tick and waits for their repair: 16x slower (docs/BENCHMARKS.md).
 constexpr const char* kDomainConfig = "<Internal><SocketReceiveBufferSize max=\"8MB\"/></Internal>";
 
-/// Creates `domain` with kDomainConfig once per process, and keeps it for the
-/// process's life: deleting a domain deletes every participant on it, which
-/// another DdsContext of this process may still use.
-void configure_domain_once(dds_domainid_t domain) {
-  static std::mutex mutex;
-  static std::set<dds_domainid_t> done;
-  std::lock_guard<std::mutex> lock(mutex);
-  if (!done.insert(domain).second || std::getenv("CYCLONEDDS_URI")) return;
-  // Fails harmlessly (precondition not met) when the domain exists already.
-  dds_create_domain(domain, kDomainConfig);
+/// The domains this process configured, with the number of DdsContexts on
+/// each: a domain is created with kDomainConfig by the first and deleted with
+/// the last (deleting a domain deletes every participant on it, and it must go
+/// before the process exits: DDS Security's threads use OpenSSL, which exit
+/// handlers tear down).
+struct ConfiguredDomains {
+  std::mutex mutex;
+  std::map<dds_domainid_t, std::pair<dds_entity_t, int>> domains;  ///< id -> (entity or 0, contexts)
+};
+ConfiguredDomains& configured_domains() {
+  static ConfiguredDomains d;
+  return d;
+}
+
+void enter_domain(dds_domainid_t id) {
+  auto& d = configured_domains();
+  std::lock_guard<std::mutex> lock(d.mutex);
+  auto& [entity, count] = d.domains[id];
+  if (count++ == 0 && !std::getenv("CYCLONEDDS_URI")) {
+    entity = dds_create_domain(id, kDomainConfig);
+    if (entity < 0) entity = 0;  // it exists already (made by someone else): use it as it is
+  }
+}
+
+void leave_domain(dds_domainid_t id) {
+  auto& d = configured_domains();
+  std::lock_guard<std::mutex> lock(d.mutex);
+  auto it = d.domains.find(id);
+  if (it == d.domains.end() || --it->second.second > 0) return;
+  if (it->second.first > 0) dds_delete(it->second.first);
+  d.domains.erase(it);
 }
 }  // namespace
 
-DdsContext::DdsContext(int domain, const dds_qos_t* qos) {
-  configure_domain_once(static_cast<dds_domainid_t>(domain));
+DdsContext::DdsContext(int domain, const dds_qos_t* qos) : domain_(domain) {
+  enter_domain(static_cast<dds_domainid_t>(domain));
   participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), qos, nullptr);
-  check(participant_, "cannot create participant");
+  if (participant_ < 0) {
+    leave_domain(static_cast<dds_domainid_t>(domain));
+    check(participant_, "cannot create participant");
+  }
 }
 
-DdsContext::~DdsContext() { dds_delete(participant_); }
+DdsContext::~DdsContext() {
+  dds_delete(participant_);
+  leave_domain(static_cast<dds_domainid_t>(domain_));
+}
 
 dds_entity_t DdsContext::topic(const MessageType& type, const std::string& name) {
   return topic(type.descriptor, name);

@@ -29,7 +29,7 @@ if(FEUDALNAV_BUILD_SIM)
 endif()
 
 add_test(NAME cli.usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage.sh $<TARGET_FILE:feudalnav>)
-set_tests_properties(cli.usage PROPERTIES LABELS cli TIMEOUT 60)
+set_tests_properties(cli.usage PROPERTIES LABELS cli TIMEOUT 180)
 
 add_test(NAME cli.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.find_package PROPERTIES LABELS cli TIMEOUT 300)

@@ -63,6 +63,7 @@ class DdsContext {
   dds_entity_t reader(dds_entity_t topic, const QosSpec& qos);
 
  private:
+  int domain_;
   dds_entity_t participant_;
   std::mutex mutex_;
   std::map<std::string, dds_entity_t> topics_;
