@@ -114,6 +114,7 @@ static dds_qos_t* make_qos(const QosSpec& q) {
   } else {
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, q.history_depth);
   }
+  if (q.ignore_local) dds_qset_ignorelocal(qos, DDS_IGNORELOCAL_PARTICIPANT);
   return qos;
 }
 

@@ -285,10 +285,15 @@ struct Pipeline::Impl {
       QosSpec q;  // reliable, keep-all
       const dds_entity_t t = dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control");
       control_writer = dds->writer(t, q);
+      // Not its own records: a reader of this process on a topic it writes can
+      // fill, and a write that then times out has already gone to the other
+      // processes, so that writing it again would duplicate it there.
+      q.ignore_local = true;
       control_reader = dds->reader(t, q);
       control_cond = dds_create_readcondition(control_reader, DDS_ANY_STATE);
       dds_waitset_attach(waitset, control_cond, 0);
-      dds_outputs.push_back({control_writer, int(graph.groups().size()), topic_prefix() + "_control"});
+      // Matched by every other group's reader (not by this process's own).
+      dds_outputs.push_back({control_writer, int(graph.groups().size()) - 1, topic_prefix() + "_control"});
     }
     // Observers of every local output: digests, counts, taps, recording.
     for (auto& n : nodes) {
@@ -398,7 +403,7 @@ struct Pipeline::Impl {
 
   void apply_control(const fn_ActorDone* d) {
     auto it = node_index.find(d->actor ? d->actor : "");
-    if (it == node_index.end() || nodes[it->second].local) return;  // our own echo, or junk
+    if (it == node_index.end() || nodes[it->second].local) return;  // junk, or a record for one of ours
     if (done[it->second].count(d->stamp.tick)) {
       // Its process announced this (actor, tick) already: one of the two is not the run's.
       if (conflict.empty())
@@ -475,6 +480,9 @@ struct Pipeline::Impl {
                        " s in this episode by a reader that takes no samples (" + stalled_readers(writer) + ")");
       if (rc == DDS_RETCODE_OK) return;
       if (agreement) agreement->check_peers();
+      // The full queue may be this process's own reader (the control topic's
+      // echo, filled by a burst from elsewhere): only this thread takes from it.
+      poll();
     }
   }
 

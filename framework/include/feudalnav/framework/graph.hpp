@@ -45,6 +45,7 @@ struct QosSpec {
   bool reliable = true;
   bool keep_all = true;
   int history_depth = 1;
+  bool ignore_local = false;  ///< a reader that ignores writers of its own participant
 };
 
 struct PortRef {
