@@ -14,6 +14,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread      # libtorch on OpenBLAS, not the reference BLAS
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   graphviz iproute2
+  openssl                                  # DDS Security files (feudalnav security init)
   libcli11-dev gnuplot-nox                 # command line (tools/cli.hpp); bench charts
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
