@@ -589,8 +589,9 @@ TEST(MultiProcess, SecureRunKeepsOutParticipantsWithoutACertificate) {
   EXPECT_EQ(matched_readers, 0u) << "a participant without a certificate matched the run's reader";
   EXPECT_EQ(foreign_count(out_r, "camera.frame -> consumer.frame"), 0u) << out_r;
 
-  // A certified identity without permission for the channel cannot read it;
-  // the consumer's own identity can.
+  // A certified identity without permission for the channel cannot read it:
+  // neither an observer nor the group that writes it (it may publish, not
+  // subscribe); the consumer's own identity can.
   auto probe = [&](const std::string& identity) {
     int status = 0;
     FILE* p = popen(("'" + self_exe() + "' --secure-reader '" + dir + "' " + identity + " fn_" + run_id +
@@ -600,6 +601,7 @@ TEST(MultiProcess, SecureRunKeepsOutParticipantsWithoutACertificate) {
     return finish(p, &status);
   };
   EXPECT_NE(probe("watcher").find("reader refused: "), std::string::npos) << probe("watcher");
+  EXPECT_NE(probe("left").find("reader refused: "), std::string::npos) << probe("left");
   EXPECT_NE(probe("right").find("reader created"), std::string::npos) << probe("right");
   std::filesystem::remove_all(dir);
 }
