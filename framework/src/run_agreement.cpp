@@ -163,6 +163,15 @@ void RunAgreement::read_claims() {
   const dds_return_t n = dds_read(reader_, samples, infos, kMaxClaims, kMaxClaims);
   if (n < 0) throw std::runtime_error(std::string("reading run announcements: ") + dds_strretcode(n));
   std::string refusal;
+  // First another process for this process's own group, the plainest reason,
+  // whatever order the claims come in.
+  for (int i = 0; i < n && refusal.empty(); ++i) {
+    const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
+    if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE && c->nonce != nonce_ && c->run_id &&
+        c->group && run_id_ == c->run_id && group_ == c->group)
+      refusal = "another process already runs deploy group '" + group_ + "' of run '" + run_id_ +
+                "': two runs with the same --run-id are never mixed; give this run its own --run-id";
+  }
   for (int i = 0; i < n && refusal.empty(); ++i) {
     if (!infos[i].valid_data) continue;
     const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
@@ -172,11 +181,6 @@ void RunAgreement::read_claims() {
     // of different settings, so that both sides say why; otherwise it is ignored.
     const bool alive = infos[i].instance_state == DDS_IST_ALIVE;
     const std::string who = alive ? "deploy group '" + group + "'" : "a process for deploy group '" + group + "' (gone)";
-    if (alive && group == group_) {
-      refusal = "another process already runs deploy group '" + group + "' of run '" + run_id_ +
-                "': two runs with the same --run-id are never mixed; give this run its own --run-id";
-      break;
-    }
     if (alive && std::find(groups_.begin(), groups_.end(), group) == groups_.end()) {
       refusal = "a process of run '" + run_id_ + "' runs deploy group '" + group +
                 "', which this graph does not have (another graph under the same --run-id?)";
