@@ -131,6 +131,27 @@ std::string finish(FILE* p, int* status) {
   return out;
 }
 
+/// Starts a group runner as a child that a test can kill (no shell between).
+pid_t start_killable(const std::string& graph, const std::string& group, const std::string& run_id, int episodes) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(self_exe().c_str(), self_exe().c_str(), "--group-runner", graph.c_str(), group.c_str(), run_id.c_str(),
+          std::to_string(episodes).c_str(), "99", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+/// Kills `victim`, then waits for the other group's runner to end: its output
+/// and status, and the seconds it took to notice.
+double kill_and_time_the_other(pid_t victim, FILE* other, std::string* out, int* status) {
+  kill(victim, SIGKILL);
+  waitpid(victim, nullptr, 0);
+  const auto killed_at = std::chrono::steady_clock::now();
+  *out = finish(other, status);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+}
+
 Fingerprint two_processes(const std::string& graph, const std::string& run_id, const std::string& prefix_left = "",
                           const std::string& prefix_right = "") {
   FILE* left = start(prefix_left, graph, "left", run_id, 4);
@@ -190,20 +211,12 @@ TEST(MultiProcess, ADeadPeerIsReportedWithinFiveSeconds) {
   const std::string graph = write_graph("dead", yaml);
   const std::string run_id = "mp_dead_" + std::to_string(getpid());
   // The left group runs in a child we can kill; the right one in another child we watch.
-  const pid_t left = fork();
-  if (left == 0) {
-    execl(self_exe().c_str(), self_exe().c_str(), "--group-runner", graph.c_str(), "left", run_id.c_str(), "1000", "99",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t left = start_killable(graph, "left", run_id, 1000);
   FILE* right = start("", graph, "right", run_id, 1000);
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // well under way
-  kill(left, SIGKILL);
-  waitpid(left, nullptr, 0);
-  const auto killed_at = std::chrono::steady_clock::now();
   int status = 0;
-  const std::string out = finish(right, &status);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  std::string out;
+  const double seconds = kill_and_time_the_other(left, right, &out, &status);
   EXPECT_NE(status, 0);
   EXPECT_NE(out.find("peer group 'left'"), std::string::npos) << out.substr(out.size() > 2000 ? out.size() - 2000 : 0);
   EXPECT_LT(seconds, 5.0);
@@ -218,12 +231,7 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimDoesNotHideItsDeath) {
   yaml.replace(yaml.find("end_at: 20"), 10, "end_at: -1");
   const std::string graph = write_graph("claim", yaml);
   const std::string run_id = "mp_claim_" + std::to_string(getpid());
-  const pid_t left = fork();
-  if (left == 0) {
-    execl(self_exe().c_str(), self_exe().c_str(), "--group-runner", graph.c_str(), "left", run_id.c_str(), "1000", "99",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t left = start_killable(graph, "left", run_id, 1000);
   FILE* right = start("", graph, "right", run_id, 1000);
   // The outsider reads left's claim (the topic is transient-local) and repeats it.
   fn::DdsContext dds;
@@ -266,12 +274,9 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimDoesNotHideItsDeath) {
     }
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(2000));  // under way
-  kill(left, SIGKILL);
-  waitpid(left, nullptr, 0);
-  const auto killed_at = std::chrono::steady_clock::now();
   int status = 0;
-  const std::string out = finish(right, &status);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  std::string out;
+  const double seconds = kill_and_time_the_other(left, right, &out, &status);
   stop = true;
   repeater.join();
   EXPECT_NE(status, 0);
@@ -287,20 +292,12 @@ TEST(MultiProcess, APeerThatDiesBeforeTheRunBeginsIsReportedWithinFiveSeconds) {
   yaml.replace(yaml.find("  right: [consumer, sum]"), 24, "  right: [consumer]\n  late: [sum]");
   const std::string graph = write_graph("early", yaml);
   const std::string run_id = "mp_early_" + std::to_string(getpid());
-  const pid_t left = fork();
-  if (left == 0) {
-    execl(self_exe().c_str(), self_exe().c_str(), "--group-runner", graph.c_str(), "left", run_id.c_str(), "4", "99",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t left = start_killable(graph, "left", run_id, 4);
   FILE* right = start("", graph, "right", run_id, 4);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // both have announced; "late" never will
-  kill(left, SIGKILL);
-  waitpid(left, nullptr, 0);
-  const auto killed_at = std::chrono::steady_clock::now();
   int status = 0;
-  const std::string out = finish(right, &status);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  std::string out;
+  const double seconds = kill_and_time_the_other(left, right, &out, &status);
   EXPECT_NE(status, 0);
   EXPECT_NE(out.find("peer group 'left'"), std::string::npos) << out;
   EXPECT_NE(out.find("has gone"), std::string::npos) << out;
