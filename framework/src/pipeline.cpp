@@ -405,7 +405,7 @@ struct Pipeline::Impl {
     auto it = node_index.find(d->actor ? d->actor : "");
     if (it == node_index.end() || nodes[it->second].local) return;  // junk, or a record for one of ours
     if (done[it->second].count(d->stamp.tick)) {
-      // Its process announced this (actor, tick) already: one of the two is not the run's.
+      // Its process announced this (actor, tick) already: the lockstep cannot tell which to believe.
       if (conflict.empty())
         conflict = "a second lockstep record for actor '" + nodes[it->second].spec->name + "' in episode " +
                    std::to_string(d->stamp.episode) + ", tick " + std::to_string(d->stamp.tick) + " on DDS topic " +

@@ -4,8 +4,8 @@
 #include <dds/dds.h>
 
 #include <algorithm>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -186,7 +186,7 @@ void RunAgreement::read_claims() {
                 "', which this graph does not have (another graph under the same --run-id?)";
       break;
     }
-    if (auto w = claim_writer_.find(group); alive && w != claim_writer_.end() && heard_[group] == c->nonce &&
+    if (auto w = claim_writer_.find(group); alive && w != claim_writer_.end() && heard_.at(group) == c->nonce &&
                                              w->second != infos[i].publication_handle) {
       refusal = "the claim of deploy group '" + group + "' of run '" + run_id_ +
                 "' comes from two DDS participants: an outside participant repeats this run's claims "

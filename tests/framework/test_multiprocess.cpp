@@ -447,10 +447,17 @@ TEST(MultiProcess, ASecondSampleForATickFromItsOwnProcessFailsTheEpisode) {
   EXPECT_EQ(failed, 4) << out_r;
 }
 
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr long kFloodBoundMb = 120;  // sanitizers' shadow memory counts in the resident set
+#else
+constexpr long kFloodBoundMb = 40;
+#endif
+
 // An outsider's flood of frames stamped for an episode no pipeline runs, or
 // ticks far ahead, is dropped on arrival and counted: the run's results are
 // untouched and the consumer's peak memory stays within 40 MB of a run without
-// the flood (600 frames of 300 KB, 184 MB: kept, they would add more than that).
+// the flood, 120 MB under a sanitizer (600 frames of 300 KB, 184 MB: kept, they
+// would add more than that).
 TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
   std::string yaml = kGraph;
   yaml.replace(yaml.find("end_at: 20"), 10, "end_at: 60");
@@ -482,8 +489,10 @@ TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
     return p == std::string::npos ? -1L : std::stol(out.substr(p + 12));
   };
   ASSERT_GT(peak_kb(quiet_r), 0) << quiet_r;
-  // Measured here: 3-6 MB above the quiet run (a channel's reader holds at most 64 samples, 20 MB).
-  EXPECT_LT(peak_kb(out_r), peak_kb(quiet_r) + 40 * 1024) << "the flood is 184 MB; it must not be kept";
+  // A channel's reader holds at most 64 samples (20 MB) however fast the flood
+  // comes; measured here 3-6 MB above the quiet run in a plain build, 44 MB under
+  // ThreadSanitizer, whose shadow memory multiplies what the queue touches.
+  EXPECT_LT(peak_kb(out_r), peak_kb(quiet_r) + kFloodBoundMb * 1024) << "the flood is 184 MB; it must not be kept";
   // Those that arrive after the last episode stay in the reader, uncounted.
   const unsigned long ignored = foreign_count(out_r, "camera.frame -> consumer.frame");
   EXPECT_GE(ignored, 300u) << out_r;
