@@ -58,8 +58,10 @@ RunSettings parse_settings(const std::string& text) {
   return out;
 }
 
-/// Claims read at once, and kept by the reader at most.
+/// Claim samples read at once, and kept by the reader at most.
 constexpr int kMaxClaims = 256;
+/// Samples the reader keeps per claim (instance).
+constexpr int kSamplesPerClaim = 4;
 
 /// How long an agreed process's claim may be gone before check_peers reports it:
 /// what it wrote before exiting may still be on its way.
@@ -125,13 +127,17 @@ RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string grou
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  // The reader keeps a few samples per claim, so that a claim also written by
+  // an outsider shows both writers (refused below) instead of only the latest.
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kSamplesPerClaim);
   // Claims of others kept: bounded, so that a flood of claims cannot grow memory.
-  dds_qset_resource_limits(q, kMaxClaims, kMaxClaims, 1);
+  dds_qset_resource_limits(q, kMaxClaims, kMaxClaims, kSamplesPerClaim);
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_liveliness_changed(listener, &RunAgreement::on_liveliness_changed);
   reader_ = dds_create_reader(dds_.participant(), topic, q, listener);
   dds_delete_listener(listener);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_resource_limits(q, 1, 1, 1);
   // The writer's liveliness is the process's: asserted by DDS itself (automatic),
   // lost when the process stops answering for the lease.
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(kLease.count()));

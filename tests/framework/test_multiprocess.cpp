@@ -28,15 +28,19 @@
 namespace intruder {
 
 /// Waits (up to 30 s) until run `run_id` is in its episodes: its first
-/// lockstep record on pipeline `p`'s control topic.
-bool wait_for_episodes(fn::DdsContext& dds, const std::string& run_id, int p) {
+/// lockstep record on pipeline `p`'s control topic (from `actor`, if given:
+/// a group writes records only once it has agreed).
+bool wait_for_episodes(fn::DdsContext& dds, const std::string& run_id, int p, const std::string& actor = "") {
   const dds_entity_t control = dds.reader(
       dds.topic(fn::message_type<fn_ActorDone>(), "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_control"),
       fn::QosSpec{});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   bool running = false;
   while (!running && std::chrono::steady_clock::now() < deadline) {
-    running = !fn::take_all(control, fn::message_type<fn_ActorDone>()).empty();
+    for (const auto& r : fn::take_all(control, fn::message_type<fn_ActorDone>())) {
+      const char* who = static_cast<const fn_ActorDone*>(r.message.get())->actor;
+      running = running || actor.empty() || (who && actor == who);
+    }
     if (!running) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   dds_delete(control);
@@ -262,7 +266,10 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimDoesNotHideItsDeath) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_FALSE(group.empty()) << "left's claim never appeared";
-  ASSERT_TRUE(intruder::wait_for_episodes(dds, run_id, 0));
+  // Once both groups have agreed (both write records): before, a copy could
+  // stand in for left's claim at right, and right would refuse the run.
+  ASSERT_TRUE(intruder::wait_for_episodes(dds, run_id, 0, "camera"));
+  ASSERT_TRUE(intruder::wait_for_episodes(dds, run_id, 0, "sum"));
   copy.run_id = const_cast<char*>(run_id.c_str());
   copy.group = group.data();
   copy.settings = settings.data();
@@ -326,7 +333,7 @@ void write_frames(const std::string& run_id, int p, int count,
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_GT(st.current_count, 0u) << "the run's reader on " << topic << " never appeared";
   // Write once the run is in its episodes, as an intruder on a running deployment would.
-  ASSERT_TRUE(wait_for_episodes(dds, run_id, p)) << "the run never started its episodes";
+  ASSERT_TRUE(wait_for_episodes(dds, run_id, p, "sum")) << "the run never started its episodes";  // right's, too
   auto img = fn::make_image(320, 240, 4, 0);
   for (int k = 0; k < count; ++k) {
     std::tie(img->stamp.episode, img->stamp.tick) = stamp(k);
@@ -397,7 +404,7 @@ TEST(MultiProcess, ForgedLockstepRecordsAreDroppedAndCountedNeverBelieved) {
                                    fn::QosSpec{}));
     // As an intruder on a running deployment: once the run is in its episodes.
     // (A flood before then is in docs/FRAMEWORK.md, "What a process takes from DDS".)
-    ASSERT_TRUE(intruder::wait_for_episodes(dds, run_id, 0));
+    ASSERT_TRUE(intruder::wait_for_episodes(dds, run_id, 0, "sum"));  // right has agreed too
     fn_ActorDone d{};
     d.actor = const_cast<char*>("camera");
     d.error = const_cast<char*>("forged");
