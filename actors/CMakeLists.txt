@@ -11,6 +11,7 @@ find_package(Torch REQUIRED)
 idlc_generate(TARGET feudalnav_nav_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/nav.idl
   INCLUDES ${PROJECT_SOURCE_DIR}/framework/idl WARNINGS no-implicit-extensibility)
 get_target_property(FEUDALNAV_NAV_IDL_SOURCES feudalnav_nav_idl INTERFACE_SOURCES)
+feudalnav_embed_text(FEUDALNAV_NAV_IDL_TEXT feudalnav_nav_idl_text ${CMAKE_CURRENT_SOURCE_DIR}/idl/nav.idl)
 
 # The networks: the only target that compiles against libtorch's headers.
 file(GLOB FEUDALNAV_NET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nets/src/*.cpp)
@@ -22,7 +23,7 @@ target_include_directories(feudalnav_nets SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 
 file(GLOB_RECURSE FEUDALNAV_ACTOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # OBJECT library: actor registrations are static initialisers and must all be linked.
-add_library(feudalnav_actors OBJECT ${FEUDALNAV_ACTOR_SOURCES} ${FEUDALNAV_NAV_IDL_SOURCES})
+add_library(feudalnav_actors OBJECT ${FEUDALNAV_ACTOR_SOURCES} ${FEUDALNAV_NAV_IDL_SOURCES} ${FEUDALNAV_NAV_IDL_TEXT})
 target_include_directories(feudalnav_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(feudalnav_actors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(feudalnav_actors PUBLIC feudalnav_framework feudalnav_sim feudalnav_nets ${OpenCV_LIBS} nlohmann_json::nlohmann_json)

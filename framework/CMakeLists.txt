@@ -8,8 +8,24 @@ find_package(Threads REQUIRED)
 idlc_generate(TARGET feudalnav_framework_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/framework.idl WARNINGS no-implicit-extensibility)
 
 get_target_property(FEUDALNAV_IDL_SOURCES feudalnav_framework_idl INTERFACE_SOURCES)
+
+# Embeds a text file as `const char SYMBOL[]` in a generated source file, so
+# that the IDL travels with the binary as the schema of MCAP files and of
+# Foxglove channels (idl_schema.hpp). Used by actors/ for nav.idl too.
+function(feudalnav_embed_text OUT_VAR SYMBOL FILE)
+  file(READ ${FILE} content)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${SYMBOL}.cpp)
+  file(WRITE ${out}.in "extern const char ${SYMBOL}[];\nconst char ${SYMBOL}[] = R\"fnidl(${content})fnidl\";\n")
+  configure_file(${out}.in ${out} COPYONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FILE})
+  set(${OUT_VAR} ${out} PARENT_SCOPE)
+endfunction()
+feudalnav_embed_text(FEUDALNAV_FRAMEWORK_IDL_TEXT feudalnav_framework_idl_text ${CMAKE_CURRENT_SOURCE_DIR}/idl/framework.idl)
+# MCAP chunks are zstd-compressed and CRC-32 checked (zlib's crc32).
+find_library(FEUDALNAV_ZSTD_LIBRARY zstd REQUIRED)
+find_package(ZLIB REQUIRED)
 file(GLOB FEUDALNAV_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(feudalnav_framework ${FEUDALNAV_FRAMEWORK_SOURCES} ${FEUDALNAV_IDL_SOURCES})
+add_library(feudalnav_framework ${FEUDALNAV_FRAMEWORK_SOURCES} ${FEUDALNAV_IDL_SOURCES} ${FEUDALNAV_FRAMEWORK_IDL_TEXT})
 add_library(feudalnav::framework ALIAS feudalnav_framework)
 set_target_properties(feudalnav_framework PROPERTIES EXPORT_NAME framework)
 target_include_directories(feudalnav_framework PUBLIC
@@ -18,7 +34,7 @@ target_include_directories(feudalnav_framework PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(feudalnav_framework
   PUBLIC CycloneDDS::ddsc Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp ${FEUDALNAV_ZSTD_LIBRARY} ZLIB::ZLIB)
 
 # Export so that another project can find_package(feudalnav) and link
 # feudalnav::framework (see docs/FRAMEWORK.md).

@@ -38,7 +38,17 @@ struct BenchOptions {
   std::vector<std::string> merge;
   int shard_count = 0, threads = -1, pipelines = -1, per_category = 0, maps = -1, videos = -1;
   bool quiet = false;
+  bool record = false;  ///< each graph's run to OUT/recordings/GRAPH[-N].mcap
 };
+
+/// OUT/recordings/NAME.mcap, or NAME-2.mcap ... when a resumed run recorded before.
+std::string recording_path(const fs::path& out, const std::string& name) {
+  const fs::path dir = out / "recordings";
+  fs::create_directories(dir);
+  fs::path p = dir / (name + ".mcap");
+  for (int n = 2; fs::exists(p); ++n) p = dir / (name + "-" + std::to_string(n) + ".mcap");
+  return p.string();
+}
 
 /// The actor of `type` in the graph; throws at the config's graph entry when it has none.
 ActorSpec& actor_of_type(GraphSpec& g, const BenchGraph& entry, const std::string& type, const std::string& why) {
@@ -235,6 +245,10 @@ int run_benchmark(const BenchOptions& o) {
       ExecutorOptions eo;
       eo.threads = cfg.threads;
       eo.pipelines = cfg.pipelines;
+      if (o.record) {
+        eo.record_path = recording_path(out, name);
+        progress.note("bench: recording " + name + " to " + eo.record_path);
+      }
       Executor ex(graphs[gi], eo);
       ex.run(pending[gi], [&](const EpisodeResult& r) {
         BenchRecord rec;
@@ -348,6 +362,9 @@ int run_bench(const std::vector<std::string>& argv) {
   app->add_option("--merge", o.merge, "join the output directories of a benchmark's shards into one table")
       ->type_name("DIR")
       ->default_str("");
+  app->add_flag("--record", o.record,
+                "record every channel of each graph's run as MCAP, to OUT/recordings/GRAPH.mcap (GRAPH-2.mcap ... "
+                "when resumed)");
   cli::quiet(*app, o.quiet, "no progress bar or per-episode lines (failures are still reported)");
   return cli::run("bench", *app, argv, [&] {
     if (!o.merge.empty()) {

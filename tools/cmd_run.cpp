@@ -111,8 +111,8 @@ int run_run(const std::vector<std::string>& argv) {
                   "DDS Security directory (from `feudalnav security init`) for a deployed run; overrides the "
                   "graph's security:");
   cli::out(*app, o.out, "results file (JSON lines)");
-  app->add_option("--record", o.record, "record every channel of the run to this file");
-  app->add_option("--replay", o.replay, "replay this recording in place of the --replace actors");
+  app->add_option("--record", o.record, "record every channel of the run to this MCAP file (read by Foxglove, the mcap CLI, ROS 2 tools, --replay)");
+  app->add_option("--replay", o.replay, "replay this recording (MCAP, or the FNREC1 format of earlier versions) in place of the --replace actors");
   app->add_option("--replace", o.replace, "comma-separated actors to stand in for with --replay");
   cli::number(*app, "--peer-timeout", o.peer_timeout, "seconds to wait for peer processes");
   cli::number(*app, "--duration", o.duration, "free-running: seconds to run");

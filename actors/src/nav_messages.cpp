@@ -3,7 +3,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "feudalnav/framework/idl_schema.hpp"
+
+extern const char feudalnav_nav_idl_text[];  // generated from idl/nav.idl
+
 namespace fn {
+
+// The schema that MCAP files and Foxglove clients read these types with.
+[[maybe_unused]] static const bool kNavIdlRegistered = register_idl_text("nav.idl", feudalnav_nav_idl_text);
 
 static const char* kActionNames[] = {"stop", "move_forward", "turn_left", "turn_right"};
 

@@ -86,7 +86,8 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   po.profile = options_.profile;
   po.taps = options_.taps;
   po.peer_timeout = options_.peer_timeout;
-  po.recorder = shared_->recorder.get();
+  if (shared_->recorder) po.observers.push_back(shared_->recorder.get());
+  for (const auto& o : options_.observers) po.observers.push_back(o.get());
   if (!options_.replay_actors.empty()) {
     if (options_.replay_path.empty()) throw std::runtime_error("replacing actors needs a recording to replay");
     for (const auto& a : options_.replay_actors)

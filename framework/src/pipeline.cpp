@@ -12,7 +12,7 @@
 #include "feudalnav/framework/cdr.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/messages.hpp"
-#include "feudalnav/framework/recorder.hpp"
+#include "feudalnav/framework/channel_observer.hpp"
 #include "feudalnav/framework/registry.hpp"
 #include "feudalnav/framework/run_agreement.hpp"
 
@@ -308,7 +308,7 @@ struct Pipeline::Impl {
             auto it = digests.find(channel);
             digests[channel] = fnv1a(bytes.data(), bytes.size(), it == digests.end() ? 1469598103934665603ull : it->second);
           }
-          if (options.recorder) options.recorder->write(channel, *type, m.get());
+          for (ChannelObserver* o : options.observers) o->on_message(index, channel, *type, m);
         });
         if (options.taps && dds) {
           QosSpec q;

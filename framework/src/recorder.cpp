@@ -1,11 +1,19 @@
 #include "feudalnav/framework/recorder.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <filesystem>
 #include <iterator>
 #include <stdexcept>
 
 #include "feudalnav/framework/cdr.hpp"
+#include "feudalnav/framework/idl_schema.hpp"
+#include "feudalnav/framework/mcap_reader.hpp"
+#include "feudalnav/framework/mcap_writer.hpp"
+#include "mcap_records.hpp"
 
 namespace fn {
 
@@ -14,30 +22,43 @@ const char kMagic[] = "FNREC1\n";
 /// Largest recording read_recording accepts (it is read into memory whole).
 constexpr std::uintmax_t kMaxRecordingBytes = std::uintmax_t(4) << 30;
 
-void put_u32(std::ofstream& o, std::uint32_t v) {
-  const unsigned char b[4] = {static_cast<unsigned char>(v), static_cast<unsigned char>(v >> 8),
-                              static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 24)};
-  o.write(reinterpret_cast<const char*>(b), 4);
-}
 }  // namespace
 
-Recorder::Recorder(const std::string& path) : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
-  if (!out_) throw std::runtime_error("cannot write recording " + path);
-  out_.write(kMagic, sizeof kMagic - 1);
+Recorder::Recorder(const std::string& path) : path_(path), mcap_(std::make_unique<McapWriter>(path)) {}
+
+Recorder::~Recorder() {
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "feudalnav: %s\n", e.what());
+  }
 }
 
 void Recorder::write(const std::string& channel, const MessageType& type, const void* message) {
-  const std::vector<std::uint8_t> bytes = to_cdr(type, message);
+  std::vector<std::uint8_t> bytes(mcap::kCdrHeader, mcap::kCdrHeader + 4);
+  const std::vector<std::uint8_t> body = to_cdr(type, message);
+  bytes.insert(bytes.end(), body.begin(), body.end());
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  const auto ns = std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count());
   std::lock_guard<std::mutex> lock(mutex_);
-  put_u32(out_, std::uint32_t(channel.size()));
-  out_.write(channel.data(), std::streamsize(channel.size()));
-  put_u32(out_, std::uint32_t(type.name.size()));
-  out_.write(type.name.data(), std::streamsize(type.name.size()));
-  put_u32(out_, std::uint32_t(bytes.size()));
-  out_.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  out_.flush();
-  if (!out_) throw std::runtime_error("write error on recording " + path_);
+  auto ch = channels_.find(channel);
+  if (ch == channels_.end()) {
+    auto sc = schemas_.find(type.name);
+    if (sc == schemas_.end()) sc = schemas_.emplace(type.name, mcap_->add_schema(type.name, "omgidl", idl_schema_text())).first;
+    ch = channels_.emplace(channel, mcap_->add_channel(sc->second, channel, "cdr")).first;
+  }
+  mcap_->write(ch->second, ns, ns, bytes.data(), bytes.size());
   ++records_;
+}
+
+void Recorder::on_message(std::uint32_t, const std::string& channel, const MessageType& type,
+                          const std::shared_ptr<const void>& message) {
+  write(channel, type, message.get());
+}
+
+void Recorder::close() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  mcap_->close();
 }
 
 std::uint64_t Recorder::records() const {
@@ -45,7 +66,34 @@ std::uint64_t Recorder::records() const {
   return records_;
 }
 
+namespace {
+std::vector<RecordedMessage> read_mcap_recording(const std::string& path) {
+  std::vector<RecordedMessage> out;
+  read_mcap(path, [&](const McapMessageView& m) {
+    auto fail = [&](const std::string& why) {
+      throw std::runtime_error(path + ": message " + std::to_string(m.sequence) + " on '" + m.topic + "': " + why);
+    };
+    if (m.message_encoding != "cdr") fail("message encoding '" + m.message_encoding + "' (a recording holds cdr)");
+    RecordedMessage r;
+    r.channel = m.topic;
+    r.type = find_message_type(m.schema_name);
+    if (!r.type) fail("unknown message type '" + m.schema_name + "'");
+    if (m.size < 4 || !std::equal(m.data, m.data + 2, mcap::kCdrHeader))
+      fail("not XCDR2 little-endian (encapsulation header)");
+    try {
+      r.message = from_cdr(*r.type, m.data + 4, m.size - 4);
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
+    out.push_back(std::move(r));
+  });
+  return out;
+}
+}  // namespace
+
 std::vector<RecordedMessage> read_recording(const std::string& path) {
+  if (is_mcap_file(path)) return read_mcap_recording(path);
+  // The FNREC1 format of earlier versions.
   // A device or FIFO would be read for ever; the whole file is read into memory.
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);

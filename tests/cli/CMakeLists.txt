@@ -20,6 +20,12 @@ if(FEUDALNAV_BUILD_SIM)
   endforeach()
 endif()
 
+# Watching runs: MCAP read by an independent reader (node; skipped without it).
+if(FEUDALNAV_BUILD_SIM)
+  add_test(NAME cli.mcap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mcap.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.mcap PROPERTIES LABELS cli TIMEOUT 180 SKIP_RETURN_CODE 77)
+endif()
+
 # The learning commands: teleop in a window on a virtual display; the chain on a tiny dataset.
 if(FEUDALNAV_BUILD_SIM)
   add_test(NAME cli.teleop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/teleop.sh $<TARGET_FILE:feudalnav>)

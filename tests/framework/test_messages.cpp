@@ -5,12 +5,15 @@
 #include <cstring>
 #include <unistd.h>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "feudalnav/framework/cdr.hpp"
 #include "feudalnav/framework/dds_transport.hpp"
 #include "feudalnav/framework/messages.hpp"
 #include "feudalnav/framework/recorder.hpp"
+#include "feudalnav/framework/mcap_reader.hpp"
+#include "feudalnav/framework/mcap_writer.hpp"
 
 namespace {
 
@@ -103,8 +106,22 @@ TEST(Messages, DdsRoundTripAndHostileSampleRejected) {
   EXPECT_NE(got[1].why.find("4096x4096x3"), std::string::npos) << got[1].why;
 }
 
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string read_error(const std::string& path) {
+  try {
+    fn::read_recording(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(Recording, RoundTripAndTruncation) {
-  const std::string path = ::testing::TempDir() + "/rec_" + std::to_string(::getpid()) + ".fnrec";
+  const std::string path = ::testing::TempDir() + "/rec_" + std::to_string(::getpid()) + ".mcap";
   {
     fn::Recorder rec(path);
     auto img = test_image();
@@ -114,22 +131,83 @@ TEST(Recording, RoundTripAndTruncation) {
     rec.write("a.count", fn::message_type<fn_Scalar>(), s.get());
     EXPECT_EQ(rec.records(), 2u);
   }
+  EXPECT_TRUE(fn::is_mcap_file(path));
   const auto all = fn::read_recording(path);
   ASSERT_EQ(all.size(), 2u);
   EXPECT_EQ(all[0].channel, "cam.frame");
   EXPECT_EQ(static_cast<const fn_Image*>(all[0].message.get())->stamp.tick, 34u);
   EXPECT_DOUBLE_EQ(static_cast<const fn_Scalar*>(all[1].message.get())->value, 2.5);
-  // Cut the file in the middle of the last record.
-  std::ifstream in(path, std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << data.substr(0, data.size() - 3);
-  try {
-    fn::read_recording(path);
-    FAIL() << "truncated recording accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  const std::string data = slurp(path);
+  // Cut in the middle of a record: refused, naming the file and the offset.
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << data.substr(0, data.size() / 2);
+  std::string why = read_error(path);
+  EXPECT_NE(why.find(path), std::string::npos) << why;
+  EXPECT_NE(why.find("ends in the middle of the record at byte"), std::string::npos) << why;
+  // A flipped byte inside the compressed chunk: refused, never a wrong message.
+  std::string corrupt = data;
+  const std::size_t zstd = corrupt.find("zstd");  // the chunk's compression, then its u64 length and the frame
+  ASSERT_NE(zstd, std::string::npos);
+  corrupt[zstd + 4 + 8 + 12] ^= 0x5a;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << corrupt;
+  why = read_error(path);
+  EXPECT_NE(why.find(path), std::string::npos) << why;
+  EXPECT_TRUE(why.find("CRC") != std::string::npos || why.find("decompress") != std::string::npos ||
+              why.find("cut short") != std::string::npos || why.find("runs past") != std::string::npos)
+      << why;
+  std::remove(path.c_str());
+}
+
+// A writer killed mid-run: every whole chunk before the cut is still there.
+TEST(Recording, AFileWithoutItsFooterKeepsItsWholeChunks) {
+  const std::string path = ::testing::TempDir() + "/killed_" + std::to_string(::getpid()) + ".mcap";
+  std::size_t first_chunk_end = 0;
+  {
+    fn::McapWriterOptions o;
+    o.chunk_bytes = 1;  // a chunk per message
+    fn::McapWriter w(path, o);
+    const auto sc = w.add_schema("fn::Scalar", "omgidl", "module fn { struct Stamp { uint64 episode; uint32 tick; }; };");
+    const auto ch = w.add_channel(sc, "a.count", "cdr");
+    const std::uint8_t payload[4] = {1, 2, 3, 4};
+    w.write(ch, 10, 10, payload, 4);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    first_chunk_end = std::size_t(in.tellg());
+    w.write(ch, 20, 20, payload, 4);
+    w.write(ch, 30, 30, payload, 4);
   }
+  const std::string data = slurp(path);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << data.substr(0, first_chunk_end);
+  std::vector<std::uint64_t> times;
+  const fn::McapReadSummary s =
+      fn::read_mcap(path, [&](const fn::McapMessageView& m) { times.push_back(m.log_time); }, true);
+  EXPECT_FALSE(s.complete);
+  EXPECT_NE(s.truncation.find("without its footer"), std::string::npos) << s.truncation;
+  EXPECT_EQ(times, std::vector<std::uint64_t>{10});
+  // Strict reading (what --replay does) refuses it and says why.
+  try {
+    fn::read_mcap(path, [](const fn::McapMessageView&) {});
+    FAIL() << "a file without its footer was read as whole";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": ends at byte"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+// Recordings made before MCAP (FNREC1) still read; only MCAP is written.
+TEST(Recording, TheOlderFormatStillReads) {
+  const std::string path = ::testing::TempDir() + "/old_" + std::to_string(::getpid()) + ".fnrec";
+  auto img = test_image();
+  const std::vector<std::uint8_t> cdr = fn::to_cdr(fn::message_type<fn_Image>(), img.get());
+  auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const std::string channel = "cam.frame", type = "fn::Image";
+  std::ofstream(path, std::ios::binary) << "FNREC1\n"
+                                        << u32(std::uint32_t(channel.size())) << channel
+                                        << u32(std::uint32_t(type.size())) << type
+                                        << u32(std::uint32_t(cdr.size()))
+                                        << std::string(cdr.begin(), cdr.end());
+  const auto all = fn::read_recording(path);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(all[0].channel, "cam.frame");
+  EXPECT_EQ(static_cast<const fn_Image*>(all[0].message.get())->stamp.tick, 34u);
   std::remove(path.c_str());
 }
 
@@ -150,7 +228,7 @@ TEST(Recording, ADeviceIsNotARecording) {
 namespace {
 
 TEST(Replay, ARecordedActorReplaysIntoTheGraphWithTheSameResults) {
-  const std::string path = ::testing::TempDir() + "/replay_" + std::to_string(::getpid()) + ".fnrec";
+  const std::string path = ::testing::TempDir() + "/replay_" + std::to_string(::getpid()) + ".mcap";
   auto g = fn::parse_graph(R"(
 name: rec
 max_ticks: 30

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "feudalnav/framework/channel_observer.hpp"
 #include "feudalnav/framework/graph.hpp"
 #include "feudalnav/framework/pipeline.hpp"
 #include "feudalnav/framework/resources.hpp"
@@ -33,7 +34,10 @@ struct ExecutorOptions {
   /// graph's `security:`, if any. This process uses the identity of its group.
   std::string security_dir;
   std::chrono::milliseconds peer_timeout{30000};
-  std::string record_path;  ///< record every channel to this file when set
+  std::string record_path;  ///< record every channel to this MCAP file when set
+  /// Watch every channel of this process's actors (channel_observer.hpp):
+  /// live views, the monitor page. Shared with the caller, who keeps it.
+  std::vector<std::shared_ptr<ChannelObserver>> observers;
   std::string replay_path;  ///< recording to replay ...
   std::vector<std::string> replay_actors;  ///< ... in place of these actors
   /// Settings of the caller that change results (e.g. the seed), compared

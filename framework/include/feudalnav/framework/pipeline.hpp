@@ -28,7 +28,7 @@ namespace fn {
 
 class DdsContext;
 class RunAgreement;
-class Recorder;
+class ChannelObserver;
 
 /// The outcome of one episode.
 struct EpisodeResult {
@@ -58,7 +58,8 @@ struct PipelineOptions {
   bool profile = false;
   bool taps = false;                 ///< publish outputs on tap topics when a tap listens
   std::chrono::milliseconds peer_timeout{30000};
-  Recorder* recorder = nullptr;      ///< records every local output when set
+  /// See every local output (recordings, live views); never change results.
+  std::vector<ChannelObserver*> observers;
   ReplaySpec replay;                 ///< actors replaced by a recording (none by default)
 };
 
