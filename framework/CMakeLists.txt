@@ -24,6 +24,11 @@ feudalnav_embed_text(FEUDALNAV_FRAMEWORK_IDL_TEXT feudalnav_framework_idl_text $
 # MCAP chunks are zstd-compressed and CRC-32 checked (zlib's crc32).
 find_library(FEUDALNAV_ZSTD_LIBRARY zstd REQUIRED)
 find_package(ZLIB REQUIRED)
+# The Foxglove server and the monitor page (web_server.cpp): header-only
+# websocketpp on standalone asio; nlohmann_json for the protocol's messages.
+find_package(nlohmann_json REQUIRED)
+find_path(FEUDALNAV_WEBSOCKETPP_INCLUDE websocketpp/server.hpp REQUIRED)
+find_path(FEUDALNAV_ASIO_INCLUDE asio.hpp REQUIRED)
 file(GLOB FEUDALNAV_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(feudalnav_framework ${FEUDALNAV_FRAMEWORK_SOURCES} ${FEUDALNAV_IDL_SOURCES} ${FEUDALNAV_FRAMEWORK_IDL_TEXT})
 add_library(feudalnav::framework ALIAS feudalnav_framework)
@@ -34,7 +39,7 @@ target_include_directories(feudalnav_framework PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(feudalnav_framework
   PUBLIC CycloneDDS::ddsc Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE yaml-cpp ${FEUDALNAV_ZSTD_LIBRARY} ZLIB::ZLIB)
+  PRIVATE yaml-cpp ${FEUDALNAV_ZSTD_LIBRARY} ZLIB::ZLIB nlohmann_json::nlohmann_json)
 
 # Export so that another project can find_package(feudalnav) and link
 # feudalnav::framework (see docs/FRAMEWORK.md).

@@ -52,14 +52,20 @@ const EpisodeDrawer::Scene& EpisodeDrawer::scene(const std::string& scene_id) {
   return *s;
 }
 
-void EpisodeDrawer::map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png) {
+sim::Image8 EpisodeDrawer::map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory) {
   sim::TopDownOverlay ov;
   ov.has_start = ov.has_goal = true;
   ov.start = episode.start_position;
   ov.start_yaw = sim::quaternion_to_yaw(episode.start_rotation);
   ov.goal = episode.goal_position;
-  for (const auto& p : poses) ov.trajectory.push_back(p.position);
-  sim::write_png(png, sim::draw_topdown_map(scene(episode.scene_id).grids->at(episode.start_position.y()), ov, pixels_per_meter_));
+  ov.trajectory = trajectory;
+  return sim::draw_topdown_map(scene(episode.scene_id).grids->at(episode.start_position.y()), ov, pixels_per_meter_);
+}
+
+void EpisodeDrawer::map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png) {
+  std::vector<Eigen::Vector3f> trajectory;
+  for (const auto& p : poses) trajectory.push_back(p.position);
+  sim::write_png(png, map_image(episode, trajectory));
 }
 
 void EpisodeDrawer::video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/image.hpp"
 #include "feudalnav/sim/renderer.hpp"
 
 namespace fn::tools {
@@ -22,6 +23,8 @@ class EpisodeDrawer {
   ~EpisodeDrawer();
   /// The top-down map of `episode` with the poses as its trajectory (PNG).
   void map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png);
+  /// The same map as an image, with a trajectory of positions (the monitor page).
+  sim::Image8 map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory);
   /// The episode's MP4: each pose's view beside the map so far.
   void video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4);
 

@@ -11,6 +11,11 @@
 #include "cli.hpp"
 #include "command.hpp"
 #include "graph_override.hpp"
+#include "live_endpoint.hpp"
+#ifdef FEUDALNAV_WITH_SIM
+#include "monitor_page.hpp"
+#include "monitor_views.hpp"
+#endif
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/free_runner.hpp"
 
@@ -24,6 +29,7 @@ struct RunOptions {
   double peer_timeout = 30, duration = 5;
   std::vector<std::string> sets;
   bool digest = false, tap = false, quiet = false, profile = false;
+  std::string foxglove, monitor;  ///< [HOST:]PORT to serve a live view on
 };
 
 /// Deployed runs move frames of megabytes over UDP: with the kernel's default
@@ -120,6 +126,14 @@ int run_run(const std::vector<std::string>& argv) {
   cli::sets(*app, o.sets);
   app->add_flag("--digest", o.digest, "add per-channel digests of all messages (bit-identity checks)");
   app->add_flag("--profile", o.profile, "report each actor's CPU seconds per episode (cpu_seconds.<actor>) and the episode's");
+  app->add_option("--foxglove", o.foxglove,
+                  "serve the run live to Foxglove (WebSocket protocol) on [HOST:]PORT; HOST defaults to localhost")
+      ->type_name("[HOST:]PORT");
+#ifdef FEUDALNAV_WITH_SIM
+  app->add_option("--monitor", o.monitor,
+                  "serve the monitor page (observation, waypoint, goal, map, top-down, success) on [HOST:]PORT")
+      ->type_name("[HOST:]PORT");
+#endif
   app->add_flag("--tap", o.tap, "publish every channel for `feudalnav tap` (written only while a tap listens)");
   cli::quiet(*app, o.quiet);
   return cli::run("run", *app, argv, [&] {
@@ -162,6 +176,29 @@ int run_run(const std::vector<std::string>& argv) {
     eo.peer_timeout = std::chrono::milliseconds(int(o.peer_timeout * 1000));
     const std::vector<EpisodeInfo> episodes = episodes_from(o);
     if (!eo.group.empty()) warn_small_socket_buffers();
+    // Live views: observers of the run that never change it.
+    std::shared_ptr<FoxgloveServer> foxglove;
+    const int pipelines = Executor::planned_pipelines(eo);
+    if (!o.foxglove.empty()) {
+      const WebServerOptions wo = parse_endpoint(o.foxglove, "--foxglove");
+      foxglove = std::make_shared<FoxgloveServer>(wo, g.name, graph_channels(g, eo.group), pipelines);
+      announce_server("foxglove", wo, foxglove->url());
+      eo.observers.push_back(foxglove);
+    }
+#ifdef FEUDALNAV_WITH_SIM
+    std::shared_ptr<LiveViews> views;
+    std::unique_ptr<MonitorPage> monitor;
+    if (!o.monitor.empty() || foxglove) {
+      views = std::make_shared<LiveViews>(g, pipelines, episodes.size(), LiveViews::Keying::kPipeline);
+      eo.observers.push_back(views);
+      if (foxglove) connect_views_to_foxglove(*views, *foxglove, pipelines);
+      if (!o.monitor.empty()) {
+        const WebServerOptions wo = parse_endpoint(o.monitor, "--monitor");
+        monitor = std::make_unique<MonitorPage>(wo, *views, g.name);
+        announce_server("monitor", wo, monitor->url());
+      }
+    }
+#endif
     Executor ex(g, eo);
     std::ofstream out(o.out, std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write results file " + o.out);
@@ -190,6 +227,9 @@ int run_run(const std::vector<std::string>& argv) {
       std::cerr << "ignored " << n << " DDS sample(s) on " << channel
                 << " written by a participant that is not the run's process for that channel (an outside writer)\n";
     std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
+    if (foxglove)
+      std::cerr << "foxglove: " << foxglove->sent() << " messages sent, " << foxglove->dropped()
+                << " dropped (clients too slow)\n";
     if (!ex.aborted().empty()) {
       std::cerr << "run aborted: " << ex.aborted() << std::endl;
       out.close();

@@ -10,7 +10,8 @@ PACKAGES=(
   libeigen3-dev libopencv-dev
   cyclonedds-dev cyclonedds-tools          # libddsc, idlc, ddsperf
   libembree-dev libassimp-dev
-  libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev
+  libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev libzstd-dev   # zstd + CRC-32: MCAP recordings
+  libwebsocketpp-dev libasio-dev           # the Foxglove WebSocket server and the monitor page
   libtorch-dev libopenblas0-pthread      # libtorch on OpenBLAS, not the reference BLAS
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   graphviz iproute2
@@ -18,6 +19,7 @@ PACKAGES=(
   libcli11-dev gnuplot-nox                 # command line (tools/cli.hpp); bench charts
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
+  nodejs chromium                          # independent clients in tests (tests/js/): MCAP, Foxglove, the page
 )
 
 SUDO=""
@@ -30,6 +32,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
   $SUDO apt-get update -q
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# The tests' independent readers and clients (tests/js/package-lock.json),
+# from the npm registry. Without them those tests skip, saying so.
+if ! command -v npm > /dev/null; then
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends npm || true
+fi
+if command -v npm > /dev/null && [ ! -d tests/js/node_modules/@mcap/core ]; then
+  npm ci --prefix tests/js --no-audit --no-fund || echo "setup: npm ci failed; the tests that need node will skip"
 fi
 
 BUILD_DIR=${BUILD_DIR:-build}

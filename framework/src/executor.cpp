@@ -37,6 +37,11 @@ struct Executor::Shared {
   std::unique_ptr<CoreGate> gate;  ///< in-process runs: the pipelines share the cores through it
 };
 
+int Executor::planned_pipelines(const ExecutorOptions& o) {
+  if (o.pipelines > 0) return o.pipelines;
+  return o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
     : graph_(graph), options_(std::move(options)), shared_(std::make_unique<Shared>()) {
   validate_graph(graph_);
@@ -52,7 +57,7 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
   }
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   threads_ = options_.threads > 0 ? options_.threads : cores;
-  int k = options_.pipelines > 0 ? options_.pipelines : threads_;
+  int k = planned_pipelines(options_);
   // Deployed runs give each pipeline its own thread: a pipeline may wait on
   // its peer pipeline in another process, and must not hold up the others.
   if (!options_.group.empty()) threads_ = k;

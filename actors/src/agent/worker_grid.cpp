@@ -3,8 +3,8 @@
 namespace fn::agent {
 
 int grid_choice(float x, float y, int width, int height) {
-  const bool top = y < 0.8f * float(height);
-  const int column = x < 0.4f * float(width) ? 0 : x < 0.6f * float(width) ? 1 : 2;
+  const bool top = y < kGridBottomLine * float(height);
+  const int column = x < kGridLeftLine * float(width) ? 0 : x < kGridRightLine * float(width) ? 1 : 2;
   if (top) return column;
   return column == 0 ? 3 : column == 2 ? 4 : -1;
 }

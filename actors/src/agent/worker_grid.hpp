@@ -12,6 +12,10 @@
 
 namespace fn::agent {
 
+/// The grid's lines, as fractions of the observation's width and height
+/// (also drawn by the monitor page).
+constexpr float kGridLeftLine = 0.4f, kGridRightLine = 0.6f, kGridBottomLine = 0.8f;
+
 /// Action codes of fn::Action.
 enum ActionCode : std::uint8_t { kStop = 0, kForward = 1, kTurnLeft = 2, kTurnRight = 3 };
 

@@ -63,6 +63,9 @@ class Executor {
   std::vector<EpisodeResult> run(const std::vector<EpisodeInfo>& episodes,
                                  const std::function<void(const EpisodeResult&)>& on_result = {});
   const std::string& aborted() const { return aborted_; }
+  /// How many pipelines an executor with these options will run (before it
+  /// exists: observers that lay out per-pipeline views need it).
+  static int planned_pipelines(const ExecutorOptions& options);
   Resources& resources() { return resources_; }
   int threads() const { return threads_; }
   int pipelines() const { return int(pipelines_.size()); }

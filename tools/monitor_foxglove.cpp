@@ -1,0 +1,27 @@
+// The monitor's drawn views on a Foxglove connection (monitor_views.hpp).
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "monitor_views.hpp"
+
+namespace fn::tools {
+
+void connect_views_to_foxglove(LiveViews& views, FoxgloveServer& foxglove, int panes) {
+  auto ids = std::make_shared<std::vector<std::vector<std::uint32_t>>>(std::size_t(panes));
+  for (int p = 0; p < panes; ++p)
+    for (const std::string& v : LiveViews::view_names())
+      (*ids)[std::size_t(p)].push_back(foxglove.add_channel("/p" + std::to_string(p) + "/views/" + v,
+                                                             "foxglove::CompressedImage", foxglove_image_idl()));
+  views.add_view_listener([&foxglove, ids](int pane, int view, std::uint64_t, const std::string& jpeg) {
+    if (pane < 0 || std::size_t(pane) >= ids->size()) return;
+    const std::uint32_t id = (*ids)[std::size_t(pane)][std::size_t(view)];
+    if (!foxglove.subscribed(id)) return;
+    const auto ns = std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                      std::chrono::system_clock::now().time_since_epoch())
+                                      .count());
+    foxglove.publish(id, ns, foxglove_compressed_image(ns, LiveViews::view_names()[std::size_t(view)], "jpeg", jpeg));
+  });
+}
+
+}  // namespace fn::tools
