@@ -24,6 +24,8 @@ endif()
 if(FEUDALNAV_BUILD_SIM)
   add_test(NAME cli.mcap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mcap.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.mcap PROPERTIES LABELS cli TIMEOUT 180 SKIP_RETURN_CODE 77)
+  add_test(NAME cli.live_views COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_views.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.live_views PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 # The learning commands: teleop in a window on a virtual display; the chain on a tiny dataset.
