@@ -16,7 +16,7 @@ namespace fn {
 
 namespace {
 constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;  // read into memory whole
-constexpr std::uint64_t kMaxChunkBytes = std::uint64_t(1) << 30;   // our writer makes ~4 MB
+constexpr std::uint64_t kMaxChunkBytes = std::uint64_t(256) << 20;  // our writer makes ~4 MB
 
 struct Schema {
   std::string name, encoding;
@@ -147,10 +147,12 @@ class Reader {
     const std::string compression = c.str();
     const auto stored = c.u<std::uint64_t>();
     const std::uint8_t* bytes = c.take(stored);
-    if (size > kMaxChunkBytes) c.fail("chunk of " + std::to_string(size) + " bytes (more than 1 GiB)");
+    if (size > kMaxChunkBytes) c.fail("chunk of " + std::to_string(size) + " bytes (more than 256 MiB)");
     std::vector<std::uint8_t> plain;
     const std::uint8_t* records_p = bytes;
     if (compression == "zstd") {
+      // The frame must say the size the chunk claims before anything is allocated for it.
+      if (ZSTD_getFrameContentSize(bytes, stored) != size) c.fail("chunk whose zstd frame disagrees with its size");
       plain.resize(size);
       const std::size_t got = ZSTD_decompress(plain.data(), plain.size(), bytes, stored);
       if (ZSTD_isError(got) || got != size) c.fail("chunk does not decompress to its stated size");

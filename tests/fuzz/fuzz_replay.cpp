@@ -1,4 +1,4 @@
-// libFuzzer target: the recording reader that replay loads (record files,
+// libFuzzer target: the recording reader that replay loads (MCAP, and the older
 // FNREC1), indexing included.
 #include <cstdint>
 #include <stdexcept>
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = fn::fuzz::write_scratch("recording.fnrec", data, size);
+  const std::string path = fn::fuzz::write_scratch("recording.mcap", data, size);
   try {
     (void)fn::ReplayIndex::load(path);
   } catch (const std::runtime_error&) {

@@ -35,13 +35,13 @@ printf '\x02mtllib quad.mtl\no floor\nv 0 0 0\nv 2 0 0\nv 0 0 2\nusemtl wood\nf 
 
 # Recordings: an example graph (images) and a short FeudalNav episode at a small
 # resolution (every navigation message type), on the bundled weights.
-"$FN" run graphs/examples/camera_split.yaml --episodes 1 --set camera.width=16 --set camera.height=12 --set camera.end_at=6 --record "$T/camera.fnrec" --out "$T/camera.jsonl" --quiet 2> /dev/null
-"$FN" run graphs/feudalnav.yaml --episodes 1 --record "$T/agent.fnrec" --out "$T/agent.jsonl" --quiet \
+"$FN" run graphs/examples/camera_split.yaml --episodes 1 --set camera.width=16 --set camera.height=12 --set camera.end_at=6 --record "$T/camera.mcap" --out "$T/camera.jsonl" --quiet 2> /dev/null
+"$FN" run graphs/feudalnav.yaml --episodes 1 --record "$T/agent.mcap" --out "$T/agent.jsonl" --quiet \
   --set sim.episodes="$T/eps" --set sim.width=32 --set sim.height=24 --set sim.max_actions=6 2> /dev/null
 for r in camera agent; do
-  "$FB/tests/fuzz/fuzz_seed_samples" "$T/$r.fnrec" "$OUT/sample" > /dev/null
+  "$FB/tests/fuzz/fuzz_seed_samples" "$T/$r.mcap" "$OUT/sample" > /dev/null
 done
-cp "$T/camera.fnrec" "$OUT/replay/camera.fnrec"
-"$FN" run graphs/examples/counter_chain.yaml --episodes 2 --record "$OUT/replay/counter.fnrec" --out "$T/c.jsonl" --quiet 2> /dev/null
-cp "$T/agent.fnrec" "$OUT/replay/agent.fnrec"
+cp "$T/camera.mcap" "$OUT/replay/camera.mcap"
+"$FN" run graphs/examples/counter_chain.yaml --episodes 2 --record "$OUT/replay/counter.mcap" --out "$T/c.jsonl" --quiet 2> /dev/null
+cp "$T/agent.mcap" "$OUT/replay/agent.mcap"
 for d in "$OUT"/*/; do echo "corpus: $(ls "$d" | wc -l) seeds in $d ($(du -sh "$d" | cut -f1))"; done

@@ -19,7 +19,7 @@ const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
 const client = new FoxgloveClient({ ws });
 const bySub = new Map();  // subscription -> {topic, reader, schema}
 const topics = {};
-let serverName = null, advertised = 0;
+let serverName = null, advertised = 0, firstAt = null, lastAt = null;
 const errors = [];
 
 function summary(schema, m) {
@@ -37,7 +37,8 @@ function summary(schema, m) {
 }
 
 function finish() {
-  console.log(JSON.stringify({ server: serverName, advertised, topics, errors }));
+  const seconds = firstAt === null ? 0 : (lastAt - firstAt) / 1000;
+  console.log(JSON.stringify({ server: serverName, advertised, seconds, topics, errors }));
   ws.close();
   process.exit(0);
 }
@@ -62,6 +63,8 @@ client.on("advertise", (channels) => {
 client.on("message", ({ subscriptionId, data }) => {
   const s = bySub.get(subscriptionId);
   if (!s) return;
+  lastAt = Date.now();
+  firstAt ??= lastAt;
   const m = s.reader.readMessage(new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
   const t = topics[s.topic];
   t.count++;
@@ -71,4 +74,5 @@ client.on("message", ({ subscriptionId, data }) => {
   if (all.length && all.every((x) => x.count >= Number(minPerTopic))) finish();
 });
 ws.on("close", () => finish());
+ws.on("error", (e) => { errors.push(String(e)); finish(); });
 setTimeout(finish, Number(seconds) * 1000);
