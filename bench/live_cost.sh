@@ -28,15 +28,22 @@ one() {  # VARIANT ROUND: prints "steps/s" (and for record, MB/1000 steps; for a
     record) extra=(--record "$T/rec.mcap") ;;
     foxglove|client) extra=(--foxglove 0) ;;
   esac
-  (cd "$ROOT" && "$F" "${run[@]}" "${extra[@]}" --out "$T/$v.jsonl" > /dev/null 2> "$T/$v.err") &
+  rm -f "$T/$v.err"
+  # CPU seconds of the whole process (all its threads: the run, compression, the servers, drawing).
+  (cd "$ROOT" && python3 -c "
+import resource, subprocess, sys
+rc = subprocess.call(sys.argv[2:], stdout=subprocess.DEVNULL, stderr=open(sys.argv[1], 'w'))
+u = resource.getrusage(resource.RUSAGE_CHILDREN)
+open(sys.argv[1] + '.cpu', 'w').write(f'{u.ru_utime + u.ru_stime:.2f}')
+sys.exit(rc)" "$T/$v.err" "$F" "${run[@]}" "${extra[@]}" --out "$T/$v.jsonl") &
   local pid=$! note=""
   if [ $v = client ]; then
     local ws=""
-    for _ in $(seq 300); do ws=$(grep -o "ws://127.0.0.1:[0-9]*" "$T/$v.err" || true); [ -n "$ws" ] && break; sleep 0.05; done
+    for _ in $(seq 300); do ws=$(grep -so "ws://127.0.0.1:[0-9]*" "$T/$v.err" || true); [ -n "$ws" ] && break; sleep 0.05; done
     node "$ROOT/tests/js/foxglove_check.mjs" "$ws" '/image$|/views/' 600 1000000000 > "$T/client.json"
     note=$(python3 -c "
 import json; d = json.load(open('$T/client.json')); n = sum(t['count'] for t in d['topics'].values())
-print(f'client: {n} frames on {len(d[\"topics\"])} channels, {n / max(d[\"seconds\"], 1e-9):.1f} frames/s, errors {d[\"errors\"]}')")
+print(f'client: {n} frames on {len(d[\"topics\"])} channels, {n / max(d[\"seconds\"], 1e-9):.1f} frames/s, {len(d[\"errors\"])} errors')")
   fi
   wait $pid
   local s; s=$(steps "$T/$v.jsonl")
@@ -44,7 +51,7 @@ print(f'client: {n} frames on {len(d[\"topics\"])} channels, {n / max(d[\"second
   if [ $v != plain ] && ! diff -q <(strip "$T/plain.jsonl") <(strip "$T/$v.jsonl") > /dev/null; then
     echo "$v gave different results from plain"; exit 1
   fi
-  python3 -c "print(f'$v round $r: $s steps in $(secs "$T/$v.err") s = {$s / $(secs "$T/$v.err"):.1f} steps/s  $note')"
+  echo "$v round $r: $s steps in $(secs "$T/$v.err") s = $(python3 -c "print(f'{$s / $(secs "$T/$v.err"):.1f} steps/s, {$(cat "$T/$v.err.cpu") / $s * 1000:.0f} CPU s per 1000 steps')")  $note"
 }
 
 for r in $(seq "$ROUNDS"); do
@@ -52,12 +59,17 @@ for r in $(seq "$ROUNDS"); do
 done
 python3 - "$T/all.txt" <<'PY'
 import re, sys, collections
-rates = collections.defaultdict(list)
+rates, cpus = collections.defaultdict(list), collections.defaultdict(list)
 for line in open(sys.argv[1]):
-    m = re.match(r"(\w+) round (\d+): .*= ([0-9.]+) steps/s", line)
-    if m: rates[m.group(1)].append((int(m.group(2)), float(m.group(3))))
-plain = dict(rates["plain"])
+    m = re.match(r"(\w+) round (\d+): .*= ([0-9.]+) steps/s, ([0-9.]+) CPU s", line)
+    if m:
+        rates[m.group(1)].append((int(m.group(2)), float(m.group(3))))
+        cpus[m.group(1)].append((int(m.group(2)), float(m.group(4))))
+plain, plain_cpu = dict(rates["plain"]), dict(cpus["plain"])
 for v, rs in rates.items():
-    ratios = [x / plain[r] for r, x in rs]
-    print(f"{v:9s} {min(x for _, x in rs):6.1f}-{max(x for _, x in rs):6.1f} steps/s   {min(ratios):.2f}-{max(ratios):.2f}x of plain (same round)")
+    ratios = sorted(x / plain[r] for r, x in rs)
+    cr = sorted(x / plain_cpu[r] for r, x in cpus[v])
+    print(f"{v:9s} {min(x for _, x in rs):6.1f}-{max(x for _, x in rs):6.1f} steps/s, "
+          f"{ratios[len(ratios) // 2]:.2f}x of plain (median; {ratios[0]:.2f}-{ratios[-1]:.2f}, same round); "
+          f"CPU {cr[len(cr) // 2]:.2f}x of plain (median; {cr[0]:.2f}-{cr[-1]:.2f})")
 PY

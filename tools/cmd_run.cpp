@@ -230,6 +230,10 @@ int run_run(const std::vector<std::string>& argv) {
     if (foxglove)
       std::cerr << "foxglove: " << foxglove->sent() << " messages sent, " << foxglove->dropped()
                 << " dropped (clients too slow)\n";
+#ifdef FEUDALNAV_WITH_SIM
+    if (monitor && monitor->dropped() > 0)
+      std::cerr << "monitor: " << monitor->dropped() << " view messages dropped (a page too slow to take them)\n";
+#endif
     if (!ex.aborted().empty()) {
       std::cerr << "run aborted: " << ex.aborted() << std::endl;
       out.close();

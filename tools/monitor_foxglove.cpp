@@ -13,15 +13,21 @@ void connect_views_to_foxglove(LiveViews& views, FoxgloveServer& foxglove, int p
     for (const std::string& v : LiveViews::view_names())
       (*ids)[std::size_t(p)].push_back(foxglove.add_channel("/p" + std::to_string(p) + "/views/" + v,
                                                              "foxglove::CompressedImage", foxglove_image_idl()));
-  views.add_view_listener([&foxglove, ids](int pane, int view, std::uint64_t, const std::string& jpeg) {
-    if (pane < 0 || std::size_t(pane) >= ids->size()) return;
-    const std::uint32_t id = (*ids)[std::size_t(pane)][std::size_t(view)];
-    if (!foxglove.subscribed(id)) return;
+  auto id_of = [ids](int pane, int view) -> std::uint32_t {
+    return pane < 0 || std::size_t(pane) >= ids->size() ? 0 : (*ids)[std::size_t(pane)][std::size_t(view)];
+  };
+  auto wanted = [&foxglove, id_of](int pane, int view) {
+    const std::uint32_t id = id_of(pane, view);
+    return id != 0 && foxglove.subscribed(id);
+  };
+  views.add_view_listener([&foxglove, id_of](int pane, int view, std::uint64_t, const std::string& jpeg) {
+    const std::uint32_t id = id_of(pane, view);
+    if (id == 0) return;
     const auto ns = std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                       std::chrono::system_clock::now().time_since_epoch())
                                       .count());
     foxglove.publish(id, ns, foxglove_compressed_image(ns, LiveViews::view_names()[std::size_t(view)], "jpeg", jpeg));
-  });
+  }, wanted);
 }
 
 }  // namespace fn::tools

@@ -69,6 +69,9 @@ MonitorPage::MonitorPage(WebServerOptions options, LiveViews& views, const std::
     if (!d->server) return;
     for (auto c : d->clients) d->server->send_binary(c, msg);
     d->latest[{pane, view}] = std::move(msg);
+  }, [](int, int) {
+    // Always drawn: a page that opens later gets the latest of each view at once.
+    return true;
   });
   views.add_status_listener([weak](const std::string& json) {
     auto d = weak.lock();

@@ -76,7 +76,7 @@ struct LiveViews::Impl {
   std::vector<Pane> panes;
   std::size_t finished = 0;
   double successes = 0, spl = 0;
-  std::vector<ViewListener> view_listeners;
+  std::vector<std::pair<ViewListener, ViewWanted>> view_listeners;
   std::vector<StatusListener> status_listeners;
   std::thread thread;
 
@@ -199,16 +199,27 @@ struct LiveViews::Impl {
     for (;;) {
       wake.wait_for(lock, period, [&] { return stopping; });
       const bool last = stopping;
-      // Take what changed; draw without the lock, so the run never waits on drawing.
-      std::vector<std::pair<int, Pane>> work;
-      for (std::size_t i = 0; i < panes.size(); ++i)
-        if (!panes[i].dirty.empty()) {
-          work.emplace_back(int(i), panes[i]);
-          panes[i].dirty.clear();
-        }
-      const std::string st = status();
-      const std::vector<ViewListener> on_view = view_listeners;
+      // Take what changed and someone wants; draw without the lock, so the
+      // run never waits on drawing. Views nobody wants stay marked, to be
+      // drawn when someone does (the goal comes once an episode).
+      const auto on_view = view_listeners;
       const std::vector<StatusListener> on_status = status_listeners;
+      auto wanted = [&](int pane, int view) {
+        for (const auto& l : on_view)
+          if (l.second(pane, view)) return true;
+        return false;
+      };
+      std::vector<std::pair<int, Pane>> work;
+      for (std::size_t i = 0; i < panes.size(); ++i) {
+        std::set<int> take;
+        for (int v : panes[i].dirty)
+          if (wanted(int(i), v)) take.insert(v);
+        if (take.empty()) continue;
+        work.emplace_back(int(i), panes[i]);
+        work.back().second.dirty = take;
+        for (int v : take) panes[i].dirty.erase(v);
+      }
+      const std::string st = status();
       lock.unlock();
       for (const auto& [i, pane] : work)
         for (int v : pane.dirty) {
@@ -220,7 +231,8 @@ struct LiveViews::Impl {
           }
           if (m.empty()) continue;
           const std::string bytes = jpeg(m);
-          for (const auto& l : on_view) l(i, v, pane.episode, bytes);
+          for (const auto& l : on_view)
+            if (l.second(i, v)) l.first(i, v, pane.episode, bytes);
         }
       for (const auto& l : on_status) l(st);
       lock.lock();
@@ -283,9 +295,9 @@ void LiveViews::on_message(std::uint32_t pipeline, const std::string& channel, c
   d.observe(pipeline, channel, message);
 }
 
-void LiveViews::add_view_listener(ViewListener listener) {
+void LiveViews::add_view_listener(ViewListener listener, ViewWanted wanted) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->view_listeners.push_back(std::move(listener));
+  impl_->view_listeners.emplace_back(std::move(listener), std::move(wanted));
 }
 
 void LiveViews::add_status_listener(StatusListener listener) {

@@ -47,8 +47,11 @@ class LiveViews : public ChannelObserver {
   using ViewListener = std::function<void(int pane, int view, std::uint64_t episode, const std::string& jpeg)>;
   /// Called on the views' thread after each round of drawing, with status_json().
   using StatusListener = std::function<void(const std::string& json)>;
+  /// Whether a listener wants a view of a pane now (someone watches it);
+  /// views nobody wants are not drawn.
+  using ViewWanted = std::function<bool(int pane, int view)>;
   /// Listeners are added before the run starts.
-  void add_view_listener(ViewListener listener);
+  void add_view_listener(ViewListener listener, ViewWanted wanted);
   void add_status_listener(StatusListener listener);
   /// Progress of every pane and the run's running scores, as one JSON object.
   std::string status_json() const;

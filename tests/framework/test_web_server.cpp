@@ -244,7 +244,7 @@ TEST(FoxgloveServer, AClientThatNeverReadsNeitherBlocksNorChangesTheRun) {
 name: fox
 max_ticks: 400
 actors:
-  camera:   {type: FrameSource, params: {width: 320, height: 240, channels: 3, end_at: 300}}
+  camera:   {type: FrameSource, params: {width: 160, height: 120, channels: 3, end_at: 200}}
   consumer: {type: FrameSink}
 connect:
   - camera.frame -> consumer.frame
@@ -258,7 +258,7 @@ connect:
     plain = ex.run(fn::make_episodes(2, 5));
   }
   fn::WebServerOptions wo;
-  wo.max_queued_bytes = 1 << 20;
+  wo.max_queued_bytes = 256 << 10;
   auto s = std::make_shared<fn::FoxgloveServer>(
       wo, "fox", std::vector<fn::FoxgloveSource>{{"camera.frame", &fn::message_type<fn_Image>()}}, 1);
   RawClient c(s->port());
@@ -267,7 +267,7 @@ connect:
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   o.observers.push_back(s);
   fn::Executor ex(g, o);
-  const auto watched = ex.run(fn::make_episodes(2, 5));  // 600 frames of 230 KB, twice: far over the 1 MB queue
+  const auto watched = ex.run(fn::make_episodes(2, 5));  // 400 frames of 58 KB, twice: far over the 256 KB queue
   ASSERT_EQ(watched.size(), plain.size());
   for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(watched[i].digests, plain[i].digests);
   EXPECT_GT(s->dropped(), 0u);
