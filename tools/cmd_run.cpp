@@ -191,7 +191,15 @@ int run_run(const std::vector<std::string>& argv) {
     if (!o.monitor.empty() || foxglove) {
       views = std::make_shared<LiveViews>(g, pipelines, episodes.size(), LiveViews::Keying::kPipeline);
       eo.observers.push_back(views);
-      if (foxglove) connect_views_to_foxglove(*views, *foxglove, pipelines);
+      if (foxglove) connect_views_to_foxglove(*views, foxglove, pipelines);
+      std::map<std::uint64_t, std::size_t> index;
+      for (const EpisodeInfo& e : episodes)
+        if (!e.spec.empty()) try {
+            index[e.id] = std::size_t(std::stoull(e.spec));
+          } catch (const std::exception&) {
+            // not an index: the simulator fails that episode, naming the spec
+          }
+      views->set_episode_index(std::move(index));
       if (!o.monitor.empty()) {
         const WebServerOptions wo = parse_endpoint(o.monitor, "--monitor");
         monitor = std::make_unique<MonitorPage>(wo, *views, g.name);
@@ -219,6 +227,9 @@ int run_run(const std::vector<std::string>& argv) {
                   << r.ticks << " ticks (" << r.end_reason << ")" << (r.error.empty() ? "" : ": " + r.error) << "\n";
     });
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+#ifdef FEUDALNAV_WITH_SIM
+    if (views) views->stop();  // its last views drawn, before the servers it feeds go
+#endif
     print_summary(all);
     for (const auto& [channel, n] : ex.ignored())
       std::cerr << "ignored " << n << " DDS sample(s) on " << channel

@@ -7,26 +7,26 @@
 
 namespace fn::tools {
 
-void connect_views_to_foxglove(LiveViews& views, FoxgloveServer& foxglove, int panes) {
+void connect_views_to_foxglove(LiveViews& views, std::shared_ptr<FoxgloveServer> foxglove, int panes) {
   auto ids = std::make_shared<std::vector<std::vector<std::uint32_t>>>(std::size_t(panes));
   for (int p = 0; p < panes; ++p)
     for (const std::string& v : LiveViews::view_names())
-      (*ids)[std::size_t(p)].push_back(foxglove.add_channel("/p" + std::to_string(p) + "/views/" + v,
+      (*ids)[std::size_t(p)].push_back(foxglove->add_channel("/p" + std::to_string(p) + "/views/" + v,
                                                              "foxglove::CompressedImage", foxglove_image_idl()));
   auto id_of = [ids](int pane, int view) -> std::uint32_t {
     return pane < 0 || std::size_t(pane) >= ids->size() ? 0 : (*ids)[std::size_t(pane)][std::size_t(view)];
   };
-  auto wanted = [&foxglove, id_of](int pane, int view) {
+  auto wanted = [foxglove, id_of](int pane, int view) {
     const std::uint32_t id = id_of(pane, view);
-    return id != 0 && foxglove.subscribed(id);
+    return id != 0 && foxglove->subscribed(id);
   };
-  views.add_view_listener([&foxglove, id_of](int pane, int view, std::uint64_t, const std::string& jpeg) {
+  views.add_view_listener([foxglove, id_of](int pane, int view, std::uint64_t, const std::string& jpeg) {
     const std::uint32_t id = id_of(pane, view);
     if (id == 0) return;
     const auto ns = std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                       std::chrono::system_clock::now().time_since_epoch())
                                       .count());
-    foxglove.publish(id, ns, foxglove_compressed_image(ns, LiveViews::view_names()[std::size_t(view)], "jpeg", jpeg));
+    foxglove->publish(id, ns, foxglove_compressed_image(ns, LiveViews::view_names()[std::size_t(view)], "jpeg", jpeg));
   }, wanted);
 }
 

@@ -47,8 +47,10 @@ MonitorPage::MonitorPage(WebServerOptions options, LiveViews& views, const std::
   };
   // The page only listens: a client that sends anything is not the page.
   auto refuse = [weak](WebServer::ConnectionId id, const std::string&) {
-    if (auto d = weak.lock())
+    if (auto d = weak.lock()) {
+      std::lock_guard<std::mutex> lock(d->mutex);
       if (d->server) d->server->close(id, "the monitor takes no messages");
+    }
   };
   h.on_text = refuse;
   h.on_binary = refuse;
@@ -89,6 +91,7 @@ MonitorPage::~MonitorPage() {
     std::lock_guard<std::mutex> lock(impl_->mutex);
     server = std::move(impl_->server);
   }
+  if (server) server->stop();  // outside the lock: its handlers take it
 }
 
 std::string MonitorPage::url() const { return impl_->server->url("http") + "/"; }

@@ -3,12 +3,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "agent/worker_grid.hpp"
 #include "bench_maps.hpp"
@@ -67,6 +68,7 @@ struct LiveViews::Impl {
   std::size_t total;
   std::string rgb_ch, goal_ch, truth_ch, map_ch, waypoint_ch;
   std::shared_ptr<const std::vector<sim::Episode>> episodes;
+  std::map<std::uint64_t, std::size_t> episode_index;  // id -> list index, for episodes given by spec
   std::string episodes_error;
   std::unique_ptr<EpisodeDrawer> drawer;  // the views' thread only
 
@@ -130,7 +132,8 @@ struct LiveViews::Impl {
         ++finished;
         const bool success = g.stopped && g.euclidean_to_goal <= kSuccessDistance;
         successes += success;
-        if (success) spl += g.shortest_length / std::max(g.path_length, g.shortest_length);
+        const double longest = std::max(g.path_length, g.shortest_length);
+        if (success && longest > 0) spl += g.shortest_length / longest;
       }
     }
   }
@@ -164,7 +167,10 @@ struct LiveViews::Impl {
       }
       case kTopDown: {
         if (!episodes || p.episode == kNoEpisode || episodes->empty()) return {};
-        const sim::Episode& e = (*episodes)[std::size_t(p.episode % episodes->size())];
+        std::size_t at = std::size_t(p.episode % episodes->size());
+        if (const auto it = episode_index.find(p.episode); it != episode_index.end()) at = it->second;
+        if (at >= episodes->size()) return {};
+        const sim::Episode& e = (*episodes)[at];
         const sim::Image8 img = drawer->map_image(e, p.trajectory);
         cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<unsigned char*>(img.rgb.data()));
         cv::Mat out;
@@ -176,20 +182,25 @@ struct LiveViews::Impl {
   }
 
   std::string status() const {
-    std::ostringstream o;
-    o << "{\"graph\":\"" << graph.name << "\",\"episodes\":" << total << ",\"finished\":" << finished
-      << ",\"success\":" << (finished ? successes / double(finished) : 0.0)
-      << ",\"spl\":" << (finished ? spl / double(finished) : 0.0) << ",\"panes\":[";
-    for (std::size_t i = 0; i < panes.size(); ++i) {
-      const Pane& p = panes[i];
-      o << (i ? "," : "") << "{\"episode\":" << (p.episode == kNoEpisode ? -1 : double(p.episode)) << ",\"tick\":" << p.tick;
-      if (p.has_truth)
-        o << ",\"actions\":" << p.truth.actions << ",\"geodesic\":" << p.truth.geodesic_to_goal
-          << ",\"path\":" << p.truth.path_length << ",\"finished\":" << (p.truth.finished ? "true" : "false");
-      o << "}";
+    // Non-finite numbers become null (JSON has no NaN): the page shows them as unknown.
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    nlohmann::json j = {{"graph", graph.name},
+                        {"episodes", total},
+                        {"finished", finished},
+                        {"success", num(finished ? successes / double(finished) : 0.0)},
+                        {"spl", num(finished ? spl / double(finished) : 0.0)},
+                        {"panes", nlohmann::json::array()}};
+    for (const Pane& p : panes) {
+      nlohmann::json q = {{"episode", p.episode == kNoEpisode ? -1.0 : double(p.episode)}, {"tick", p.tick}};
+      if (p.has_truth) {
+        q["actions"] = p.truth.actions;
+        q["geodesic"] = num(p.truth.geodesic_to_goal);
+        q["path"] = num(p.truth.path_length);
+        q["finished"] = bool(p.truth.finished);
+      }
+      j["panes"].push_back(q);
     }
-    o << "]}";
-    return o.str();
+    return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
 
   void loop() {
@@ -223,16 +234,15 @@ struct LiveViews::Impl {
       lock.unlock();
       for (const auto& [i, pane] : work)
         for (int v : pane.dirty) {
-          cv::Mat m;
           try {
-            m = draw(v, pane);
+            const cv::Mat m = draw(v, pane);
+            if (m.empty()) continue;
+            const std::string bytes = jpeg(m);
+            for (const auto& l : on_view)
+              if (l.second(i, v)) l.first(i, v, pane.episode, bytes);
           } catch (const std::exception&) {
-            continue;  // a scene that cannot be drawn leaves its view as it was
+            // A scene that cannot be drawn (or a listener that failed) leaves its view as it was.
           }
-          if (m.empty()) continue;
-          const std::string bytes = jpeg(m);
-          for (const auto& l : on_view)
-            if (l.second(i, v)) l.first(i, v, pane.episode, bytes);
         }
       for (const auto& l : on_status) l(st);
       lock.lock();
@@ -318,5 +328,10 @@ std::vector<std::string> LiveViews::channels() const {
 }
 
 int LiveViews::panes() const { return int(impl_->panes.size()); }
+
+void LiveViews::set_episode_index(std::map<std::uint64_t, std::size_t> index) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->episode_index = std::move(index);
+}
 
 }  // namespace fn::tools

@@ -14,6 +14,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -55,6 +56,10 @@ class LiveViews : public ChannelObserver {
   void add_status_listener(StatusListener listener);
   /// Progress of every pane and the run's running scores, as one JSON object.
   std::string status_json() const;
+  /// Episodes whose spec picks an entry of the episode list (`run
+  /// --episodes-file`): episode id -> list index. Others use id modulo the
+  /// list's size, as the simulator does.
+  void set_episode_index(std::map<std::uint64_t, std::size_t> index);
   /// The channels these views read ("actor.port"), for a monitor that taps them.
   std::vector<std::string> channels() const;
   int panes() const;
@@ -68,6 +73,7 @@ class LiveViews : public ChannelObserver {
 
 /// Offers the drawn views on a Foxglove connection too, as
 /// /pK/views/VIEW (foxglove::CompressedImage, JPEG), sent only while subscribed.
-void connect_views_to_foxglove(LiveViews& views, FoxgloveServer& foxglove, int panes);
+/// The views keep the server alive until their thread has stopped.
+void connect_views_to_foxglove(LiveViews& views, std::shared_ptr<FoxgloveServer> foxglove, int panes);
 
 }  // namespace fn::tools

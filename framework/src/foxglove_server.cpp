@@ -154,7 +154,9 @@ struct FoxgloveServer::Impl {
   }
 
   void status(WebServer::ConnectionId id, int level, const std::string& message) {
-    server->send_text(id, json{{"op", "status"}, {"level", level}, {"message", message}}.dump());
+    // Client text may be cut mid-character: replace what is not UTF-8 rather than throw.
+    server->send_text(id, json{{"op", "status"}, {"level", level}, {"message", message}}.dump(
+                              -1, ' ', false, json::error_handler_t::replace));
   }
 
   void client_error(WebServer::ConnectionId id, const std::string& message) {
@@ -169,20 +171,20 @@ struct FoxgloveServer::Impl {
   }
 
   void opened(WebServer::ConnectionId id) {
+    // serverInfo, then advertise, under the lock: a channel added meanwhile
+    // (add_channel) is advertised to this client after both, never before.
+    std::lock_guard<std::mutex> lock(mutex);
+    clients[id];
     json adv = {{"op", "advertise"}, {"channels", json::array()}};
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      clients[id];
-      for (const Channel& c : channels) adv["channels"].push_back(advertisement(c));
-    }
+    for (const Channel& c : channels) adv["channels"].push_back(advertisement(c));
     server->send_text(id, json{{"op", "serverInfo"},
                                {"name", name},
-                               {"capabilities", json::array({"time"})},
+                               {"capabilities", json::array()},
                                {"supportedEncodings", json::array({"cdr"})},
                                {"metadata", json::object()},
                                {"sessionId", std::to_string(now_ns())}}
-                              .dump());
-    server->send_text(id, adv.dump());
+                              .dump(-1, ' ', false, json::error_handler_t::replace));
+    server->send_text(id, adv.dump(-1, ' ', false, json::error_handler_t::replace));
   }
 
   void closed(WebServer::ConnectionId id) {
@@ -285,6 +287,10 @@ FoxgloveServer::FoxgloveServer(WebServerOptions options, const std::string& name
             d.add(topic + "/image", "foxglove::RawImage", foxglove_image_idl(), "cdr", "omgidl");
     }
   options.subprotocol = kSubprotocol;
+  // Browser pages may connect only from Foxglove's web app; Foxglove's desktop
+  // app and other tools send no Origin (or file://).
+  for (const char* o : {"https://app.foxglove.dev", "https://studio.foxglove.dev", "file://"})
+    options.allowed_origins.push_back(o);
   WebServer::Handlers h;
   h.on_open = [&d](WebServer::ConnectionId id) { d.opened(id); };
   h.on_close = [&d](WebServer::ConnectionId id) { d.closed(id); };
@@ -296,7 +302,8 @@ FoxgloveServer::FoxgloveServer(WebServerOptions options, const std::string& name
 }
 
 FoxgloveServer::~FoxgloveServer() {
-  impl_->server.reset();  // stops the thread before the channels it reads go
+  impl_->server->stop();  // no handler runs after this, so none sees the server go
+  impl_->server.reset();
 }
 
 void FoxgloveServer::on_message(std::uint32_t pipeline, const std::string& channel, const MessageType& type,
@@ -332,7 +339,7 @@ std::uint32_t FoxgloveServer::add_channel(const std::string& topic, const std::s
     adv["channels"].push_back(d.advertisement(d.channels.back()));
     for (const auto& [c, _] : d.clients) clients.push_back(c);
   }
-  for (auto c : clients) d.server->send_text(c, adv.dump());
+  for (auto c : clients) d.server->send_text(c, adv.dump(-1, ' ', false, json::error_handler_t::replace));
   return id;
 }
 

@@ -184,7 +184,10 @@ std::vector<std::uint8_t> read_whole(const std::string& path) {
     throw std::runtime_error(path + ": larger than a recording may be (" + std::to_string(kMaxFileBytes >> 30) + " GiB)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open recording " + path);
-  return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> data(std::size_t(std::filesystem::file_size(path, ec)));
+  in.read(reinterpret_cast<char*>(data.data()), std::streamsize(data.size()));
+  data.resize(std::size_t(in.gcount()));
+  return data;
 }
 }  // namespace
 

@@ -40,8 +40,22 @@ struct WebServer::Impl {
   ConnectionId next_id = 1;
   std::atomic<std::uint64_t> dropped{0};
 
+  /// Whether the Host header names this server: a loopback name or the bound
+  /// address, with the bound port. A DNS-rebinding page sends its own name.
+  bool host_is_ours(const std::string& host) const {
+    const std::string p = ":" + std::to_string(port);
+    for (const std::string& name : {std::string("127.0.0.1"), std::string("localhost"), std::string("[::1]"), options.host})
+      if (host == name + p) return true;
+    return options.host == "0.0.0.0";  // serving every interface: any name that reaches it (printed as such)
+  }
+
   bool validate(Handle h) {
     Server::connection_ptr con = server.get_con_from_hdl(h);
+    if (!host_is_ours(con->get_request_header("Host"))) {
+      con->set_status(websocketpp::http::status_code::forbidden);
+      con->set_body("this server answers only to its own address\n");
+      return false;
+    }
     {
       std::lock_guard<std::mutex> lock(mutex);
       if (int(by_id.size()) >= options.max_connections) {
@@ -50,13 +64,14 @@ struct WebServer::Impl {
         return false;
       }
     }
-    if (options.same_origin_only) {
-      const std::string origin = con->get_origin();
-      if (!origin.empty() && origin != "http://" + con->get_request_header("Host")) {
-        con->set_status(websocketpp::http::status_code::forbidden);
-        con->set_body("connections are accepted only from this server's own pages\n");
-        return false;
-      }
+    const std::string origin = con->get_origin();
+    const bool own = origin == "http://" + con->get_request_header("Host");
+    const bool allowed =
+        std::find(options.allowed_origins.begin(), options.allowed_origins.end(), origin) != options.allowed_origins.end();
+    if (!origin.empty() && !(options.same_origin_only && own) && !allowed) {
+      con->set_status(websocketpp::http::status_code::forbidden);
+      con->set_body("connections are not accepted from pages of " + origin + "\n");
+      return false;
     }
     if (!options.subprotocol.empty()) {
       const auto& asked = con->get_requested_subprotocols();
@@ -72,10 +87,15 @@ struct WebServer::Impl {
 
   void http(Handle h) {
     Server::connection_ptr con = server.get_con_from_hdl(h);
+    con->append_header("X-Content-Type-Options", "nosniff");
+    if (!host_is_ours(con->get_request_header("Host"))) {
+      con->set_status(websocketpp::http::status_code::forbidden);
+      con->set_body("this server answers only to its own address\n");
+      return;
+    }
     std::string resource = con->get_resource();
     resource = resource.substr(0, resource.find('?'));
     const auto it = assets.find(resource);
-    con->append_header("X-Content-Type-Options", "nosniff");
     con->append_header("Cache-Control", "no-store");
     if (con->get_request().get_method() != "GET" || it == assets.end()) {
       con->set_status(websocketpp::http::status_code::not_found);
@@ -101,7 +121,21 @@ struct WebServer::Impl {
       by_id[id] = c;
       by_handle[h] = id;
     }
-    if (handlers.on_open) handlers.on_open(id);
+    guarded(h, [&] {
+      if (handlers.on_open) handlers.on_open(id);
+    });
+  }
+
+  /// Runs a handler; an exception closes that connection only (websocketpp
+  /// would let it end the server's thread, and serving for every client).
+  template <class F>
+  void guarded(Handle h, F&& f) {
+    try {
+      f();
+    } catch (const std::exception&) {
+      std::error_code ec;
+      server.close(h, websocketpp::close::status::internal_endpoint_error, "server error", ec);
+    }
   }
 
   void closed(Handle h) {
@@ -114,7 +148,10 @@ struct WebServer::Impl {
       by_id.erase(id);
       by_handle.erase(it);
     }
-    if (handlers.on_close) handlers.on_close(id);
+    try {
+      if (handlers.on_close) handlers.on_close(id);
+    } catch (const std::exception&) {
+    }
   }
 
   void message(Handle h, Server::message_ptr m) {
@@ -125,11 +162,13 @@ struct WebServer::Impl {
       if (it == by_handle.end()) return;
       id = it->second;
     }
-    if (m->get_opcode() == websocketpp::frame::opcode::text) {
-      if (handlers.on_text) handlers.on_text(id, m->get_payload());
-    } else if (handlers.on_binary) {
-      handlers.on_binary(id, m->get_payload());
-    }
+    guarded(h, [&] {
+      if (m->get_opcode() == websocketpp::frame::opcode::text) {
+        if (handlers.on_text) handlers.on_text(id, m->get_payload());
+      } else if (handlers.on_binary) {
+        handlers.on_binary(id, m->get_payload());
+      }
+    });
   }
 
   bool send(ConnectionId id, std::string payload, websocketpp::frame::opcode::value op) {
@@ -199,8 +238,11 @@ WebServer::WebServer(WebServerOptions options, Handlers handlers, std::map<std::
   });
 }
 
-WebServer::~WebServer() {
+WebServer::~WebServer() { stop(); }
+
+void WebServer::stop() {
   Impl& d = *impl_;
+  if (!d.thread.joinable()) return;
   asio::post(d.server.get_io_service(), [&d] {
     std::error_code ec;
     d.server.stop_listening(ec);

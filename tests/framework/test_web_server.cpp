@@ -26,7 +26,7 @@ namespace {
 /// A WebSocket client on a raw TCP socket.
 class RawClient {
  public:
-  explicit RawClient(int port) {
+  explicit RawClient(int port) : port_(port) {
     fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in a{};
     a.sin_family = AF_INET;
@@ -38,8 +38,10 @@ class RawClient {
   bool connected() const { return connected_; }
 
   /// Sends the opening handshake; returns the HTTP status line of the answer.
-  std::string handshake(const std::string& subprotocol = "foxglove.websocket.v1", const std::string& origin = "") {
-    std::string req = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+  std::string handshake(const std::string& subprotocol = "foxglove.websocket.v1", const std::string& origin = "",
+                        std::string host = "") {
+    if (host.empty()) host = "127.0.0.1:" + std::to_string(port_);
+    std::string req = "GET / HTTP/1.1\r\nHost: " + host + "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
                       "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n";
     if (!origin.empty()) req += "Origin: " + origin + "\r\n";
     if (!subprotocol.empty()) req += "Sec-WebSocket-Protocol: " + subprotocol + "\r\n";
@@ -124,6 +126,7 @@ class RawClient {
     buf_.append(b, std::size_t(n));
     return true;
   }
+  int port_;
   int fd_ = -1;
   bool connected_ = false, eof_ = false;
   std::string buf_;
@@ -161,10 +164,36 @@ TEST(WebServer, PagesOfOtherOriginsAreRefusedWhenSameOriginOnly) {
   fn::WebServerOptions o;
   o.same_origin_only = true;
   fn::WebServer s(o, {});
-  RawClient evil(s.port()), own(s.port()), tool(s.port());
+  const std::string self = "127.0.0.1:" + std::to_string(s.port());
+  RawClient evil(s.port()), rebound(s.port()), own(s.port()), tool(s.port());
   EXPECT_NE(evil.handshake("", "http://evil.example").find("403"), std::string::npos);
-  EXPECT_NE(own.handshake("", "http://127.0.0.1").find("101"), std::string::npos);  // Host is 127.0.0.1
-  EXPECT_NE(tool.handshake("").find("101"), std::string::npos);                   // no Origin: not a browser
+  // DNS rebinding: the attacker's name resolves to 127.0.0.1, so Origin and Host agree, on its name.
+  EXPECT_NE(rebound.handshake("", "http://evil.example:" + std::to_string(s.port()), "evil.example:" + std::to_string(s.port()))
+                .find("403"),
+            std::string::npos);
+  EXPECT_NE(own.handshake("", "http://" + self).find("101"), std::string::npos);
+  EXPECT_NE(tool.handshake("").find("101"), std::string::npos);  // no Origin: not a browser
+}
+
+TEST(FoxgloveServer, BrowserPagesConnectOnlyFromFoxglovesOwnApp) {
+  auto s = foxglove();
+  RawClient page(s->port()), app(s->port()), desktop(s->port());
+  EXPECT_NE(page.handshake("foxglove.websocket.v1", "https://evil.example").find("403"), std::string::npos);
+  EXPECT_NE(app.handshake("foxglove.websocket.v1", "https://app.foxglove.dev").find("101"), std::string::npos);
+  EXPECT_NE(desktop.handshake("foxglove.websocket.v1").find("101"), std::string::npos);
+}
+
+// An operation name cut in the middle of a UTF-8 character once made the
+// server's error reply throw, which ended serving for every client.
+TEST(FoxgloveServer, ANameThatIsNotUtf8WhenCutDoesNotStopTheServer) {
+  auto s = foxglove();
+  RawClient c(s->port());
+  c.handshake();
+  c.text("{\"op\":\"" + std::string(63, 'a') + "\xc3\xa9\"}");
+  EXPECT_NE(c.text_with("unsupported operation"), "");
+  RawClient later(s->port());
+  EXPECT_NE(later.handshake().find("101"), std::string::npos);
+  EXPECT_NE(later.text_with("\"serverInfo\""), "");
 }
 
 TEST(WebServer, MalformedFramesAndOversizedMessagesCloseOnlyThatConnection) {

@@ -52,14 +52,16 @@ function showStatus(s) {
   document.getElementById("title").textContent = "FeudalNav monitor: " + s.graph;
   document.getElementById("total").textContent = s.episodes;
   document.getElementById("finished").textContent = s.finished;
-  document.getElementById("success").textContent = s.finished ? (100 * s.success).toFixed(1) + " %" : "-";
-  document.getElementById("spl").textContent = s.finished ? s.spl.toFixed(3) : "-";
+  const known = (v) => typeof v === "number";
+  document.getElementById("success").textContent = s.finished && known(s.success) ? (100 * s.success).toFixed(1) + " %" : "-";
+  document.getElementById("spl").textContent = s.finished && known(s.spl) ? s.spl.toFixed(3) : "-";
   s.panes.forEach((q, i) => {
     const p = pane(i);
     if (q.episode < 0) return;
     let t = "pane " + i + ": episode " + q.episode + ", tick " + q.tick;
+    const metres = (v) => (typeof v === "number" ? v.toFixed(1) : "?");
     if (q.actions !== undefined)
-      t += ", " + q.actions + " actions, " + q.path.toFixed(1) + " m walked, " + q.geodesic.toFixed(1) + " m to go" +
+      t += ", " + q.actions + " actions, " + metres(q.path) + " m walked, " + metres(q.geodesic) + " m to go" +
            (q.finished ? " (finished)" : "");
     p.title.textContent = t;
   });

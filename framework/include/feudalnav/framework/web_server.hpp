@@ -6,7 +6,11 @@
 //     a protocol error closes that connection (websocketpp checks framing);
 //   - sends never block the caller: each connection has a bound on the bytes
 //     queued for it, past which messages to it are dropped and counted;
-//   - at most `max_connections` clients; more are refused with HTTP 503.
+//   - at most `max_connections` clients; more are refused with HTTP 503;
+//   - requests must name this server by a loopback name or its bound address
+//     in their Host header (a DNS-rebinding page names its own), and a page
+//     of another origin may open a WebSocket only where options allow it;
+//   - an exception in a handler closes that connection, never the server.
 // websocketpp and asio stay inside web_server.cpp.
 #pragma once
 
@@ -25,9 +29,11 @@ struct WebServerOptions {
   /// WebSocket subprotocol clients must ask for ("" = none required).
   std::string subprotocol;
   /// Accept WebSocket connections only from pages of this server's own origin
-  /// (the monitor page), or from clients that send no Origin (tools, Foxglove
-  /// desktop). Off for Foxglove, whose web app has an origin of its own.
+  /// (the monitor page), or from clients that send no Origin (tools).
   bool same_origin_only = false;
+  /// Browser origins accepted besides (e.g. Foxglove's web app); a client
+  /// that sends no Origin is not a browser page and is always accepted.
+  std::vector<std::string> allowed_origins;
   std::size_t max_message_bytes = 64 * 1024;       ///< largest message a client may send
   std::size_t max_queued_bytes = 16u << 20;        ///< per connection, before dropping
   int max_connections = 16;
@@ -52,8 +58,11 @@ class WebServer {
   /// Binds and starts serving; throws std::runtime_error naming the address
   /// when it cannot bind (in use, not an address of this machine).
   WebServer(WebServerOptions options, Handlers handlers, std::map<std::string, WebAsset> assets = {});
-  /// Closes every connection and stops the thread.
+  /// Closes every connection and stops the thread (stop()).
   ~WebServer();
+  /// Closes every connection, giving clients up to a second to answer, and
+  /// stops the thread; handlers are not called after it returns. Idempotent.
+  void stop();
   WebServer(const WebServer&) = delete;
   WebServer& operator=(const WebServer&) = delete;
 
