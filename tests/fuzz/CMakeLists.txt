@@ -24,6 +24,8 @@ target_link_libraries(fuzz_mesh PRIVATE feudalnav_sim)
 
 # The navigation message types (actors/idl/nav.idl) without the actors and libtorch.
 get_target_property(FUZZ_NAV_IDL_SOURCES feudalnav_nav_idl INTERFACE_SOURCES)
+feudalnav_embed_text(FUZZ_NAV_IDL_TEXT feudalnav_nav_idl_text ${PROJECT_SOURCE_DIR}/actors/idl/nav.idl)
+list(APPEND FUZZ_NAV_IDL_SOURCES ${FUZZ_NAV_IDL_TEXT})
 foreach(target fuzz_sample fuzz_replay)
   feudalnav_fuzz_target(${target} ${PROJECT_SOURCE_DIR}/actors/src/nav_messages.cpp ${FUZZ_NAV_IDL_SOURCES})
   target_link_libraries(${target} PRIVATE feudalnav_framework)
