@@ -7,12 +7,9 @@
 # Skips without node (and its packages) or chromium.
 set -euo pipefail
 F=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); ROOT=$(cd "$2" && pwd)
-T=$(mktemp -d); trap 'kill $(jobs -p) 2> /dev/null || true; rm -rf "$T"' EXIT
-JS="$ROOT/tests/js"
-command -v node > /dev/null || { echo "node is not installed (tools/setup.sh installs it); skipped"; exit 77; }
-[ -d "$JS/node_modules/playwright-core" ] || { echo "no $JS/node_modules (run: npm ci --prefix tests/js); skipped"; exit 77; }
+. "$ROOT/tests/cli/js_common.sh"
+require_js playwright-core
 [ -x "${CHROMIUM:-/usr/bin/chromium}" ] || { echo "chromium is not installed (tools/setup.sh installs it); skipped"; exit 77; }
-field() { python3 -c "import json,sys; d=json.load(sys.stdin); print(eval(sys.argv[1]))" "$1"; }
 strip() { sed 's/"wall_seconds":[0-9.]*//; s/"pipeline":[0-9]*//' "$1" | sort; }
 url_in() {  # FILE PATTERN: waits for the server's address in a run's stderr
   for _ in $(seq 200); do grep -o "$2" "$1" 2> /dev/null && return 0; sleep 0.1; done

@@ -6,12 +6,9 @@
 # stream back, and that --replay refuses by name. Skips without node.
 set -euo pipefail
 F=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); ROOT=$(cd "$2" && pwd)
-T=$(mktemp -d); trap 'kill $(jobs -p) 2> /dev/null || true; rm -rf "$T"' EXIT
-JS="$ROOT/tests/js"
-command -v node > /dev/null || { echo "node is not installed (tools/setup.sh installs it); skipped"; exit 77; }
-[ -d "$JS/node_modules/@mcap/core" ] || { echo "no $JS/node_modules (run: npm ci --prefix tests/js); skipped"; exit 77; }
+. "$ROOT/tests/cli/js_common.sh"
+require_js @mcap/core
 check() { node "$JS/mcap_check.mjs" "$@"; }
-field() { python3 -c "import json,sys; d=json.load(sys.stdin); print(eval(sys.argv[1]))" "$1"; }
 
 cat > "$T/cam.yaml" <<'YAML'
 name: cli_mcap_test
