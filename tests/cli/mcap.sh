@@ -55,8 +55,11 @@ sed 's/end_at: 120/end_at: 100000/; s/max_ticks: 200/max_ticks: 200000/; s/Frame
   "$T/cam.yaml" > "$T/long.yaml"
 "$F" run "$T/long.yaml" --episodes 1 --quiet --record "$T/killed.mcap" > /dev/null 2>&1 &
 pid=$!
-sleep 3.5
+# Killed once chunks are on disk (a loaded machine may take a while to start it).
+for _ in $(seq 300); do [ "$(stat -c %s "$T/killed.mcap" 2> /dev/null || echo 0)" -gt 100000 ] && break; sleep 0.1; done
+sleep 1.5
 kill -9 $pid; wait $pid 2> /dev/null || true
+[ -f "$T/killed.mcap" ] || { echo "the run never wrote $T/killed.mcap"; exit 1; }
 check "$T/killed.mcap" --stream > "$T/killed.json"
 [ "$(field 'd["messages"] > 100' < "$T/killed.json")" = True ] || { cat "$T/killed.json"; exit 1; }
 [ "$(field 'd["done"]' < "$T/killed.json")" = False ]
