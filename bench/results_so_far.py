@@ -6,7 +6,9 @@ errors (bench's own table uses a seeded bootstrap for SPL).
 With --paper, the paper's layout instead: straight and curved averages (the
 mean of the three difficulties, as the paper's tables), each success with the
 Wilson interval of its pooled episodes.
-Usage: bench/results_so_far.py OUT/results.jsonl [--paper]"""
+Several files (the shards of one benchmark, OUT/shard-*-of-N/results.jsonl)
+are read as one; an episode that appears twice for a graph counts once.
+Usage: bench/results_so_far.py OUT/results.jsonl... [--paper]"""
 import json, math, sys
 from collections import defaultdict
 
@@ -20,13 +22,20 @@ def wilson(k, n):
     h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
     return (max(0.0, c - h), min(1.0, c + h))
 
+files = [a for a in sys.argv[1:] if not a.startswith("--")]
+if not files: sys.exit(__doc__)
 cells = defaultdict(list)
 order = []
-for line in open(sys.argv[1]):
+seen = set()
+for line in (l for f in files for l in open(f)):
     try: r = json.loads(line)
     except ValueError: continue  # a torn last line
     if r.get("status") != "ok": continue
     g = r["graph"]
+    key = (g, r.get("episode", r.get("index")))
+    if key[1] is not None:
+        if key in seen: continue
+        seen.add(key)
     if g not in order: order.append(g)
     cat = r.get("category") or r.get("texts", {}).get("category")
     cells[(g, cat)].append((r["numbers"]["success"], r["numbers"]["spl"]))
@@ -35,7 +44,7 @@ def summary(v):
     n = len(v); k = sum(s for s, _ in v); lo, hi = wilson(k, n)
     return 100 * k / n, 100 * lo, 100 * hi, 100 * sum(p for _, p in v) / n, n
 
-if "--paper" in sys.argv[2:]:
+if "--paper" in sys.argv[1:]:
     print("| graph | straight avg: success [95 %] / SPL | curved avg: success [95 %] / SPL | episodes |")
     print("|---|---|---|---|")
     for g in order:

@@ -51,7 +51,7 @@ int run_monitor(const std::vector<std::string>& argv) {
     const WebServerOptions wo = parse_endpoint(listen, "--listen");
     LiveViews views(g, panes, 0, LiveViews::Keying::kEpisode, fps);
     if (views.channels().empty()) throw UsageError("graph " + graph + " has no ImageGoalSim: nothing to show");
-    MonitorPage page(wo, views, g.name);
+    MonitorPage page(wo, views);
     announce_server("monitor", wo, page.url());
 
     dds_qos_t* qos = security.empty() ? nullptr : security_qos(security, identity);

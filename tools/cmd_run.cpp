@@ -202,7 +202,7 @@ int run_run(const std::vector<std::string>& argv) {
       views->set_episode_index(std::move(index));
       if (!o.monitor.empty()) {
         const WebServerOptions wo = parse_endpoint(o.monitor, "--monitor");
-        monitor = std::make_unique<MonitorPage>(wo, *views, g.name);
+        monitor = std::make_unique<MonitorPage>(wo, *views);
         announce_server("monitor", wo, monitor->url());
       }
     }

@@ -23,9 +23,8 @@ struct MonitorPage::Impl {
   }
 };
 
-MonitorPage::MonitorPage(WebServerOptions options, LiveViews& views, const std::string& title)
+MonitorPage::MonitorPage(WebServerOptions options, LiveViews& views)
     : impl_(std::make_shared<Impl>()) {
-  (void)title;
   std::weak_ptr<Impl> weak = impl_;
   impl_->views = &views;
   WebServer::Handlers h;

@@ -16,7 +16,7 @@ namespace fn::tools {
 class MonitorPage {
  public:
   /// Serves `views` (which it listens to from now on) on `options`.
-  MonitorPage(WebServerOptions options, LiveViews& views, const std::string& title);
+  MonitorPage(WebServerOptions options, LiveViews& views);
   ~MonitorPage();
   std::string url() const;  ///< http://HOST:PORT/
   /// View messages not sent because a page was too slow to take them.
