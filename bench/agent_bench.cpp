@@ -1,12 +1,13 @@
 // Cost per step of each FeudalNav stage at the paper's 640 x 480 on one
 // thread: render, goal matcher (ORB detect + match + RANSAC), worker
-// re-finding (ORB detect + homography), network input assembly, encoder and
+// re-finding (ORB detect + homography), Hamming k-NN (OpenCV's and ours), network input assembly, encoder and
 // WayNet forward passes at the default size (ResNet-18, width 32, 96 x 128;
 // batch 1, 2, 4, 8 per sample), memory proxy map update + draw. The weights
 // are untrained (cost does not depend on them).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
 #include <random>
 
 #include "agent/memory_proxy_map.hpp"
@@ -17,6 +18,7 @@
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
+#include "vision/hamming_knn.hpp"
 #include "vision/keypoints.hpp"
 
 namespace {
@@ -69,6 +71,23 @@ void BM_WorkerRefind(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(m.match(crop, m.detect(scene().view()), vision::Geometry::Homography));
 }
 BENCHMARK(BM_WorkerRefind)->Unit(benchmark::kMillisecond);
+
+// The goal matcher's two-nearest-neighbour search of 1000 ORB descriptors in
+// 1000 (the view against itself): OpenCV's BFMatcher (arg 0) against
+// vision::hamming_knn2 (arg 1), which gives the same matches.
+void BM_HammingKnn(benchmark::State& st) {
+  vision::KeypointMatcher m(vision::Detector::Orb, 1000, 0.8);
+  const auto f = m.detect(scene().view());
+  cv::BFMatcher opencv(cv::NORM_HAMMING);
+  std::vector<std::vector<cv::DMatch>> knn;
+  for (auto _ : st) {
+    if (st.range(0) == 0) opencv.knnMatch(f.descriptors, f.descriptors, knn, 2);
+    else knn = vision::hamming_knn2(f.descriptors, f.descriptors);
+    benchmark::DoNotOptimize(knn.data());
+  }
+  st.counters["descriptors"] = double(f.descriptors.rows);
+}
+BENCHMARK(BM_HammingKnn)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_NetInput(benchmark::State& st) {
   auto map = make_image(128, 96, 3, 0);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cv_image.hpp"
+#include "hamming_knn.hpp"
 
 namespace fn::vision {
 
@@ -18,7 +19,8 @@ Detector parse_detector(const std::string& name) {
 
 struct KeypointMatcher::Impl {
   cv::Ptr<cv::Feature2D> feature;
-  cv::Ptr<cv::DescriptorMatcher> matcher;
+  cv::Ptr<cv::DescriptorMatcher> matcher;  // SIFT's (L2); binary descriptors use hamming_knn2
+  bool binary = false;
   int max_features = 0;
   double ratio = 0.8;
 };
@@ -29,11 +31,11 @@ KeypointMatcher::KeypointMatcher(Detector detector, int max_features, double rat
   switch (detector) {
     case Detector::Orb:
       impl_->feature = cv::ORB::create(max_features);
-      impl_->matcher = cv::BFMatcher::create(cv::NORM_HAMMING);
+      impl_->binary = true;
       break;
     case Detector::Akaze:
       impl_->feature = cv::AKAZE::create();
-      impl_->matcher = cv::BFMatcher::create(cv::NORM_HAMMING);
+      impl_->binary = true;
       break;
     case Detector::Sift:
       impl_->feature = cv::SIFT::create(max_features);
@@ -75,7 +77,8 @@ MatchResult KeypointMatcher::match(const Features& query, const Features& train,
   MatchResult r;
   if (query.keypoints.size() < 2 || train.keypoints.size() < 2) return r;
   std::vector<std::vector<cv::DMatch>> knn;
-  impl_->matcher->knnMatch(query.descriptors, train.descriptors, knn, 2);
+  if (impl_->binary) knn = hamming_knn2(query.descriptors, train.descriptors);
+  else impl_->matcher->knnMatch(query.descriptors, train.descriptors, knn, 2);
   std::vector<cv::Point2f> a, b;
   for (const auto& m : knn)
     if (m.size() == 2 && m[0].distance < impl_->ratio * m[1].distance) {
