@@ -8,7 +8,12 @@ mean of the three difficulties, as the paper's tables), each success with the
 Wilson interval of its pooled episodes.
 Several files (the shards of one benchmark, OUT/shard-*-of-N/results.jsonl)
 are read as one; an episode that appears twice for a graph counts once.
-Usage: bench/results_so_far.py OUT/results.jsonl... [--paper]"""
+With --paired A B, graph A against graph B on the episodes both finished
+(every graph of a benchmark runs the same episodes): per kind, both success
+rates, their difference with a 95 % interval of the paired difference (much
+narrower than the two rates' own intervals), the discordant episodes, and the
+same for SPL.
+Usage: bench/results_so_far.py OUT/results.jsonl... [--paper | --paired A B]"""
 import json, math, sys
 from collections import defaultdict
 
@@ -22,8 +27,16 @@ def wilson(k, n):
     h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
     return (max(0.0, c - h), min(1.0, c + h))
 
-files = [a for a in sys.argv[1:] if not a.startswith("--")]
+args = sys.argv[1:]
+paired = None
+if "--paired" in args:
+    i = args.index("--paired")
+    if len(args) < i + 3: sys.exit("--paired needs two graph names\n" + __doc__)
+    paired = args[i + 1:i + 3]
+    del args[i:i + 3]
+files = [a for a in args if not a.startswith("--")]
 if not files: sys.exit(__doc__)
+by_episode = {}  # (graph, episode) -> (category, success, spl)
 cells = defaultdict(list)
 order = []
 seen = set()
@@ -39,12 +52,39 @@ for line in (l for f in files for l in open(f)):
     if g not in order: order.append(g)
     cat = r.get("category") or r.get("texts", {}).get("category")
     cells[(g, cat)].append((r["numbers"]["success"], r["numbers"]["spl"]))
+    by_episode[key] = (cat, r["numbers"]["success"], r["numbers"]["spl"])
 def summary(v):
     """(success %, Wilson low %, high %, SPL %, n) of (success, spl) pairs."""
     n = len(v); k = sum(s for s, _ in v); lo, hi = wilson(k, n)
     return 100 * k / n, 100 * lo, 100 * hi, 100 * sum(p for _, p in v) / n, n
 
-if "--paper" in sys.argv[1:]:
+def paired_difference(xs):
+    """Mean and 95 % half-width (normal, n - 1 variance) of paired differences."""
+    n = len(xs); m = sum(xs) / n
+    se = math.sqrt(sum((x - m) ** 2 for x in xs) / max(1, n - 1) / n)
+    return m, 1.96 * se
+
+if paired:
+    a, b = paired
+    for g in (a, b):
+        if g not in order: sys.exit(f"no finished episodes of graph '{g}' (graphs: {', '.join(order)})")
+    print(f"| kind | pairs | {a} success | {b} success | difference [95 %] | only {a} / only {b} succeeded "
+          f"| SPL difference [95 %] |")
+    print("|---|---|---|---|---|---|---|")
+    for kind in ("straight", "curved", "all"):
+        pairs = [(by_episode[(a, e)], by_episode[(b, e)]) for (g, e) in by_episode
+                 if g == a and (b, e) in by_episode and (kind == "all" or by_episode[(a, e)][0].startswith(kind))]
+        if not pairs: continue
+        n = len(pairs)
+        sa = sum(x[1] for x, _ in pairs) / n; sb = sum(y[1] for _, y in pairs) / n
+        d, h = paired_difference([x[1] - y[1] for x, y in pairs])
+        ds, hs = paired_difference([x[2] - y[2] for x, y in pairs])
+        only_a = sum(1 for x, y in pairs if x[1] > y[1]); only_b = sum(1 for x, y in pairs if y[1] > x[1])
+        print(f"| {kind} | {n} | {100*sa:.1f} | {100*sb:.1f} | {100*d:+.1f} [{100*(d-h):+.1f}, {100*(d+h):+.1f}] "
+              f"| {only_a} / {only_b} | {100*ds:+.1f} [{100*(ds-hs):+.1f}, {100*(ds+hs):+.1f}] |")
+    sys.exit(0)
+
+if "--paper" in args:
     print("| graph | straight avg: success [95 %] / SPL | curved avg: success [95 %] / SPL | episodes |")
     print("|---|---|---|---|")
     for g in order:
