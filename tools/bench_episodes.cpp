@@ -6,6 +6,7 @@
 
 #include <array>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -66,6 +67,36 @@ std::shared_ptr<const std::vector<sim::Episode>> load_episode_set(Resources& res
                                " (lower it, or make the set with `feudalnav gen-episodes --per-category " +
                                std::to_string(per_category) + "`)");
   return list;
+}
+
+std::string episode_set_digest(const std::vector<sim::Episode>& episodes, int per_category) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, as the graph files' hashes
+  auto add = [&](const std::string& text) {
+    for (const char c : text) h = (h ^ std::uint8_t(c)) * 1099511628211ull;
+    h = (h ^ 0x1fu) * 1099511628211ull;  // a separator: "ab","c" differs from "a","bc"
+  };
+  auto add_floats = [&](const float* v, int n) {
+    char buf[32];
+    for (int i = 0; i < n; ++i) {
+      std::snprintf(buf, sizeof buf, "%a", double(v[i]));  // exact, and the same text on every machine
+      add(buf);
+    }
+  };
+  const std::size_t n = std::min(episodes.size(), std::size_t(6) * std::size_t(std::max(0, per_category)));
+  for (std::size_t i = 0; i < n; ++i) {
+    const sim::Episode& e = episodes[i];
+    add(e.episode_id);
+    add(e.scene_id);
+    add_floats(e.start_position.data(), 3);
+    add_floats(e.start_rotation.data(), 4);
+    add_floats(e.goal_position.data(), 3);
+    add_floats(e.goal_rotation.data(), 4);
+    add_floats(&e.length_shortest, 1);
+    add(e.category ? e.category->name() : std::string("-"));
+  }
+  char out[24];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
 }
 
 }  // namespace fn::tools

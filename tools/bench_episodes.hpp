@@ -25,4 +25,11 @@ void ensure_episode_set(const std::string& dir, const std::string& make);
 std::shared_ptr<const std::vector<sim::Episode>> load_episode_set(Resources& resources, const std::string& dir,
                                                                    int per_category);
 
+/// A digest (16 hex digits) of what a benchmark runs of an episode set: the
+/// first 6 * per_category episodes' ids, scenes, start and goal poses, shortest
+/// lengths and categories. A set made again by another `gen-episodes` gets
+/// another digest, so results of the old set are never resumed or merged into
+/// the new (bench.json).
+std::string episode_set_digest(const std::vector<sim::Episode>& episodes, int per_category);
+
 }  // namespace fn::tools

@@ -35,12 +35,13 @@ std::vector<std::pair<std::string, std::string>> BenchManifest::graphs() const {
   return out;
 }
 
-BenchManifest make_manifest(const BenchConfig& config, const Shard& shard) {
+BenchManifest make_manifest(const BenchConfig& config, const Shard& shard, const std::string& episodes_digest) {
   BenchManifest m;
   m.shard = shard;
   auto& id = m.identity;
   id["name"] = config.name;
   id["episodes"] = config.episodes_dir;
+  id["episodes_digest"] = episodes_digest;
   id["per_category"] = config.per_category;
   id["seed"] = config.seed;
   id["bootstrap"] = {{"resamples", config.bootstrap_resamples}, {"seed", config.bootstrap_seed}};

@@ -1,5 +1,5 @@
 // OUT/bench.json: what a benchmark output directory holds results of (config
-// name, episode set, per-category count, seed, each graph's file, content hash
+// name, episode set and its digest, per-category count, seed, each graph's file, content hash
 // and overrides, interval settings) and which shard. A resumed run must match
 // it; `bench --merge` checks that its shards match each other.
 #pragma once
@@ -26,7 +26,9 @@ struct BenchManifest {
   std::vector<std::pair<std::string, std::string>> graphs() const;
 };
 
-BenchManifest make_manifest(const BenchConfig& config, const Shard& shard);
+/// The manifest of `config`'s run as `shard`, on the episode set whose
+/// episode_set_digest is `episodes_digest`.
+BenchManifest make_manifest(const BenchConfig& config, const Shard& shard, const std::string& episodes_digest);
 /// Reads DIR/bench.json; returns false when there is none. Throws when unreadable.
 bool read_manifest(const std::string& dir, BenchManifest& out);
 void write_manifest(const std::string& dir, const BenchManifest& manifest);

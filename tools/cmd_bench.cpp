@@ -174,7 +174,7 @@ int run_benchmark(const BenchOptions& o) {
 
   fs::create_directories(out);
   OutputLock lock(out);
-  const BenchManifest manifest = make_manifest(cfg, shard);
+  const BenchManifest manifest = make_manifest(cfg, shard, episode_set_digest(*episodes, cfg.per_category));
   BenchManifest before;
   if (read_manifest(out, before)) {
     const std::string diff = identity_difference(before, manifest);

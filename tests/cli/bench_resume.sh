@@ -48,4 +48,11 @@ same_tables "$T/full" "$T/part"
 sed -i 's/seed: 7/seed: 8/' "$T/bench.yaml"
 if "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/err"; then echo "resumed another benchmark"; exit 1; fi
 grep -q "holds results of another benchmark (differs in: seed)" "$T/err" || { cat "$T/err"; exit 1; }
+
+# Nor does another episode set in the same directory (made again, here from other houses).
+sed -i 's/seed: 8/seed: 7/' "$T/bench.yaml"
+rm -rf "$T/ep"
+"$F" gen-episodes --split test --per-category 3 --houses 3 --out "$T/ep" > /dev/null 2>&1
+if "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/err"; then echo "resumed onto another episode set"; exit 1; fi
+grep -q "holds results of another benchmark (differs in: episodes_digest)" "$T/err" || { cat "$T/err"; exit 1; }
 echo "cli bench resume: ok"
