@@ -76,6 +76,7 @@ BENCHMARK(BM_WorkerRefind)->Unit(benchmark::kMillisecond);
 // 1000 (the view against itself): OpenCV's BFMatcher (arg 0) against
 // vision::hamming_knn2 (arg 1), which gives the same matches.
 void BM_HammingKnn(benchmark::State& st) {
+  cv::setNumThreads(1);  // as in a run: the executor leaves OpenCV one thread per firing
   vision::KeypointMatcher m(vision::Detector::Orb, 1000, 0.8);
   const auto f = m.detect(scene().view());
   cv::BFMatcher opencv(cv::NORM_HAMMING);

@@ -24,16 +24,18 @@ cv::Mat descriptors(int rows, int bytes, std::uint32_t seed, int alphabet = 0) {
   return out;
 }
 
-void expect_same_as_opencv(const cv::Mat& query, const cv::Mat& train) {
+void expect_same_as_opencv(const cv::Mat& query, const cv::Mat& train,
+                           fn::vision::HammingCode code = fn::vision::HammingCode::Fastest) {
   std::vector<std::vector<cv::DMatch>> expected;
   cv::BFMatcher(cv::NORM_HAMMING).knnMatch(query, train, expected, 2);
-  const auto got = fn::vision::hamming_knn2(query, train);
+  const auto got = fn::vision::hamming_knn2(query, train, code);
   ASSERT_EQ(got.size(), expected.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
     ASSERT_EQ(got[i].size(), expected[i].size()) << "query " << i;
     for (std::size_t k = 0; k < got[i].size(); ++k) {
       EXPECT_EQ(got[i][k].queryIdx, expected[i][k].queryIdx) << "query " << i << " match " << k;
       EXPECT_EQ(got[i][k].trainIdx, expected[i][k].trainIdx) << "query " << i << " match " << k;
+      EXPECT_EQ(got[i][k].imgIdx, expected[i][k].imgIdx) << "query " << i << " match " << k;
       EXPECT_EQ(got[i][k].distance, expected[i][k].distance) << "query " << i << " match " << k;
     }
   }
@@ -54,6 +56,19 @@ TEST(HammingKnn, WidthsThatAreNotWholeWordsMatchToo) {
   expect_same_as_opencv(descriptors(120, 61, 7), descriptors(150, 61, 8));  // AKAZE
   expect_same_as_opencv(descriptors(60, 5, 9, 4), descriptors(90, 5, 10, 4));
   expect_same_as_opencv(descriptors(60, 64, 11), descriptors(90, 64, 12));
+  expect_same_as_opencv(descriptors(60, 100, 20), descriptors(90, 100, 21));  // past 8 words
+}
+
+TEST(HammingKnn, RowsOfALargerMatrixMatchAsTheirCopies) {
+  // Column ranges: rows that are not contiguous in memory.
+  const cv::Mat q = descriptors(80, 48, 22), t = descriptors(120, 48, 23);
+  expect_same_as_opencv(q(cv::Rect(8, 0, 32, q.rows)), t(cv::Rect(16, 0, 32, t.rows)));
+}
+
+TEST(HammingKnn, ThePortableSearchMatchesAsOpenCvMatchesToo) {
+  const cv::Mat q = descriptors(300, 61, 24, 16), t = descriptors(400, 61, 25, 16);
+  expect_same_as_opencv(q, t, fn::vision::HammingCode::Portable);
+  expect_same_as_opencv(descriptors(300, 32, 26), descriptors(400, 32, 27), fn::vision::HammingCode::Portable);
 }
 
 TEST(HammingKnn, OneTrainRowGivesOneMatchEach) {
@@ -82,7 +97,7 @@ TEST(HammingKnn, MismatchedDescriptorsAreRefused) {
   cv::Mat floats(4, 8, CV_32F, cv::Scalar(0));
   EXPECT_THROW(fn::vision::hamming_knn2(floats, floats), std::invalid_argument);
   EXPECT_EQ(fn::vision::hamming_knn2(cv::Mat(), descriptors(4, 32, 18)).size(), 0u);
-  EXPECT_EQ(fn::vision::hamming_knn2(descriptors(3, 32, 19), cv::Mat()).size(), 3u);
+  EXPECT_EQ(fn::vision::hamming_knn2(descriptors(3, 32, 19), cv::Mat()).size(), 0u);
 }
 
 }  // namespace

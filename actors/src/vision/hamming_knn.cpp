@@ -37,7 +37,8 @@ struct BestTwo {
 // Distances from one query row to every train row, `kWords` 64-bit words and
 // `tail` bytes each (a constant kWords lets the compiler unroll ORB's four).
 template <int kWords>
-inline void scan(const std::uint8_t* qi, int words, int tail, const cv::Mat& train, BestTwo& best) {
+__attribute__((always_inline)) inline void scan(const std::uint8_t* qi, int words, int tail, const cv::Mat& train,
+                                                BestTwo& best) {
   if (kWords > 0) words = kWords;
   std::uint64_t q[8] = {};
   for (int w = 0; w < words && w < 8; ++w) q[w] = word_at(qi + 8 * w);
@@ -50,10 +51,7 @@ inline void scan(const std::uint8_t* qi, int words, int tail, const cv::Mat& tra
   }
 }
 
-// Compiled twice, with the popcnt instruction and without it, and chosen at
-// load time by the CPU (the same distances either way).
-__attribute__((target_clones("popcnt", "default"))) void search(const cv::Mat& query, const cv::Mat& train,
-                                                                 BestTwo* best) {
+__attribute__((always_inline)) inline void search_rows(const cv::Mat& query, const cv::Mat& train, BestTwo* best) {
   const int words = query.cols / 8, tail = query.cols % 8;
   for (int i = 0; i < query.rows; ++i) {
     if (query.cols == 32) scan<4>(query.ptr<std::uint8_t>(i), 4, 0, train, best[i]);  // ORB
@@ -61,19 +59,37 @@ __attribute__((target_clones("popcnt", "default"))) void search(const cv::Mat& q
   }
 }
 
+// The same search compiled with the popcnt instruction (x86 CPUs since 2008)
+// and without it, chosen from the CPU. Both give the same distances.
+#if defined(__x86_64__) || defined(__i386__)
+__attribute__((target("popcnt"))) void search_popcnt(const cv::Mat& q, const cv::Mat& t, BestTwo* b) {
+  search_rows(q, t, b);
+}
+#endif
+void search_portable(const cv::Mat& q, const cv::Mat& t, BestTwo* b) { search_rows(q, t, b); }
+
+void search(const cv::Mat& q, const cv::Mat& t, BestTwo* b, HammingCode code) {
+#if defined(__x86_64__) || defined(__i386__)
+  static const bool has_popcnt = __builtin_cpu_supports("popcnt");
+  if (code == HammingCode::Fastest && has_popcnt) return search_popcnt(q, t, b);
+#endif
+  (void)code;
+  search_portable(q, t, b);
+}
+
 }  // namespace
 
-std::vector<std::vector<cv::DMatch>> hamming_knn2(const cv::Mat& query, const cv::Mat& train) {
-  if (query.empty() || train.empty()) return std::vector<std::vector<cv::DMatch>>(std::size_t(query.rows));
+std::vector<std::vector<cv::DMatch>> hamming_knn2(const cv::Mat& query, const cv::Mat& train, HammingCode code) {
+  if (query.empty() || train.empty()) return {};  // as OpenCV: no rows at all
   if (query.type() != CV_8UC1 || train.type() != CV_8UC1 || query.cols != train.cols)
     throw std::invalid_argument("hamming_knn2: descriptors must be CV_8U rows of one width (got " +
                                 std::to_string(query.cols) + " and " + std::to_string(train.cols) + " bytes)");
   std::vector<BestTwo> best(std::size_t(query.rows));
-  search(query, train, best.data());
+  search(query, train, best.data(), code);
   std::vector<std::vector<cv::DMatch>> out(std::size_t(query.rows));
   for (int i = 0; i < query.rows; ++i) {
     const BestTwo& b = best[std::size_t(i)];
-    for (int k = 0; k < 2 && b.index[k] >= 0; ++k) out[std::size_t(i)].emplace_back(i, b.index[k], float(b.distance[k]));
+    for (int k = 0; k < 2 && b.index[k] >= 0; ++k) out[std::size_t(i)].emplace_back(i, b.index[k], 0, float(b.distance[k]));
   }
   return out;
 }
