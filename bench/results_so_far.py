@@ -10,9 +10,11 @@ Several files (the shards of one benchmark, OUT/shard-*-of-N/results.jsonl)
 are read as one; an episode that appears twice for a graph counts once.
 With --paired A B, graph A against graph B on the episodes both finished
 (every graph of a benchmark runs the same episodes): per kind, both success
-rates, their difference with a 95 % interval of the paired difference (much
-narrower than the two rates' own intervals), the discordant episodes, and the
-same for SPL.
+rates pooled over the kind's episodes, their difference with a 95 % interval
+of the paired difference (normal approximation: much narrower than the two
+rates' own intervals, but only a guide when few episodes differ), the
+discordant episodes with the exact McNemar p-value (what "A beats B" should
+rest on), and the SPL difference. The latest ok line of an episode counts.
 Usage: bench/results_so_far.py OUT/results.jsonl... [--paper | --paired A B]"""
 import json, math, sys
 from collections import defaultdict
@@ -36,27 +38,33 @@ if "--paired" in args:
     del args[i:i + 3]
 files = [a for a in args if not a.startswith("--")]
 if not files: sys.exit(__doc__)
+if paired and "--paper" in args: sys.exit("--paired and --paper are two different tables: give one")
+# The latest ok line of each (graph, episode) counts, as in bench's own table.
 by_episode = {}  # (graph, episode) -> (category, success, spl)
-cells = defaultdict(list)
 order = []
-seen = set()
-for line in (l for f in files for l in open(f)):
-    try: r = json.loads(line)
-    except ValueError: continue  # a torn last line
-    if r.get("status") != "ok": continue
-    g = r["graph"]
-    key = (g, r.get("episode", r.get("index")))
-    if key[1] is not None:
-        if key in seen: continue
-        seen.add(key)
-    if g not in order: order.append(g)
-    cat = r.get("category") or r.get("texts", {}).get("category")
-    cells[(g, cat)].append((r["numbers"]["success"], r["numbers"]["spl"]))
-    by_episode[key] = (cat, r["numbers"]["success"], r["numbers"]["spl"])
+for f in files:
+    for line in open(f):
+        try: r = json.loads(line)
+        except ValueError: continue  # a torn last line
+        if r.get("status") != "ok": continue
+        g = r["graph"]
+        cat = r.get("category") or r.get("texts", {}).get("category") or "unknown"
+        if g not in order: order.append(g)
+        by_episode[(g, r.get("episode", r.get("index")))] = (cat, r["numbers"]["success"], r["numbers"]["spl"])
+cells = defaultdict(list)
+for (g, _), (cat, success, spl) in sorted(by_episode.items(), key=lambda kv: (kv[0][0], str(kv[0][1]))):
+    cells[(g, cat)].append((success, spl))
 def summary(v):
     """(success %, Wilson low %, high %, SPL %, n) of (success, spl) pairs."""
     n = len(v); k = sum(s for s, _ in v); lo, hi = wilson(k, n)
     return 100 * k / n, 100 * lo, 100 * hi, 100 * sum(p for _, p in v) / n, n
+
+def mcnemar_p(only_a, only_b):
+    """Exact two-sided McNemar p-value: the discordant episodes as a fair coin's tosses."""
+    n = only_a + only_b
+    if n == 0: return 1.0
+    tail = sum(math.comb(n, k) for k in range(min(only_a, only_b) + 1)) / 2 ** n
+    return min(1.0, 2 * tail)
 
 def paired_difference(xs):
     """Mean and 95 % half-width (normal, n - 1 variance) of paired differences."""
@@ -69,8 +77,8 @@ if paired:
     for g in (a, b):
         if g not in order: sys.exit(f"no finished episodes of graph '{g}' (graphs: {', '.join(order)})")
     print(f"| kind | pairs | {a} success | {b} success | difference [95 %] | only {a} / only {b} succeeded "
-          f"| SPL difference [95 %] |")
-    print("|---|---|---|---|---|---|---|")
+          f"| McNemar p | SPL difference [95 %] |")
+    print("|---|---|---|---|---|---|---|---|")
     for kind in ("straight", "curved", "all"):
         pairs = [(by_episode[(a, e)], by_episode[(b, e)]) for (g, e) in by_episode
                  if g == a and (b, e) in by_episode and (kind == "all" or by_episode[(a, e)][0].startswith(kind))]
@@ -81,7 +89,8 @@ if paired:
         ds, hs = paired_difference([x[2] - y[2] for x, y in pairs])
         only_a = sum(1 for x, y in pairs if x[1] > y[1]); only_b = sum(1 for x, y in pairs if y[1] > x[1])
         print(f"| {kind} | {n} | {100*sa:.1f} | {100*sb:.1f} | {100*d:+.1f} [{100*(d-h):+.1f}, {100*(d+h):+.1f}] "
-              f"| {only_a} / {only_b} | {100*ds:+.1f} [{100*(ds-hs):+.1f}, {100*(ds+hs):+.1f}] |")
+              f"| {only_a} / {only_b} | {mcnemar_p(only_a, only_b):.3f} "
+              f"| {100*ds:+.1f} [{100*(ds-hs):+.1f}, {100*(ds+hs):+.1f}] |")
     sys.exit(0)
 
 if "--paper" in args:

@@ -177,7 +177,13 @@ int run_benchmark(const BenchOptions& o) {
   const BenchManifest manifest = make_manifest(cfg, shard, episode_set_digest(*episodes, cfg.per_category));
   BenchManifest before;
   if (read_manifest(out, before)) {
-    const std::string diff = identity_difference(before, manifest);
+    std::string diff = identity_difference(before, manifest);
+    if (diff == "episodes_digest" && !before.identity.contains("episodes_digest")) {
+      // Written before bench recorded the digest: the directory's set is taken as the same, as then.
+      std::cerr << "bench: " << out << "/bench.json has no episode digest (an older feudalnav wrote it); "
+                << "recording the digest of " << cfg.episodes_dir << " from now on\n";
+      diff.clear();
+    }
     if (!diff.empty())
       throw std::runtime_error(out + " holds results of another benchmark (differs in: " + diff +
                                "); use another --out, or delete it to start afresh");

@@ -49,8 +49,13 @@ sed -i 's/seed: 7/seed: 8/' "$T/bench.yaml"
 if "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/err"; then echo "resumed another benchmark"; exit 1; fi
 grep -q "holds results of another benchmark (differs in: seed)" "$T/err" || { cat "$T/err"; exit 1; }
 
-# Nor does another episode set in the same directory (made again, here from other houses).
+# A manifest from before the episode digest resumes, and gets the digest.
+sed -i '/"episodes_digest"/d' "$T/part/bench.json"
 sed -i 's/seed: 8/seed: 7/' "$T/bench.yaml"
+"$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/old.log" || { cat "$T/old.log"; exit 1; }
+grep -q "has no episode digest" "$T/old.log" && grep -q '"episodes_digest"' "$T/part/bench.json" || { cat "$T/old.log"; exit 1; }
+
+# Nor does another episode set in the same directory (made again, here from other houses).
 rm -rf "$T/ep"
 "$F" gen-episodes --split test --per-category 3 --houses 3 --out "$T/ep" > /dev/null 2>&1
 if "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/err"; then echo "resumed onto another episode set"; exit 1; fi
