@@ -29,7 +29,9 @@ std::shared_ptr<const std::vector<sim::Episode>> load_episode_set(Resources& res
 /// first 6 * per_category episodes' ids, scenes, start and goal poses, shortest
 /// lengths and categories. A set made again by another `gen-episodes` gets
 /// another digest, so results of the old set are never resumed or merged into
-/// the new (bench.json).
+/// the new (bench.json). Floats count bit for bit. Scene contents do not count
+/// (only their ids). Changing what this hashes makes every bench.json written
+/// before refuse to resume, the committed shards of results/learned-100 included.
 std::string episode_set_digest(const std::vector<sim::Episode>& episodes, int per_category);
 
 }  // namespace fn::tools
