@@ -25,6 +25,9 @@ struct WebServer::Impl {
   struct Connection {
     Handle handle;
     std::atomic<std::size_t> queued{0};  // posted to the server thread, not yet handed to websocketpp
+    // On the server thread only: since when every message to it has been dropped (a stalled client).
+    bool full = false;
+    std::chrono::steady_clock::time_point full_since;
   };
 
   WebServerOptions options;
@@ -192,8 +195,20 @@ struct WebServer::Impl {
       // A slow client: what websocketpp holds for it already is the bound.
       if (con->get_buffered_amount() + p.size() > options.max_queued_bytes) {
         ++dropped;
+        const auto now = std::chrono::steady_clock::now();
+        if (!c->full) {
+          c->full = true;
+          c->full_since = now;
+        } else if (options.stall_seconds > 0 &&
+                   now - c->full_since > std::chrono::duration<double>(options.stall_seconds)) {
+          // It has read nothing for that long: free its slot for a client that reads. (websocketpp
+          // ends the connection when the close handshake times out, the client being deaf.)
+          c->full = false;
+          server.close(c->handle, websocketpp::close::status::policy_violation, "too slow: reads nothing", ec);
+        }
         return;
       }
+      c->full = false;
       server.send(c->handle, p, op, ec);
     });
     return true;

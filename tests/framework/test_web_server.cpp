@@ -12,8 +12,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/foxglove_server.hpp"
@@ -265,6 +267,49 @@ TEST(WebServer, ConnectionsBeyondTheLimitAreRefused) {
   EXPECT_NE(a.handshake().find("101"), std::string::npos);
   EXPECT_NE(b.handshake().find("101"), std::string::npos);
   EXPECT_NE(c.handshake().find("503"), std::string::npos);
+}
+
+// Clients that stop reading must not hold the connection slots for ever.
+TEST(WebServer, AClientThatReadsNothingIsClosedAndOneThatReadsIsNot) {
+  fn::WebServerOptions o;
+  o.max_queued_bytes = 64 << 10;
+  o.stall_seconds = 0.5;
+  std::mutex m;
+  std::vector<fn::WebServer::ConnectionId> ids;
+  fn::WebServer::Handlers h;
+  h.on_open = [&](fn::WebServer::ConnectionId id) {
+    std::lock_guard<std::mutex> lock(m);
+    ids.push_back(id);
+  };
+  fn::WebServer s(o, h);
+  RawClient deaf(s.port()), reader(s.port());
+  ASSERT_NE(deaf.handshake("").find("101"), std::string::npos);
+  ASSERT_NE(reader.handshake("").find("101"), std::string::npos);
+  for (int i = 0; i < 200 && s.connections() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(s.connections(), 2);
+  std::vector<fn::WebServer::ConnectionId> both;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    both = ids;
+  }
+  const std::string payload(32 << 10, 'x');
+  std::size_t read = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (s.connections() > 1 && std::chrono::steady_clock::now() < end) {
+    for (const auto id : both) s.send_binary(id, payload);
+    for (auto f = reader.next(1); f.first != -1; f = reader.next(1)) read += f.second.size();
+  }
+  EXPECT_EQ(s.connections(), 1) << "the client that reads nothing still holds its slot";
+  EXPECT_GT(s.dropped(), 0u);
+  // The one left is the reader, and it is still served.
+  EXPECT_TRUE(s.send_binary(both[1], "still here"));
+  bool got = false;
+  for (int i = 0; i < 200 && !got; ++i) {
+    const auto f = reader.next(20);
+    got = f.first == 2 && f.second == "still here";
+  }
+  EXPECT_TRUE(got);
+  EXPECT_GT(read, payload.size());
 }
 
 // A client that subscribes and never reads: the run neither waits nor changes.

@@ -5,7 +5,9 @@
 //   - a client's message larger than `max_message_bytes`, a malformed frame or
 //     a protocol error closes that connection (websocketpp checks framing);
 //   - sends never block the caller: each connection has a bound on the bytes
-//     queued for it, past which messages to it are dropped and counted;
+//     queued for it, past which messages to it are dropped and counted; a
+//     client whose every message is dropped for `stall_seconds` (it reads
+//     nothing) is closed, so that stalled clients cannot hold every slot;
 //   - at most `max_connections` clients; more are refused with HTTP 503;
 //   - requests must name this server by a loopback name or its bound address
 //     in their Host header (a DNS-rebinding page names its own), and a page
@@ -36,6 +38,9 @@ struct WebServerOptions {
   std::vector<std::string> allowed_origins;
   std::size_t max_message_bytes = 64 * 1024;       ///< largest message a client may send
   std::size_t max_queued_bytes = 16u << 20;        ///< per connection, before dropping
+  /// A client whose queue stays full this long, every message to it dropped,
+  /// is closed (0 = never). A slow client that reads some is not.
+  double stall_seconds = 30;
   int max_connections = 16;
 };
 
