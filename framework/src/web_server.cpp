@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -40,6 +41,7 @@ struct WebServer::Impl {
   mutable std::mutex mutex;
   std::map<ConnectionId, std::shared_ptr<Connection>> by_id;
   std::map<Handle, ConnectionId, std::owner_less<Handle>> by_handle;
+  std::set<Handle, std::owner_less<Handle>> pending;  // handshakes accepted, not yet open
   ConnectionId next_id = 1;
   std::atomic<std::uint64_t> dropped{0};
 
@@ -59,14 +61,6 @@ struct WebServer::Impl {
       con->set_body("this server answers only to its own address\n");
       return false;
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (int(by_id.size()) >= options.max_connections) {
-        con->set_status(websocketpp::http::status_code::service_unavailable);
-        con->set_body("too many connections (at most " + std::to_string(options.max_connections) + ")\n");
-        return false;
-      }
-    }
     const std::string origin = con->get_origin();
     const bool own = origin == "http://" + con->get_request_header("Host");
     const bool allowed =
@@ -85,7 +79,22 @@ struct WebServer::Impl {
       }
       con->select_subprotocol(options.subprotocol);
     }
+    // Handshakes accepted but not yet open count against the limit too, so a
+    // burst of them cannot pass it.
+    std::lock_guard<std::mutex> lock(mutex);
+    if (int(by_id.size() + pending.size()) >= options.max_connections) {
+      con->set_status(websocketpp::http::status_code::service_unavailable);
+      con->set_body("too many connections (at most " + std::to_string(options.max_connections) + ")\n");
+      return false;
+    }
+    pending.insert(h);
     return true;
+  }
+
+  /// A handshake accepted by validate() that never opened.
+  void failed(Handle h) {
+    std::lock_guard<std::mutex> lock(mutex);
+    pending.erase(h);
   }
 
   void http(Handle h) {
@@ -119,6 +128,7 @@ struct WebServer::Impl {
     {
       std::lock_guard<std::mutex> lock(mutex);
       id = next_id++;
+      pending.erase(h);
       auto c = std::make_shared<Connection>();
       c->handle = h;
       by_id[id] = c;
@@ -231,7 +241,7 @@ WebServer::WebServer(WebServerOptions options, Handlers handlers, std::map<std::
   d.server.set_http_handler([&d](Handle h) { d.http(h); });
   d.server.set_open_handler([&d](Handle h) { d.open(h); });
   d.server.set_close_handler([&d](Handle h) { d.closed(h); });
-  d.server.set_fail_handler([](Handle) {});
+  d.server.set_fail_handler([&d](Handle h) { d.failed(h); });
   d.server.set_message_handler([&d](Handle h, Server::message_ptr m) { d.message(h, m); });
   const std::string where = d.options.host + ":" + std::to_string(d.options.port);
   std::error_code ec;

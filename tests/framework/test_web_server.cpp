@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -48,6 +49,10 @@ class RawClient {
     if (!origin.empty()) req += "Origin: " + origin + "\r\n";
     if (!subprotocol.empty()) req += "Sec-WebSocket-Protocol: " + subprotocol + "\r\n";
     raw(req + "\r\n");
+    return answer();
+  }
+  /// The HTTP status line of the server's answer to a handshake sent before.
+  std::string answer() {
     while (buf_.find("\r\n\r\n") == std::string::npos)
       if (!fill()) break;
     const auto end = buf_.find("\r\n\r\n");
@@ -257,6 +262,27 @@ TEST(FoxgloveServer, AFloodOfSubscriptionsClosesTheConnection) {
   }
   EXPECT_NE(c.text_with("more than " + std::to_string(fn::FoxgloveServer::kMaxSubscriptions) + " subscriptions"), "");
   EXPECT_TRUE(c.closed_within(3000));
+}
+
+TEST(WebServer, ABurstOfHandshakesCannotPassTheLimit) {
+  fn::WebServerOptions o;
+  o.max_connections = 3;
+  fn::WebServer s(o, {});
+  std::vector<std::unique_ptr<RawClient>> clients;
+  for (int i = 0; i < 12; ++i) clients.push_back(std::make_unique<RawClient>(s.port()));
+  // Every request goes out before any answer is read.
+  const std::string req = "GET / HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(s.port()) +
+                          "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                          "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+  for (auto& c : clients) c->raw(req);
+  int opened = 0, refused = 0;
+  for (auto& c : clients) {
+    const std::string status = c->answer();
+    opened += status.find("101") != std::string::npos;
+    refused += status.find("503") != std::string::npos;
+  }
+  EXPECT_EQ(opened, 3);
+  EXPECT_EQ(refused, 9);
 }
 
 TEST(WebServer, ConnectionsBeyondTheLimitAreRefused) {
