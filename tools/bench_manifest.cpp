@@ -3,18 +3,23 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 namespace fn::tools {
 namespace {
 
-/// FNV-1a of a file's bytes: an edited graph must not resume into old results.
+/// FNV-1a of a file's bytes: an edited graph or retrained model must not resume into old results.
 std::string file_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);
   std::uint64_t h = 1469598103934665603ull;
-  for (char c; in.get(c);) h = (h ^ std::uint8_t(c)) * 1099511628211ull;
+  std::vector<char> block(1 << 16);
+  while (in) {
+    in.read(block.data(), std::streamsize(block.size()));
+    for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ std::uint8_t(block[std::size_t(i)])) * 1099511628211ull;
+  }
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
@@ -35,7 +40,8 @@ std::vector<std::pair<std::string, std::string>> BenchManifest::graphs() const {
   return out;
 }
 
-BenchManifest make_manifest(const BenchConfig& config, const Shard& shard, const std::string& episodes_digest) {
+BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSpec>& graphs, const Shard& shard,
+                            const std::string& episodes_digest) {
   BenchManifest m;
   m.shard = shard;
   auto& id = m.identity;
@@ -51,6 +57,19 @@ BenchManifest make_manifest(const BenchConfig& config, const Shard& shard, const
     for (const auto& [k, v] : g.set) set[k] = value_text(v);
     id["graphs"].push_back({{"name", g.name}, {"file", g.file}, {"hash", file_hash(g.file)}, {"set", set}});
   }
+  // Every file a graph's parameters name (model weights above all), by content.
+  std::map<std::string, std::string> files;
+  for (const GraphSpec& g : graphs)
+    for (const ActorSpec& a : g.actors)
+      for (const auto& [name, value] : a.params) {
+        std::vector<std::string> values = value.is_list ? value.list : std::vector<std::string>{value.scalar};
+        for (const std::string& v : values) {
+          std::error_code ec;
+          if (!v.empty() && std::filesystem::is_regular_file(v, ec)) files[v] = file_hash(v);
+        }
+      }
+  id["files"] = nlohmann::ordered_json::object();
+  for (const auto& [path, hash] : files) id["files"][path] = hash;
   return m;
 }
 
@@ -81,6 +100,13 @@ void write_manifest(const std::string& dir, const BenchManifest& m) {
     out << j.dump(2) << "\n";
   }
   std::filesystem::rename(tmp, path);  // never a half-written manifest
+}
+
+std::string identity_additions(const BenchManifest& before, const BenchManifest& after) {
+  std::string out;
+  for (const auto& [k, v] : after.identity.items())
+    if (!before.identity.contains(k)) out += (out.empty() ? "" : ", ") + k;
+  return out;
 }
 
 std::string identity_difference(const BenchManifest& a, const BenchManifest& b) {

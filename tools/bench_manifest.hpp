@@ -1,5 +1,5 @@
 // OUT/bench.json: what a benchmark output directory holds results of (config
-// name, episode set and its digest, per-category count, seed, each graph's file, content hash
+// name, episode set and its digest, per-category count, seed, the files the graphs name, each graph's file, content hash
 // and overrides, interval settings) and which shard. A resumed run must match
 // it; `bench --merge` checks that its shards match each other.
 #pragma once
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench_config.hpp"
+#include "feudalnav/framework/graph.hpp"
 #include "bench_shard.hpp"
 
 namespace fn::tools {
@@ -27,8 +28,14 @@ struct BenchManifest {
 };
 
 /// The manifest of `config`'s run as `shard`, on the episode set whose
-/// episode_set_digest is `episodes_digest`.
-BenchManifest make_manifest(const BenchConfig& config, const Shard& shard, const std::string& episodes_digest);
+/// episode_set_digest is `episodes_digest`. `graphs` are the config's graphs as
+/// loaded: every file their parameters name (model weights) is recorded by
+/// content hash under "files", so that retrained weights never resume into old results.
+BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSpec>& graphs, const Shard& shard,
+                            const std::string& episodes_digest);
+/// The identity fields of `after` that `before` lacks, comma-separated: what a
+/// newer feudalnav records that an older one did not ("" when none).
+std::string identity_additions(const BenchManifest& before, const BenchManifest& after);
 /// Reads DIR/bench.json; returns false when there is none. Throws when unreadable.
 bool read_manifest(const std::string& dir, BenchManifest& out);
 void write_manifest(const std::string& dir, const BenchManifest& manifest);

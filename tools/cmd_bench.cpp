@@ -174,14 +174,16 @@ int run_benchmark(const BenchOptions& o) {
 
   fs::create_directories(out);
   OutputLock lock(out);
-  const BenchManifest manifest = make_manifest(cfg, shard, episode_set_digest(*episodes, cfg.per_category));
+  const BenchManifest manifest = make_manifest(cfg, graphs, shard, episode_set_digest(*episodes, cfg.per_category));
   BenchManifest before;
   if (read_manifest(out, before)) {
     std::string diff = identity_difference(before, manifest);
-    if (diff == "episodes_digest" && !before.identity.contains("episodes_digest")) {
-      // Written before bench recorded the digest: the directory's set is taken as the same, as then.
-      std::cerr << "bench: " << out << "/bench.json has no episode digest (an older feudalnav wrote it); "
-                << "recording the digest of " << cfg.episodes_dir << " from now on\n";
+    const std::string added = identity_additions(before, manifest);
+    if (!diff.empty() && diff == added) {
+      // An older feudalnav wrote it, before these fields were recorded: the rest agrees, so the run
+      // is taken as the same, as that version took it, and they are recorded from now on.
+      std::cerr << "bench: " << out << "/bench.json has no " << added << " (an older feudalnav wrote it); "
+                << "recording them from now on\n";
       diff.clear();
     }
     if (!diff.empty())

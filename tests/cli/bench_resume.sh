@@ -53,11 +53,30 @@ grep -q "holds results of another benchmark (differs in: seed)" "$T/err" || { ca
 sed -i '/"episodes_digest"/d' "$T/part/bench.json"
 sed -i 's/seed: 8/seed: 7/' "$T/bench.yaml"
 "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/old.log" || { cat "$T/old.log"; exit 1; }
-grep -q "has no episode digest" "$T/old.log" && grep -q '"episodes_digest"' "$T/part/bench.json" || { cat "$T/old.log"; exit 1; }
+grep -q "has no episodes_digest" "$T/old.log" && grep -q '"episodes_digest"' "$T/part/bench.json" || { cat "$T/old.log"; exit 1; }
 
 # Nor does another episode set in the same directory (made again, here from other houses).
 rm -rf "$T/ep"
 "$F" gen-episodes --split test --per-category 3 --houses 3 --out "$T/ep" > /dev/null 2>&1
 if "$F" bench "$T/bench.yaml" --out "$T/part" > /dev/null 2> "$T/err"; then echo "resumed onto another episode set"; exit 1; fi
 grep -q "holds results of another benchmark (differs in: episodes_digest)" "$T/err" || { cat "$T/err"; exit 1; }
+
+# Nor do other weights under the same name: the files a graph's parameters name count by content.
+"$F" init-model --kind encoder --variant rgb --out "$T/encoder.pt" > /dev/null
+"$F" init-model --kind waynet --variant rgbd_mpm --out "$T/waynet.pt" > /dev/null
+cat > "$T/weights.yaml" <<YAML
+name: cli-weights
+episodes: {dir: $T/ep, per_category: 1}
+seed: 7
+threads: 1
+out: $T/wout
+graphs:
+  - {file: $ROOT/graphs/feudalnav.yaml, name: feudalnav,
+     set: {hlm.encoder: $T/encoder.pt, mlm.model: $T/waynet.pt, sim.max_actions: 2, sim.width: 160, sim.height: 120}}
+YAML
+"$F" bench "$T/weights.yaml" --quiet > /dev/null 2> "$T/err" || { cat "$T/err"; exit 1; }
+grep -q "\"$T/waynet.pt\": \"[0-9a-f]\{16\}\"" "$T/wout/bench.json" || { echo "bench.json lacks the weights' hash"; cat "$T/wout/bench.json"; exit 1; }
+printf 'retrained' >> "$T/waynet.pt"
+if "$F" bench "$T/weights.yaml" > /dev/null 2> "$T/err"; then echo "resumed with other weights"; exit 1; fi
+grep -q "holds results of another benchmark (differs in: files)" "$T/err" || { cat "$T/err"; exit 1; }
 echo "cli bench resume: ok"
