@@ -47,8 +47,9 @@ std::string write_chart(const BenchTable& table, const std::string& script, cons
         << "set output " << gnuplot_quoted(png) << "\n";
     data_block(out, "SUCC", table, true);
     data_block(out, "SPL", table, false);
-    out << "set multiplot layout 2,1 title " << gnuplot_quoted(table.name + ": " + std::to_string(table.per_category) +
-                                                        " episodes per category, bars = 95 % intervals")
+    out << "set multiplot layout 2,1 title "
+        << gnuplot_quoted(table.name + ": " + std::to_string(table.per_category) + " episodes per category" +
+                          (table.scope.empty() ? "" : " (" + table.scope + ")") + ", bars = 95 % intervals")
         << "\nset style data histograms\nset style histogram errorbars gap 2 lw 1\n"
         << "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset yrange [0:105]\nset grid ytics\nset bmargin 4\n"
         << "set key outside top center horizontal\nset xtics nomirror (";

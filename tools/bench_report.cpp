@@ -13,6 +13,9 @@ ReportSummary write_report(const BenchManifest& manifest, const std::vector<Benc
   BenchTable table;
   table.name = manifest.name();
   table.per_category = manifest.per_category();
+  if (manifest.shard.count > 1)
+    table.scope = "shard " + std::to_string(manifest.shard.index) + " of " + std::to_string(manifest.shard.count) +
+                  ": one episode in " + std::to_string(manifest.shard.count);
   table.seed = manifest.seed();
   table.bootstrap_resamples = manifest.bootstrap_resamples();
   table.bootstrap_seed = manifest.bootstrap_seed();

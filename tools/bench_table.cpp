@@ -115,7 +115,8 @@ void fill_table(BenchTable& table, const std::vector<std::pair<std::string, std:
 
 void write_table_markdown(const BenchTable& table, const std::string& path) {
   auto out = open_out(path);
-  out << "# " << table.name << ": " << table.per_category << " episodes per category, seed " << table.seed << "\n\n"
+  out << "# " << table.name << ": " << table.per_category << " episodes per category, seed " << table.seed
+      << (table.scope.empty() ? "" : " (" + table.scope + ")") << "\n\n"
       << "Succ and SPL in %, with 95 % intervals in brackets: Wilson for Succ, percentile bootstrap ("
       << table.bootstrap_resamples << " resamples, seed " << table.bootstrap_seed << ") for SPL.\n\n| Graph |";
   for (const auto& c : table_columns()) out << " " << c.title << " Succ | " << c.title << " SPL |";

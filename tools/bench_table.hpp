@@ -39,6 +39,9 @@ struct TableRow {
 
 struct BenchTable {
   std::string name;
+  /// What part of the benchmark the table covers: "" for all of it, or e.g.
+  /// "shard 0 of 10: one episode in 10" (titles say so).
+  std::string scope;
   int per_category = 0;
   std::uint64_t seed = 0;
   int bootstrap_resamples = 2000;

@@ -19,6 +19,7 @@ for i in 0 1 2; do
 done
 # A shard's table covers its own episodes only.
 grep -q '"episodes": 4' "$T/out/shard-0-of-3/table.json" || { echo "shard table is not per shard"; exit 1; }
+grep -q "^# .*(shard 0 of 3: one episode in 3)" "$T/out/shard-0-of-3/table.md" || { echo "shard table does not say it is one"; head -1 "$T/out/shard-0-of-3/table.md"; exit 1; }
 
 # An incomplete set is refused.
 if "$F" bench --merge "$T/out/shard-0-of-3" "$T/out/shard-2-of-3" 2> "$T/err"; then echo "merged without shard 1"; exit 1; fi
