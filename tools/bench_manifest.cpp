@@ -65,7 +65,7 @@ BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSp
         std::vector<std::string> values = value.is_list ? value.list : std::vector<std::string>{value.scalar};
         for (const std::string& v : values) {
           std::error_code ec;
-          if (!v.empty() && std::filesystem::is_regular_file(v, ec)) files[v] = file_hash(v);
+          if (!v.empty() && !files.count(v) && std::filesystem::is_regular_file(v, ec)) files[v] = file_hash(v);  // once per file
         }
       }
   id["files"] = nlohmann::ordered_json::object();
