@@ -101,7 +101,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
   namespace cli = fn::tools::cli;
   auto app = cli::make_app(
       "gen-episodes",
-      "Generates image-goal test episodes with the NRNS protocol (REFERENCE.md) on every house of a\n"
+      "Generates image-goal test episodes with the NRNS protocol (docs/sim-navigation.md) on every house of a\n"
       "split and writes OUT/{straight,curved}_{easy,medium,hard}.json.gz in the NRNS/Habitat format.\n"
       "--per-category is the total per category over all houses, shared evenly; what a house cannot\n"
       "give (a small house has few long straight paths) is carried over to the next houses.\n"
