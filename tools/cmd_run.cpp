@@ -1,9 +1,11 @@
 // `feudalnav run GRAPH`: run episodes of a graph, in one process or as one
 // deploy group of a multi-process run; results stream to a JSON-lines file.
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -46,11 +48,17 @@ void warn_small_socket_buffers() {
 
 std::vector<EpisodeInfo> episodes_from(const RunOptions& o) {
   if (o.episodes_file.empty()) return make_episodes(o.episodes, o.seed);
+  if (!std::filesystem::is_regular_file(o.episodes_file))
+    throw std::runtime_error("episodes file " + o.episodes_file +
+                             (std::filesystem::exists(o.episodes_file) ? " is not a file" : " does not exist"));
   std::ifstream in(o.episodes_file);
   if (!in) throw std::runtime_error("cannot open episodes file " + o.episodes_file);
   std::vector<std::string> specs;
-  for (std::string line; std::getline(in, line);)
+  for (std::string line; std::getline(in, line);) {
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();  // CRLF files too
     if (!line.empty() && line[0] != '#') specs.push_back(line);
+  }
+  if (specs.empty()) throw std::runtime_error("episodes file " + o.episodes_file + " names no episodes (one spec a line)");
   std::vector<EpisodeInfo> eps = make_episodes(int(specs.size()), o.seed);
   for (std::size_t i = 0; i < specs.size(); ++i) eps[i].spec = specs[i];
   return eps;

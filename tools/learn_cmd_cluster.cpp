@@ -59,8 +59,13 @@ int run_cluster(const std::vector<std::string>& argv) {
     std::mutex mutex;
     std::map<std::string, HouseStats> houses;
     std::vector<int> sizes;
+    std::string error;  // the first trajectory's error; the others stop at their next trajectory
     auto work = [&] {
-      for (std::size_t i; (i = next++) < trajs.size();) {
+      for (std::size_t i; (i = next++) < trajs.size();) try {
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!error.empty()) return;
+        }
         const auto& t = trajs[i];
         int reported = 0;
         const auto cl = learning::trajectory_clusters(t, c, [&](int done, int) {
@@ -88,11 +93,15 @@ int run_cluster(const std::vector<std::string>& argv) {
         h.rooms_visited += int(rooms.size());
         h.pure_frames += pure;
         sizes.insert(sizes.end(), size.begin(), size.end());
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (error.empty()) error = e.what();
       }
     };
     std::vector<std::thread> pool;
     for (int i = 0; i < std::max(1, threads); ++i) pool.emplace_back(work);
     for (auto& t : pool) t.join();
+    if (!error.empty()) throw std::runtime_error(error);
     progress.finish();
     HouseStats all;
     std::string table = "| house | trajectories | frames | clusters | clusters per visited room | frames per cluster | purity |\n"

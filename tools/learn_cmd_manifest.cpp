@@ -15,30 +15,30 @@ namespace {
 
 std::string score_of(const nlohmann::json& r) {
   char s[256] = "";
-  if (r.contains("val") && r["val"].contains("click_error_mean_px"))
+  if (r.contains("val") && r.at("val").contains("click_error_mean_px"))
     std::snprintf(s, sizeof s, "held-out click error %.0f px (median %.0f), %.0f %% in the demonstrated cell",
-                  r["val"]["click_error_mean_px"].get<double>(), r["val"]["click_error_median_px"].get<double>(),
-                  100 * r["val"]["same_cell"].get<double>());
+                  r.at("val").at("click_error_mean_px").get<double>(), r.at("val").at("click_error_median_px").get<double>(),
+                  100 * r.at("val").at("same_cell").get<double>());
   else if (r.contains("spearman_val")) {
     const std::string self = r.value("spearman_val_model", std::string());
     std::string out = "held-out Spearman vs geodesic distance";
-    if (r["spearman_val"].contains(self)) {
-      std::snprintf(s, sizeof s, " %.3f", r["spearman_val"][self]["mean"].get<double>());
+    if (r.at("spearman_val").contains(self)) {
+      std::snprintf(s, sizeof s, " %.3f", r.at("spearman_val").at(self).at("mean").get<double>());
       out += s;
     }
     out += " (";
     bool first = true;
-    for (const auto& [name, v] : r["spearman_val"].items()) {
+    for (const auto& [name, v] : r.at("spearman_val").items()) {
       if (name == self) continue;
-      std::snprintf(s, sizeof s, "%s%s %.3f", first ? "" : ", ", name.c_str(), v["mean"].get<double>());
+      std::snprintf(s, sizeof s, "%s%s %.3f", first ? "" : ", ", name.c_str(), v.at("mean").get<double>());
       out += s, first = false;
     }
     out += ")";
-    if (r.contains("alpha")) std::snprintf(s, sizeof s, "; alpha %.2f", r["alpha"].get<double>()), out += s;
+    if (r.contains("alpha")) std::snprintf(s, sizeof s, "; alpha %.2f", r.at("alpha").get<double>()), out += s;
     return out;
-  } else if (r.contains("val") && r["val"].contains("same_choice"))
+  } else if (r.contains("val") && r.at("val").contains("same_choice"))
     std::snprintf(s, sizeof s, "held-out choice as the demonstrator's %.1f %% (commonest-choice guess %.1f %%)",
-                  100 * r["val"]["same_choice"].get<double>(), 100 * r["val"].value("commonest_choice_guess", 0.0));
+                  100 * r.at("val").at("same_choice").get<double>(), 100 * r.at("val").value("commonest_choice_guess", 0.0));
   return s;
 }
 
@@ -67,19 +67,24 @@ int run_manifest(const std::vector<std::string>& argv) {
       } catch (const std::exception& e) {
         throw std::runtime_error(p.string() + ": not valid JSON (" + e.what() + ")");
       }
+      if (!r.is_object()) throw std::runtime_error(p.string() + ": not a training record (a JSON object)");
       const std::string model = p.stem().string();
       const double bytes = std::filesystem::exists(p.parent_path() / model) ? double(std::filesystem::file_size(p.parent_path() / model)) : 0;
       total_bytes += bytes;
       all[model] = r;
       char row[2048];
-      const double secs = r.value("training_seconds", 0.0);
-      std::snprintf(row, sizeof row, "| `%s` | %s%s | `%s` | %s (%d trajectories, %d frames) | %llu | %s | %dm%02ds | %.1f MB |\n",
-                    model.c_str(), r.value("kind", std::string("?")).c_str(),
-                    r.contains("method") ? (" " + r["method"].get<std::string>()).c_str()
-                    : r.contains("variant") ? (" " + r["variant"].get<std::string>()).c_str() : "",
-                    r.value("command", std::string("?")).c_str(), r.value("data", std::string("?")).c_str(), r.value("trajectories", 0),
-                    r.value("frames", 0), (unsigned long long)r.value("seed", 0ULL), score_of(r).c_str(), int(secs) / 60,
-                    int(secs) % 60, bytes / 1e6);
+      try {
+        const double secs = r.value("training_seconds", 0.0);
+        std::snprintf(row, sizeof row, "| `%s` | %s%s | `%s` | %s (%d trajectories, %d frames) | %llu | %s | %dm%02ds | %.1f MB |\n",
+                      model.c_str(), r.value("kind", std::string("?")).c_str(),
+                      r.contains("method") ? (" " + r["method"].get<std::string>()).c_str()
+                      : r.contains("variant") ? (" " + r["variant"].get<std::string>()).c_str() : "",
+                      r.value("command", std::string("?")).c_str(), r.value("data", std::string("?")).c_str(), r.value("trajectories", 0),
+                      r.value("frames", 0), (unsigned long long)r.value("seed", 0ULL), score_of(r).c_str(), int(secs) / 60,
+                      int(secs) % 60, bytes / 1e6);
+      } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(p.string() + ": a field has the wrong type or is missing (" + e.what() + ")");
+      }
       md += row;
     }
     char total[96];

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "resnet.hpp"
+#include "weights_check.hpp"
 
 namespace fn::nets {
 
@@ -96,14 +97,14 @@ void Net::save(const std::string& path) const {
 }
 
 std::shared_ptr<Net> Net::load(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
+  if (!std::filesystem::exists(path))
     throw std::runtime_error("model file " + path + " does not exist (train one, or point the graph at models/)");
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("model file " + path + " is not a file");
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
   } catch (const std::exception& e) {
-    throw std::runtime_error("model file " + path + " is not a FeudalNav model archive (" +
-                             std::string(e.what()).substr(0, 200) + ")");
+    throw std::runtime_error("model file " + path + " is not a FeudalNav model archive (" + torch_error_text(e) + ")");
   }
   auto text = [&](const char* key) {
     c10::IValue v;
@@ -135,10 +136,9 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
   }
   auto net = std::make_shared<Net>(spec, 0);
   try {
-    net->impl_->model->load(archive);
+    check_tensor_data_size(path, load_exact(*net->impl_->model, archive));
   } catch (const std::exception& e) {
-    throw std::runtime_error("model file " + path + ": weights do not fit its spec (" +
-                             std::string(e.what()).substr(0, 200) + ")");
+    throw std::runtime_error("model file " + path + ": " + e.what());
   }
   net->impl_->model->eval();
   return net;

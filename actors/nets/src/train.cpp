@@ -1,9 +1,11 @@
 #include "feudalnav/nets/train.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "resnet.hpp"
+#include "weights_check.hpp"
 
 namespace fn::nets {
 
@@ -49,15 +51,16 @@ int read_checkpoint(const std::string& path, Net& net, torch::optim::Adam& adam,
     a.load_from(path);
     a.read("model", model);
     a.read("optimiser", optim);
-    net.impl().model->load(model);
+    load_exact(*net.impl().model, model);
     adam.load(optim);
     c10::IValue step;
     a.read("step", step);
     if (extra.load) extra.load(a);
     return int(step.toInt());
   } catch (const std::exception& e) {
-    throw std::runtime_error("checkpoint " + path + " cannot be resumed (" + std::string(e.what()).substr(0, 160) +
-                             "); delete it to start again");
+    throw std::runtime_error("checkpoint " + path + " cannot be resumed (" + torch_error_text(e, 240) +
+                             "): it was made by another run (another variant, size or head?); delete it or pass "
+                             "--restart to start again");
   }
 }
 
@@ -93,7 +96,11 @@ double optimise(Net& net, int count, const std::vector<int>& pool, const TrainOp
     loss.backward();
     adam.step();
     if (after_step) after_step();
-    window += loss.item<double>();
+    const double value = loss.item<double>();
+    if (!std::isfinite(value))
+      throw std::runtime_error("training diverged: the loss is " + std::to_string(value) + " at step " +
+                               std::to_string(step) + " (a click or frame outside its range in the data?)");
+    window += value;
     ++in_window;
     if (step % std::max(1, o.report_every) == 0 || step == o.steps) {
       last = window / in_window;

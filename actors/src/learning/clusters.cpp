@@ -63,9 +63,19 @@ TrajectoryClusters trajectory_clusters(const LavnTrajectory& t, const ClusterCon
         if (out.cluster_of_frame.size() != t.frames.size())
           throw std::runtime_error(file + ": " + std::to_string(out.cluster_of_frame.size()) + " frames, the trajectory has " +
                                    std::to_string(t.frames.size()) + " (delete it to recompute)");
+        if (out.confidence.size() != t.frames.size())
+          throw std::runtime_error(file + ": " + std::to_string(out.confidence.size()) + " confidences for " +
+                                   std::to_string(t.frames.size()) + " frames (delete it to recompute)");
         for (int k : out.cluster_of_frame)
           if (k < 0 || std::size_t(k) >= out.centre_frame.size())
             throw std::runtime_error(file + ": cluster index " + std::to_string(k) + " out of range (delete it to recompute)");
+        // A centre is a frame of the trajectory, and the frame it names belongs to its own cluster.
+        for (std::size_t k = 0; k < out.centre_frame.size(); ++k) {
+          const int f = out.centre_frame[k];
+          if (f < 0 || std::size_t(f) >= t.frames.size() || out.cluster_of_frame[std::size_t(f)] != int(k))
+            throw std::runtime_error(file + ": cluster " + std::to_string(k) + "'s centre frame " + std::to_string(f) +
+                                     " is not a frame of that cluster (delete it to recompute)");
+        }
         if (progress) progress(int(t.frames.size()), int(t.frames.size()));
         return out;
       }

@@ -36,6 +36,7 @@ bool read_cache(const std::string& file, std::size_t frames, std::size_t plane, 
   in.read(reinterpret_cast<char*>(&n), 8).read(reinterpret_cast<char*>(&pl), 8);
   in.read(reinterpret_cast<char*>(&iw), 4).read(reinterpret_cast<char*>(&ih), 4);
   if (!in || std::memcmp(magic, kMagic, 8) != 0 || n != frames || pl != plane) return false;  // stale: rebuild
+  if (iw < 1 || ih < 1 || iw > 1 << 15 || ih > 1 << 15) return false;                       // damaged: rebuild
   p.rgb.resize(frames * plane * 3);
   p.depth.resize(frames * plane);
   in.read(reinterpret_cast<char*>(p.rgb.data()), std::streamsize(p.rgb.size()));
@@ -145,6 +146,11 @@ FrameSet load_frame_set(const std::vector<std::string>& dirs, int width, int hei
     s.rgb.insert(s.rgb.end(), p.rgb.begin(), p.rgb.end());
     s.depth.insert(s.depth.end(), p.depth.begin(), p.depth.end());
     for (const auto& f : t.frames) {
+      if (!(f.click_x >= 0 && f.click_y >= 0 && f.click_x <= float(p.image_width) && f.click_y <= float(p.image_height)))
+        throw std::runtime_error((std::filesystem::path(t.directory) / "worker_graph.json").string() + ": node" +
+                                 std::to_string(f.id) + "'s click (" + std::to_string(f.click_x) + ", " +
+                                 std::to_string(f.click_y) + ") is outside its " + std::to_string(p.image_width) + "x" +
+                                 std::to_string(p.image_height) + " image");
       s.click.push_back(f.click_x / float(p.image_width));
       s.click.push_back(f.click_y / float(p.image_height));
       s.position.push_back(f.location);

@@ -1,9 +1,12 @@
 #include "learning/lavn.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -20,10 +23,50 @@ namespace {
   throw std::runtime_error(file + ": " + what);
 }
 
+/// A JSON number as a float, refused when it is not finite as a float (1e39 overflows to inf).
+float finite(const json& j, const std::string& file, const std::string& where) {
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || std::abs(v) > 3.0e38) fail(file, where + " is not a finite number");
+  return float(v);
+}
+
 Eigen::Vector3f vec3(const json& j, const std::string& file, const std::string& where) {
   if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
     fail(file, where + " must be an array of 3 numbers");
-  return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
+  return {finite(j[0], file, where), finite(j[1], file, where), finite(j[2], file, where)};
+}
+
+/// A value for an error message: a scalar as written, a container by its kind and size
+/// (dumping a hostile, deeply nested value would recurse as deep as it is nested).
+std::string describe(const json& j) {
+  if (j.is_array()) return "an array of " + std::to_string(j.size());
+  if (j.is_object()) return "an object of " + std::to_string(j.size()) + " keys";
+  const std::string text = j.dump();
+  return text.size() > 60 ? text.substr(0, 60) + "..." : text;
+}
+
+/// True when a JPEG's data ends: an end-of-image marker after its last scan.
+/// libjpeg decodes a cut-short file with only a warning, as a partly grey image.
+bool jpeg_is_complete(const std::vector<unsigned char>& b) {
+  std::size_t last_scan = 0, last_end = 0;
+  for (std::size_t i = 0; i + 1 < b.size(); ++i)
+    if (b[i] == 0xFF) {
+      if (b[i + 1] == 0xDA) last_scan = i + 1;
+      if (b[i + 1] == 0xD9) last_end = i + 1;
+    }
+  return last_end > last_scan;
+}
+
+cv::Mat read_image(const std::string& file, int flags) {
+  if (!fs::is_regular_file(file)) fail(file, "is missing or not a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(file, "cannot be opened");
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const bool jpeg = bytes.size() >= 2 && bytes[0] == 0xFF && bytes[1] == 0xD8;
+  if (jpeg && !jpeg_is_complete(bytes)) fail(file, "is a truncated JPEG (no end-of-image marker after its data)");
+  const cv::Mat image = bytes.empty() ? cv::Mat() : cv::imdecode(bytes, flags);
+  if (image.empty()) fail(file, "cannot decode (missing, truncated or not an image)");
+  return image;
 }
 
 const json& field(const json& obj, const char* name, const std::string& file, const std::string& where) {
@@ -68,7 +111,7 @@ LavnTrajectory read_trajectory(const std::string& dir) {
   LavnTrajectory t;
   t.directory = dir;
   const json& env = field(j, "env_name", file, "the file");
-  if (!env.is_string()) fail(file, "\"env_name\" must be a string");
+  if (!env.is_string() || env.get<std::string>().empty()) fail(file, "\"env_name\" must be a scene name");
   t.env_name = env.get<std::string>();
   t.start_location = vec3(field(j, "start_location", file, "the file"), file, "\"start_location\"");
   if (auto g = j.find("goal_location"); g != j.end() && !g->is_null()) t.goal_location = vec3(*g, file, "\"goal_location\"");
@@ -79,9 +122,9 @@ LavnTrajectory read_trajectory(const std::string& dir) {
     try {
       std::size_t used = 0;
       f.id = std::stoi(key.substr(4), &used);
-      if (used != key.size() - 4) throw std::invalid_argument(key);
+      if (used != key.size() - 4 || f.id < 0) throw std::invalid_argument(key);
     } catch (const std::exception&) {
-      fail(file, where + " is not node<N> with a number N");
+      fail(file, where + " is not node<N> with a whole number N >= 0");
     }
     if (!node.is_object()) fail(file, where + " must be an object");
     const json& img = field(node, "img_path", file, where);
@@ -92,12 +135,12 @@ LavnTrajectory read_trajectory(const std::string& dir) {
     f.location = vec3(field(node, "location", file, where), file, where + ".location");
     const json& yaw = field(node, "orientation", file, where);
     if (!yaw.is_number()) fail(file, where + ".orientation must be a number (yaw, radians)");
-    f.orientation = yaw.get<float>();
+    f.orientation = finite(yaw, file, where + ".orientation");
     const json& click = field(node, "click_point", file, where);
     if (!click.is_array() || click.size() != 2 || !click[0].is_number() || !click[1].is_number())
       fail(file, where + ".click_point must be [px, py]");
-    f.click_x = click[0].get<float>();
-    f.click_y = click[1].get<float>();
+    f.click_x = finite(click[0], file, where + ".click_point");
+    f.click_y = finite(click[1], file, where + ".click_point");
     if (auto r = node.find("reason"); r != node.end() && r->is_string()) f.reason = r->get<std::string>();
     t.frames.push_back(std::move(f));
   }
@@ -109,7 +152,7 @@ LavnTrajectory read_trajectory(const std::string& dir) {
     if (!a->is_array()) fail(file, "\"actions\" must be an array of action names");
     for (const auto& x : *a) {
       if (!x.is_string() || !sim::action_from_name(x.get<std::string>()))
-        fail(file, "\"actions\" holds " + x.dump() + ", not one of stop, move_forward, turn_left, turn_right");
+        fail(file, "\"actions\" holds " + describe(x) + ", not one of stop, move_forward, turn_left, turn_right");
       t.actions.push_back(x.get<std::string>());
     }
   }
@@ -118,8 +161,11 @@ LavnTrajectory read_trajectory(const std::string& dir) {
     for (const auto& x : *l) {
       if (!x.is_array() || x.size() != 2 || !x[0].is_array() || x[0].size() != 2 || !x[0][0].is_number() ||
           !x[0][1].is_number() || !x[1].is_number_integer())
-        fail(file, "landmark " + x.dump() + " is not [[px, py], frame_id]");
-      LavnLandmark m{x[0][0].get<float>(), x[0][1].get<float>(), x[1].get<int>()};
+        fail(file, "landmark " + describe(x) + " is not [[px, py], frame_id]");
+      const auto frame = x[1].get<std::int64_t>();
+      if (frame < 0 || frame > std::numeric_limits<int>::max())
+        fail(file, "landmark on frame " + std::to_string(frame) + ", which has no node");
+      LavnLandmark m{finite(x[0][0], file, "a landmark"), finite(x[0][1], file, "a landmark"), int(frame)};
       const bool known = std::any_of(t.frames.begin(), t.frames.end(), [&](const LavnFrame& f) { return f.id == m.frame; });
       if (!known) fail(file, "landmark on frame " + std::to_string(m.frame) + ", which has no node");
       t.landmarks.push_back(m);
@@ -186,10 +232,8 @@ LavnImages load_frame(const LavnTrajectory& t, std::size_t index) {
   if (index >= t.frames.size()) throw std::out_of_range("frame index past the trajectory's end");
   const LavnFrame& f = t.frames[index];
   const std::string rgb_file = frame_rgb_file(t, f), depth_file = frame_depth_file(t, f);
-  const cv::Mat bgr = cv::imread(rgb_file, cv::IMREAD_COLOR);
-  if (bgr.empty()) fail(rgb_file, "cannot decode (missing, truncated or not an image)");
-  const cv::Mat d = cv::imread(depth_file, cv::IMREAD_UNCHANGED);
-  if (d.empty()) fail(depth_file, "cannot decode (missing, truncated or not an image)");
+  const cv::Mat bgr = read_image(rgb_file, cv::IMREAD_COLOR);
+  const cv::Mat d = read_image(depth_file, cv::IMREAD_UNCHANGED);
   if (d.cols != bgr.cols || d.rows != bgr.rows)
     fail(depth_file, "is " + std::to_string(d.cols) + "x" + std::to_string(d.rows) + ", its RGB image " +
                          std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows));
@@ -205,8 +249,8 @@ LavnImages load_frame(const LavnTrajectory& t, std::size_t index) {
       p[0] = row[x][2], p[1] = row[x][1], p[2] = row[x][0];
     }
   }
-  cv::Mat gray = d;
-  if (d.channels() == 3) cv::extractChannel(d, gray, 0);
+  cv::Mat gray = d;  // depth in the first channel of a gray, gray + alpha, RGB or RGBA image
+  if (d.channels() > 1) cv::extractChannel(d, gray, 0);
   const bool millimetres = gray.depth() == CV_16U;
   if (!millimetres && gray.depth() != CV_8U) fail(depth_file, "depth must be 8-bit or 16-bit");
   for (int y = 0; y < im.height; ++y)

@@ -3,7 +3,9 @@
 // renders RGB-D and publishes it; the goal image once at tick 0. The truth
 // (pose, goal, distances, the shortest-path action) goes out only on the
 // privileged ground_truth channel.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "feudalnav/actors/nav_messages.hpp"
@@ -15,6 +17,22 @@
 
 namespace fn::actors {
 namespace {
+
+/// A spec as it can be shown in one terminal line: control and non-ASCII bytes as \xNN, at most 40 bytes.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size() && i < 40; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return s.size() > 40 ? out + "..." : out;
+}
 
 class ImageGoalSim : public Actor {
  public:
@@ -54,10 +72,14 @@ class ImageGoalSim : public Actor {
   void reset(const EpisodeInfo& info) override {
     std::size_t index = std::size_t(info.id % list_->size());
     if (!info.spec.empty()) {
-      char* end = nullptr;
-      const unsigned long long i = std::strtoull(info.spec.c_str(), &end, 10);
-      if (*end != '\0' || i >= list_->size())
-        throw std::runtime_error("episode spec '" + info.spec + "' is not an index below " + std::to_string(list_->size()));
+      // Digits only: strtoull alone would take "", " 7", "-1" or a NUL byte for an index.
+      const bool digits = info.spec.size() <= 18 && std::all_of(info.spec.begin(), info.spec.end(), [](char c) {
+        return c >= '0' && c <= '9';
+      });
+      const unsigned long long i = digits ? std::stoull(info.spec) : 0;
+      if (!digits || i >= list_->size())
+        throw std::runtime_error("episode spec '" + printable(info.spec) + "' is not an index below " +
+                                 std::to_string(list_->size()));
       index = std::size_t(i);
     }
     episode_ = &(*list_)[index];
