@@ -23,6 +23,10 @@ struct Checker {
   /// Unknown keys of a map are errors (a typo must not be silently ignored).
   void keys(const YAML::Node& map, const std::string& what, const std::set<std::string>& known) {
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) {
+        error(kv.first, "a key in " + what + " is not a name (a list or map used as a key)");
+        continue;
+      }
       const std::string k = kv.first.as<std::string>();
       if (known.count(k)) continue;
       std::string list;
@@ -117,6 +121,10 @@ void load_graph_entry(Checker& c, const YAML::Node& n, BenchConfig& cfg) {
         c.error(set, "'set' must be a map of ACTOR.PARAM: VALUE");
       } else {
         for (const auto& kv : set) {
+          if (!kv.first.IsScalar()) {
+            c.error(kv.first, "a 'set' key is not ACTOR.PARAM (a list or map used as a key)");
+            continue;
+          }
           const std::string key = kv.first.as<std::string>();
           const auto dot = key.find('.');
           if (dot == std::string::npos || dot == 0 || dot + 1 == key.size())

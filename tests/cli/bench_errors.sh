@@ -33,6 +33,9 @@ expect_config_error values "values.yaml:2:10: error: 'threads' is -3, outside [0
 expect_config_error values "values.yaml:4:5: error: graph file 'missing.yaml' does not exist"
 expect_config_error values "values.yaml:5:5: error: graph entry has no 'file'"
 expect_config_error values "values.yaml:6:48: error: 'set' key 'width' is not ACTOR.PARAM"
+printf 'name: x\n? [a]\n: 1\ngraphs:\n  - {file: graphs/baselines/oracle.yaml, set: {? {a: 1} : 2}}\n' > "$T/keys.yaml"
+expect_config_error keys "keys.yaml:2:3: error: a key in the benchmark config is not a name"
+expect_config_error keys "keys.yaml:5:50: error: a 'set' key is not ACTOR.PARAM"
 printf 'graphs: [a\n' > "$T/syntax.yaml"
 expect_config_error syntax "syntax.yaml:2:1: error: YAML syntax"
 cat > "$T/param.yaml" <<YAML
