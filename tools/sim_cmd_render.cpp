@@ -46,7 +46,8 @@ Eigen::Vector3f parse_vec3(const std::string& s, const char* what) {
   std::stringstream ss(s);
   Eigen::Vector3f v;
   char c1 = 0, c2 = 0;
-  if (!(ss >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !v.allFinite())
+  std::string rest;
+  if (!(ss >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !v.allFinite() || (ss >> rest))
     throw fn::tools::UsageError(std::string("--") + what + " expects x,y,z (got '" + s + "')");
   return v;
 }

@@ -29,6 +29,7 @@ expect "feudalnav run: --peer-timeout: expects a number, got '3s'" run g.yaml --
 if echo "$COMMANDS" | grep -qx bench; then
   expect "feudalnav bench: --threads: expects an integer, got '2x'" bench c.yaml --threads 2x
   expect "feudalnav gen-episodes: --seed: expects an integer, got 'abc'" gen-episodes --seed abc
+  expect "feudalnav render: --position expects x,y,z (got '1,2,3,4')" render gen:test/0 --position 1,2,3,4
 fi
 expect "feudalnav run: GRAPH is required" run
 expect "feudalnav run: --set: 1 required" run g.yaml --set
