@@ -14,7 +14,7 @@ PACKAGES=(
   libwebsocketpp-dev libasio-dev           # the Foxglove WebSocket server and the monitor page
   libtorch-dev libopenblas0-pthread      # libtorch on OpenBLAS, not the reference BLAS
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  graphviz iproute2
+  graphviz iproute2 python3                # python3: tests that edit files (tests/cli/*.sh), bench/*.py
   openssl                                  # DDS Security files (feudalnav security init)
   libcli11-dev gnuplot-nox                 # command line (tools/cli.hpp); bench charts
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
