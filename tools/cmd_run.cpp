@@ -48,9 +48,9 @@ void warn_small_socket_buffers() {
 
 std::vector<EpisodeInfo> episodes_from(const RunOptions& o) {
   if (o.episodes_file.empty()) return make_episodes(o.episodes, o.seed);
-  if (!std::filesystem::is_regular_file(o.episodes_file))
-    throw std::runtime_error("episodes file " + o.episodes_file +
-                             (std::filesystem::exists(o.episodes_file) ? " is not a file" : " does not exist"));
+  // A directory opens as a stream that reads nothing; a pipe (<(...)) is a fine file.
+  if (std::filesystem::is_directory(o.episodes_file))
+    throw std::runtime_error("episodes file " + o.episodes_file + " is a directory");
   std::ifstream in(o.episodes_file);
   if (!in) throw std::runtime_error("cannot open episodes file " + o.episodes_file);
   std::vector<std::string> specs;

@@ -59,7 +59,10 @@ int run_cluster(const std::vector<std::string>& argv) {
     std::mutex mutex;
     std::map<std::string, HouseStats> houses;
     std::vector<int> sizes;
-    std::string error;  // the first trajectory's error; the others stop at their next trajectory
+    // The error of the lowest-numbered failing trajectory that ran, so that one thread's report does not
+    // depend on timing; the other threads stop at their next trajectory.
+    std::size_t error_at = trajs.size();
+    std::string error;
     auto work = [&] {
       for (std::size_t i; (i = next++) < trajs.size();) try {
         {
@@ -95,7 +98,7 @@ int run_cluster(const std::vector<std::string>& argv) {
         sizes.insert(sizes.end(), size.begin(), size.end());
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (error.empty()) error = e.what();
+        if (i < error_at) error_at = i, error = e.what();
       }
     };
     std::vector<std::thread> pool;

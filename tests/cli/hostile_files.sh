@@ -2,12 +2,14 @@
 # Damaged and hostile files a user could hand the command line, each refused
 # with an error that names the file and the fault (and never a crash):
 #   - model files whose weights do not match their declared spec, whose tensor
-#     data is cut short, or that are a directory;
+#     data is cut short (also with the total kept right), whose tensor starts
+#     past its data, or that are a directory;
 #   - episode files that are a directory, name nothing, carry binary bytes, or
 #     end their lines with CRLF (accepted);
-#   - LAVN demonstrations with a cut-short JPEG, a nesting bomb, an overflowing
-#     click, a click outside the image, a clusters.json naming a frame that
-#     does not exist; `cluster` exits with an error, not an abort;
+#   - LAVN demonstrations with a cut-short JPEG (bytes after a JPEG's end are
+#     fine), a nesting bomb, an overflowing click, a click outside the image, a
+#     clusters.json naming a frame that does not exist; `cluster` exits with an
+#     error, not an abort;
 #   - a training record with a missing field, for `manifest`.
 set -euo pipefail
 F=$1; ROOT=$2; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
@@ -49,22 +51,42 @@ def width_8(name, data):  # the pickled spec says width 8; the weights are width
     return bytes(d)
 def short_data(name, data):
     return data[:4] if name.endswith("/data/0") else data
+zi = zipfile.ZipFile(t + "/w.pt")
+first = next(zi.read(n) for n in zi.namelist() if n.endswith("/data/0"))
+def balanced(name, data):  # data/0 cut short and data/1 padded by as much: the total stays right
+    if name.endswith("/data/0"): return data[:4]
+    return data + first[4:] if name.endswith("/data/1") else data
+def offset_64(name, data):  # the first tensor starts 64 elements into its storage
+    if not name.endswith("/data.pkl"): return data
+    d = bytearray(data)
+    i = d.find(b"Q", d.find(b"FloatStorage")) + 1  # BINPERSID ends the first storage's id
+    i += {ord("q"): 2, ord("r"): 5}.get(d[i], 0)
+    assert d[i:i + 2] == b"K\x00", d[i:i + 2]  # the storage offset, BININT1 0
+    d[i + 1] = 64
+    return bytes(d)
 rewrite(t + "/w.pt", t + "/wrong_spec.pt", width_8)
 rewrite(t + "/w.pt", t + "/short.pt", short_data)
+rewrite(t + "/w.pt", t + "/balanced.pt", balanced)
+rewrite(t + "/w.pt", t + "/offset.pt", offset_64)
 PY
 expect_error "weights of another width" "model file $T/wrong_spec.pt: tensor '" \
   "${run[@]}" --set mlm.model="$T/wrong_spec.pt"
 grep -qF "its spec needs Float [" "$T/err" || fail "the shape mismatch is not spelled out"
-expect_error "tensor data cut short" "model file $T/short.pt: its tensor data is" \
+expect_error "tensor data cut short" "model file $T/short.pt: its tensor data data/0 is 4 bytes" \
   "${run[@]}" --set mlm.model="$T/short.pt"
+expect_error "one entry short, another long" "model file $T/balanced.pt: its tensor data data/0 is 4 bytes" \
+  "${run[@]}" --set mlm.model="$T/balanced.pt"
+expect_error "a tensor offset past its data" "model file $T/offset.pt: a tensor reaches past the end of its data" \
+  "${run[@]}" --set mlm.model="$T/offset.pt"
 mkdir "$T/dir.pt"
 expect_error "a directory for a model" "model file $T/dir.pt is not a file" "${run[@]}" --set mlm.model="$T/dir.pt"
 
 # --- episode files -----------------------------------------------------------
 good=(--set mlm.model="$T/w.pt")
-expect_error "a directory of episodes" "episodes file $T/eps is not a file" "${run[@]}" "${good[@]}" --episodes-file "$T/eps"
+expect_error "a directory of episodes" "episodes file $T/eps is a directory" "${run[@]}" "${good[@]}" --episodes-file "$T/eps"
 printf '# only a comment\n\n' > "$T/none.txt"
 expect_error "no episodes" "episodes file $T/none.txt names no episodes" "${run[@]}" "${good[@]}" --episodes-file "$T/none.txt"
+"${run[@]}" "${good[@]}" --episodes-file <(printf '1\n') > /dev/null 2>&1 || fail "episodes from a pipe were refused"
 printf '0\r\n1\r\n' > "$T/crlf.txt"
 "${run[@]}" "${good[@]}" --episodes-file "$T/crlf.txt" > /dev/null 2>&1 || fail "a CRLF episodes file was refused"
 [ "$(grep -c '"status":"ok"' "$T/r.jsonl")" -eq 2 ] || fail "a CRLF episodes file did not run both episodes"
@@ -99,6 +121,8 @@ expect_error "a click outside the image" "node2's click (-5000.000000, 60.000000
   --input-height 24 --out "$T/m.pt"
 variant jpeg 'jpg = t + "/" + j["node2"]["img_path"]; d = open(jpg, "rb").read(); open(jpg, "wb").write(d[:len(d) // 2])'
 expect_error "a JPEG cut in half" ".jpg: is a truncated JPEG" "$F" cluster "$T/jpeg" --threads 2
+variant trailing 'jpg = t + "/" + j["node2"]["img_path"]; open(jpg, "ab").write(b"\xff\xda\x00\x00 appended after the end")'
+"$F" cluster "$T/trailing" --threads 1 > /dev/null 2> "$T/err" || fail "a JPEG with bytes after its end marker was refused"
 "$F" cluster "$T/demos" --threads 1 > /dev/null 2>&1 || fail "cluster failed on intact demonstrations"
 rm -rf "$T/centre"; cp -r "$T/demos" "$T/centre"
 python3 - "$T/centre/${traj#"$T/demos/"}/clusters.json" <<'PY'

@@ -2,10 +2,13 @@
 #include <malloc.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
 #include "resnet.hpp"
+#include "torch_errors.hpp"
 #include "weights_check.hpp"
 
 namespace fn::nets {
@@ -100,9 +103,15 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
   if (!std::filesystem::exists(path))
     throw std::runtime_error("model file " + path + " does not exist (train one, or point the graph at models/)");
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("model file " + path + " is not a file");
+  std::string bytes;  // read once: the checks and the load see the same file
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) throw std::runtime_error("model file " + path + " cannot be read");
+  }
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(path);
+    archive.load_from(bytes.data(), bytes.size());
   } catch (const std::exception& e) {
     throw std::runtime_error("model file " + path + " is not a FeudalNav model archive (" + torch_error_text(e) + ")");
   }
@@ -136,7 +145,8 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
   }
   auto net = std::make_shared<Net>(spec, 0);
   try {
-    check_tensor_data_size(path, load_exact(*net->impl_->model, archive));
+    check_tensor_storage(bytes);
+    load_exact(*net->impl_->model, archive);
   } catch (const std::exception& e) {
     throw std::runtime_error("model file " + path + ": " + e.what());
   }

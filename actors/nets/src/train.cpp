@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "resnet.hpp"
+#include "torch_errors.hpp"
 #include "weights_check.hpp"
 
 namespace fn::nets {
@@ -59,8 +60,8 @@ int read_checkpoint(const std::string& path, Net& net, torch::optim::Adam& adam,
     return int(step.toInt());
   } catch (const std::exception& e) {
     throw std::runtime_error("checkpoint " + path + " cannot be resumed (" + torch_error_text(e, 240) +
-                             "): it was made by another run (another variant, size or head?); delete it or pass "
-                             "--restart to start again");
+                             "); delete it or pass --restart to start again (was it made with another variant, size "
+                             "or head?)");
   }
 }
 

@@ -15,16 +15,14 @@ namespace fn::nets {
 
 /// Loads `module`'s parameters and buffers from `archive`, then refuses the
 /// result unless every tensor has the shape and type the module had before.
-/// Returns the bytes those tensors hold. Throws std::runtime_error naming the
-/// first tensor that differs (the caller adds the file's name).
-std::size_t load_exact(torch::nn::Module& module, torch::serialize::InputArchive& archive);
+/// Throws std::runtime_error naming the first tensor that differs (the caller
+/// adds the file's name).
+void load_exact(torch::nn::Module& module, torch::serialize::InputArchive& archive);
 
-/// Throws std::runtime_error unless the tensor data entries of the archive at
-/// `path` (data/0, data/1, ...) hold exactly `bytes` bytes together.
-void check_tensor_data_size(const std::string& path, std::size_t bytes);
-
-/// libtorch's error text without its C++ backtrace (the first line or two
-/// worth reading), at most `limit` characters.
-std::string torch_error_text(const std::exception& e, std::size_t limit = 200);
+/// Throws std::runtime_error unless every tensor stored in the model archive
+/// `bytes` (a file's contents) lies inside its storage, and every storage
+/// inside its own data entry (data/0, data/1, ...). Reads the archive's pickle
+/// with libtorch's unpickler, noting which entry each storage is built on.
+void check_tensor_storage(const std::string& bytes);
 
 }  // namespace fn::nets

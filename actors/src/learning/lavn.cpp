@@ -26,7 +26,8 @@ namespace {
 /// A JSON number as a float, refused when it is not finite as a float (1e39 overflows to inf).
 float finite(const json& j, const std::string& file, const std::string& where) {
   const double v = j.get<double>();
-  if (!std::isfinite(v) || std::abs(v) > 3.0e38) fail(file, where + " is not a finite number");
+  if (!std::isfinite(v) || std::abs(v) > double(std::numeric_limits<float>::max()))
+    fail(file, where + " is not a finite number");
   return float(v);
 }
 
@@ -45,16 +46,36 @@ std::string describe(const json& j) {
   return text.size() > 60 ? text.substr(0, 60) + "..." : text;
 }
 
-/// True when a JPEG's data ends: an end-of-image marker after its last scan.
-/// libjpeg decodes a cut-short file with only a warning, as a partly grey image.
+/// True when a JPEG's data reaches its end-of-image marker. libjpeg decodes a
+/// cut-short file with only a warning, as a partly grey image. Walks the
+/// markers: segments by their length (an EXIF thumbnail inside APP1 too), each
+/// scan's coded data up to the next marker; whatever follows the end is ignored.
 bool jpeg_is_complete(const std::vector<unsigned char>& b) {
-  std::size_t last_scan = 0, last_end = 0;
-  for (std::size_t i = 0; i + 1 < b.size(); ++i)
-    if (b[i] == 0xFF) {
-      if (b[i + 1] == 0xDA) last_scan = i + 1;
-      if (b[i + 1] == 0xD9) last_end = i + 1;
+  std::size_t i = 2;  // after the start-of-image marker
+  while (i + 2 <= b.size()) {
+    if (b[i] != 0xFF) return false;
+    const unsigned char m = b[i + 1];
+    if (m == 0xFF) {  // fill byte before a marker
+      ++i;
+      continue;
     }
-  return last_end > last_scan;
+    if (m == 0xD9) return true;
+    if (m == 0x01 || (m >= 0xD0 && m <= 0xD7)) {  // markers without a length
+      i += 2;
+      continue;
+    }
+    if (i + 4 > b.size()) return false;
+    const std::size_t length = (std::size_t(b[i + 2]) << 8) | b[i + 3];
+    if (length < 2) return false;
+    i += 2 + length;
+    if (m != 0xDA) continue;
+    // Coded data: 0xFF is followed by a stuffed 0x00, a restart marker or fill; anything else is a marker.
+    while (i + 1 < b.size() &&
+           !(b[i] == 0xFF && b[i + 1] != 0x00 && b[i + 1] != 0xFF && (b[i + 1] < 0xD0 || b[i + 1] > 0xD7)))
+      ++i;
+    if (i + 1 >= b.size()) return false;
+  }
+  return false;
 }
 
 cv::Mat read_image(const std::string& file, int flags) {
@@ -249,7 +270,7 @@ LavnImages load_frame(const LavnTrajectory& t, std::size_t index) {
       p[0] = row[x][2], p[1] = row[x][1], p[2] = row[x][0];
     }
   }
-  cv::Mat gray = d;  // depth in the first channel of a gray, gray + alpha, RGB or RGBA image
+  cv::Mat gray = d;  // depth in channel 0: gray, or blue of a colour image (OpenCV's BGR order)
   if (d.channels() > 1) cv::extractChannel(d, gray, 0);
   const bool millimetres = gray.depth() == CV_16U;
   if (!millimetres && gray.depth() != CV_8U) fail(depth_file, "depth must be 8-bit or 16-bit");
