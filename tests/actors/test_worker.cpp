@@ -1,8 +1,9 @@
 // The worker as an actor, driven by scripted inputs: the grid's action pairs
 // span ticks, a new waypoint replaces what is left of a plan, the stop rule
 // needs both a seen goal and a near depth (or, by position, a located goal
-// within the radius), epsilon randomises, and the
-// bottom-middle cell turns.
+// within the radius), epsilon randomises, the bottom-middle cell turns, and
+// the anti-dithering rules hold a run of turns on the spot to one direction and
+// break it with a forward move.
 #include <gtest/gtest.h>
 
 #include "feudalnav/actors/nav_messages.hpp"
@@ -24,17 +25,22 @@ class GreyCamera : public Actor {
   }
 };
 
-/// The same waypoint at every firing.
+/// The same waypoint at every firing, or x and x2 in turn (a dithering WayNet).
 class FixedWaypoint : public Actor {
  public:
   Param<double> x{this, "x", 80, "pixel"};
   Param<double> y{this, "y", 30, "pixel"};
+  Param<double> x2{this, "x2", -1, "every other firing's x (< 0: always x)"};
   Output<fn_Waypoint> waypoint{this, "waypoint"};
+  void reset(const EpisodeInfo&) override { firings_ = 0; }
   void fire(FireContext&) override {
     auto w = waypoint.make();
-    w->x = float(*x), w->y = float(*y);
+    w->x = float(*x2 >= 0 && firings_++ % 2 == 1 ? *x2 : *x), w->y = float(*y);
     waypoint.write(w);
   }
+
+ private:
+  int firings_ = 0;
 };
 
 /// The goal seen from tick `seen_from` on, at `depth` metres.
@@ -131,6 +137,28 @@ TEST(Worker, AnUnknownStopRuleIsRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("stop_rule must be 'depth' or 'position', not 'nearby'"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(Worker, MaxTurnsInPlaceBreaksARunOfTurnsOnTheSpotWithAForwardMove) {
+  EXPECT_EQ(actions("{epsilon: 0, max_turns_in_place: 3}", "{x: 10, y: 110}"), "LLLFLLLFLLLF");
+  EXPECT_EQ(actions("{epsilon: 0, max_turns_in_place: 3}", "{x: 150, y: 110}"), "RRRFRRRFRRRF");
+  // Turn-then-forward pairs are not turns on the spot: nothing to break.
+  EXPECT_EQ(actions("{epsilon: 0, max_turns_in_place: 1}", "{x: 10, y: 30}"), "LFLFLFLFLFLF");
+  // The bottom-middle cell's random turns count too.
+  const std::string idle = actions("{epsilon: 0, max_turns_in_place: 2}", "{x: 80, y: 110}");
+  EXPECT_EQ(idle.size(), 12u);
+  for (std::size_t i = 0; i < idle.size(); ++i) EXPECT_EQ(idle[i] == 'F', i % 3 == 2) << idle;
+  // Off by default.
+  EXPECT_EQ(actions("{epsilon: 0}", "{x: 10, y: 110}"), "LLLLLLLLLLLL");
+}
+
+TEST(Worker, KeepTurnDirectionHoldsARunOfTurnsOnTheSpotToItsFirstDirection) {
+  const std::string dither = "{x: 10, x2: 150, y: 110}";  // lower left, lower right, lower left, ...
+  EXPECT_EQ(actions("{epsilon: 0}", dither), "LLRRLLRRLLRR");
+  EXPECT_EQ(actions("{epsilon: 0, keep_turn_direction: true}", dither), "LLLLLLLLLLLL");
+  // With the turn limit: four turns one way, then a forward move ends the run and the next run
+  // takes the direction of the waypoint it starts on (tick 10: the sixth waypoint, lower right).
+  EXPECT_EQ(actions("{epsilon: 0, keep_turn_direction: true, max_turns_in_place: 4}", dither), "LLLLFLLLLFRR");
 }
 
 TEST(Worker, EpsilonOneActsAtRandomAndTheBottomMiddleCellTurns) {

@@ -14,6 +14,12 @@
 // the matcher sees the goal (confidence > beta) and the depth at the matched
 // centre is <= stop_distance; "position" when the matcher located the goal
 // camera (GoalMatcher.locate) within stop_radius.
+// Two rules against dithering, off by default (docs/AGENT.md): a single-frame
+// WayNet can click lower-left and lower-right cells in turn for a whole
+// episode, since nothing it sees says which way it has been turning
+// (docs/RESULTS.md). `keep_turn_direction` keeps a run of turns on the spot
+// going the way it started; `max_turns_in_place` replaces a turn on the spot by
+// a forward move once that many came in a row.
 #include <random>
 
 #include "agent/stop_rule.hpp"
@@ -42,6 +48,11 @@ class Worker : public Actor {
   Param<std::string> detector{this, "detector", "orb", "keypoint detector for re-finding the waypoint: orb, akaze, sift"};
   Param<int> max_features{this, "max_features", 500, "keypoints per observation when re-finding", Range{16, 20000}};
   Param<int> min_matches{this, "min_matches", 6, "verified matches needed to move the waypoint", Range{4, 1000}};
+  Param<bool> keep_turn_direction{this, "keep_turn_direction", false,
+                                  "a run of turns on the spot keeps the direction of its first turn"};
+  Param<int> max_turns_in_place{this, "max_turns_in_place", 0,
+                                "after this many turns on the spot in a row, move forward instead (0 = no limit)",
+                                Range{0, 100000}};
 
   Input<fn_Image> rgb{this, "rgb"};
   Input<fn_Waypoint> waypoint{this, "waypoint"};
@@ -59,6 +70,8 @@ class Worker : public Actor {
   void reset(const EpisodeInfo&) override {
     plan_.clear();
     crop_features_ = {};
+    turns_in_place_ = 0;
+    run_direction_ = 0;
   }
 
   void fire(FireContext& ctx) override {
@@ -89,12 +102,28 @@ class Worker : public Actor {
     }
     publish_target(wp ? wp->source : 0);
 
+    // A turn is "in place" unless it is the first half of a turn-then-forward pair.
+    bool pair = plan_.size() == 2;
     std::uint8_t a = plan_.empty() ? random_turn : plan_.front();
     if (!plan_.empty()) plan_.erase(plan_.begin());
-    if (draw < *epsilon) {
+    const bool random = draw < *epsilon;
+    if (random) {
       a = random_action;
+      pair = false;
       plan_.clear();
     }
+    const bool in_place = a != kForward && !pair;
+    if (in_place && *keep_turn_direction) {
+      if (run_direction_ == 0) run_direction_ = a;
+      if (!random) a = run_direction_;  // epsilon's random actions stay random
+    }
+    turns_in_place_ = in_place ? turns_in_place_ + 1 : 0;
+    if (*max_turns_in_place > 0 && turns_in_place_ > *max_turns_in_place) {
+      a = kForward;
+      plan_.clear();
+      turns_in_place_ = 0;
+    }
+    if (a == kForward || pair) run_direction_ = 0;
     emit(a);
   }
 
@@ -133,6 +162,8 @@ class Worker : public Actor {
   vision::Features crop_features_;
   std::vector<std::uint8_t> plan_;
   float x_ = 0, y_ = 0;
+  int turns_in_place_ = 0;      ///< turns on the spot in a row, up to this tick
+  std::uint8_t run_direction_ = 0;  ///< the first turn of the current run on the spot (0: no run)
 };
 
 }  // namespace
