@@ -20,6 +20,8 @@ NAMES = {
     'paper_stop_rule': "ablation: the paper's stop rule",
     'keep_turn': 'worker: one turn direction on the spot',
     'keep_turn_circle': 'worker: one turn direction, forward after a circle',
+    'glimpse': 'FeudalNav heading for glimpsed goals (>= 0.3)',
+    'twin_glimpse': 'twin heading for glimpsed goals (>= 0.3)',
     'feudal_depth_twin': 'learning-free twin',
     'bc': 'behaviour cloning',
     'random': 'random',
@@ -38,7 +40,10 @@ PAIRS = [('feudalnav', 'feudal_depth_twin', "FeudalNav vs its learning-free twin
          ('feudalnav', 'hlm_every_4', "FeudalNav (every 2 ticks) vs every 4 ticks"),
          ('keep_turn', 'feudalnav', "one turn direction vs FeudalNav"),
          ('keep_turn_circle', 'feudalnav', "one direction + circle limit vs FeudalNav"),
-         ('keep_turn', 'feudal_depth_twin', "one turn direction vs the twin")]
+         ('keep_turn', 'feudal_depth_twin', "one turn direction vs the twin"),
+         ('glimpse', 'feudalnav', "glimpse vs FeudalNav"),
+         ('twin_glimpse', 'feudal_depth_twin', "twin with glimpse vs the twin"),
+         ('glimpse', 'twin_glimpse', "glimpse: FeudalNav vs its twin")]
 SO_FAR = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'results_so_far.py')
 
 

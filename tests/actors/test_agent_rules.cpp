@@ -74,6 +74,27 @@ TEST(GoalOverride, OnlyAFreshSeenMatchReplacesTheWaypoint) {
   EXPECT_EQ(w.y, 240);
 }
 
+TEST(GoalOverride, ASteerConfidenceAlsoHeadsForAGlimpsedGoal) {
+  fn_GoalMatch m{};
+  m.stamp.tick = 7;
+  m.seen = false;  // below beta
+  m.confidence = 0.32f;
+  m.inliers = 12;
+  m.x = 300;
+  m.y = 200;
+  fn_Waypoint w{};
+  EXPECT_FALSE(goal_override(&m, 7, w));        // off by default
+  EXPECT_FALSE(goal_override(&m, 7, w, 0.4));   // not confident enough
+  ASSERT_TRUE(goal_override(&m, 7, w, 0.3));
+  EXPECT_EQ(w.x, 300);
+  EXPECT_EQ(w.y, 200);
+  EXPECT_EQ(w.source, 1);
+  m.inliers = 0;
+  EXPECT_FALSE(goal_override(&m, 7, w, 0.3));   // nothing matched: no pixel to head for
+  m.inliers = 12;
+  EXPECT_FALSE(goal_override(&m, 8, w, 0.3));   // stale
+}
+
 Eigen::VectorXf feature(std::initializer_list<float> v) {
   Eigen::VectorXf f(long(v.size()));
   int i = 0;

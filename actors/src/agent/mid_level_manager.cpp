@@ -22,6 +22,9 @@ class WayNet : public Actor {
   Param<std::string> variant{this, "variant", "", "expected input variant (checked against the model file; empty = any)"};
 
   // Off by default: on 2 cores a batch runs on one core while the other waits (docs/BENCHMARKS.md).
+  Param<double> steer_confidence{this, "steer_confidence", 0,
+                                 "also head for goal matches this confident, below beta (0 = only seen goals)",
+                                 Range{0, 1}};
   Param<bool> batched{this, "batched", false, "join other pipelines' samples into one forward pass (same results)"};
 
   Input<fn_Image> rgb{this, "rgb"};
@@ -56,7 +59,7 @@ class WayNet : public Actor {
 
     auto w = waypoint.make();
     const auto g = goal.latest();
-    if (!agent::goal_override(g.get(), ctx.tick(), *w)) {
+    if (!agent::goal_override(g.get(), ctx.tick(), *w, *steer_confidence)) {
       std::vector<float> input;
       input.reserve(std::size_t(s.input_channels()) * std::size_t(s.input_height * s.input_width));
       for (const auto& f : history_) input.insert(input.end(), f.begin(), f.end());

@@ -18,6 +18,9 @@ namespace {
 class DepthWaypoint : public Actor {
  public:
   Param<double> clearance{this, "clearance", 0.75, "metres below which the deepest column means turn", Range{0, 100}};
+  Param<double> steer_confidence{this, "steer_confidence", 0,
+                                 "also head for goal matches this confident, below beta (0 = only seen goals)",
+                                 Range{0, 1}};
   Param<double> max_depth{this, "max_depth", 10.0, "depth a miss counts as, metres", Range{0.1, 1000}};
 
   Input<fn_Image> depth{this, "depth"};
@@ -30,7 +33,7 @@ class DepthWaypoint : public Actor {
     const auto d = depth.latest();
     if (!d) throw std::runtime_error(name() + ": no depth");
     auto w = waypoint.make();
-    if (!agent::goal_override(goal.latest().get(), ctx.tick(), *w)) {
+    if (!agent::goal_override(goal.latest().get(), ctx.tick(), *w, *steer_confidence)) {
       const cv::Mat z = vision::depth_view(*d, name() + ".depth");
       std::vector<double> column(std::size_t(z.cols), 0.0);
       const int y0 = z.rows / 3, y1 = 2 * z.rows / 3;
