@@ -33,6 +33,11 @@ int run_collect(const std::vector<std::string>& argv) {
   cli::integer(*app, "--max-actions", c.max_actions, "actions per trajectory")->capture_default_str();
   cli::integer(*app, "--width", c.width, "image width")->capture_default_str();
   cli::integer(*app, "--height", c.height, "image height")->capture_default_str();
+  app->add_option("--action-noise", c.action_noise,
+                  "DART-style disturbances: probability that a click's actions are another cell's (the frame keeps\n"
+                  "the click); for WayNet training data, not behaviour cloning")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cli::threads(*app, threads);
   cli::seed(*app, seed, "fixes every trajectory's start, route and clicks");
   cli::out(*app, out, "dataset root");

@@ -216,6 +216,36 @@ TEST(Demonstrator, TheSeedFixesTheTrajectory) {
   EXPECT_THROW(demonstrate("gen:nosuchsplit/1", temp_dir("bad") + "/t", 1, small_camera()), std::exception);
 }
 
+/// Frames whose next pose did not turn as their click's cell turns (every cell but the
+/// top-middle one turns 15 degrees): the frames whose actions were not their click's.
+int frames_not_turned_as_clicked(const LavnTrajectory& t) {
+  int n = 0;
+  for (std::size_t i = 0; i + 1 < t.frames.size(); ++i) {
+    const auto& f = t.frames[i];
+    const bool click_turns = fn::agent::grid_choice(f.click_x, f.click_y, 160, 120) != 1;
+    const float turned = std::abs(fn::sim::wrap_angle(t.frames[i + 1].orientation - f.orientation));
+    n += click_turns != (turned > 0.1f);
+  }
+  return n;
+}
+
+TEST(Demonstrator, ActionNoiseExecutesOtherCellsButKeepsTheDemonstratorsClicks) {
+  EXPECT_EQ(frames_not_turned_as_clicked(read_trajectory(demo_dir())), 0);
+  auto c = small_camera();
+  c.action_noise = 0.5;
+  const std::string d = temp_dir("noisy") + "/traj_train_003";
+  demonstrate("gen:train/3", d, 7, c);
+  const LavnTrajectory t = read_trajectory(d);
+  ASSERT_GT(t.frames.size(), 10u);
+  EXPECT_GT(frames_not_turned_as_clicked(t), int(t.frames.size()) / 10) << "about half the clicks are disturbed";
+  for (const auto& f : t.frames) EXPECT_FALSE(f.reason.empty()) << "every frame keeps the demonstrator's click";
+  // Noise 0 is the clean demonstrator, trajectory for trajectory.
+  c.action_noise = 0;
+  const std::string clean = temp_dir("clean") + "/traj_train_003";
+  demonstrate("gen:train/3", clean, 7, c);
+  EXPECT_EQ(read_trajectory(clean).actions, read_trajectory(demo_dir()).actions);
+}
+
 TEST(Clusters, ConsecutiveViewsShareClustersAndTheCacheIsReused) {
   const LavnTrajectory t = read_trajectory(demo_dir());
   ClusterConfig c;

@@ -2,6 +2,7 @@
 
 #include "learning/house_view.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -86,6 +87,7 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
   sim::AgentConfig body;
   RoomGoal* target = nullptr;
   std::normal_distribution<float> jitter(0.0f, c.click_jitter_px);
+  std::mt19937_64 noise_rng(seed ^ 0x9e3779b97f4a7c15ULL);  // its own stream: noise 0 leaves the routes as they were
   sim::RgbdFrame obs;
   int stuck = 0;
 
@@ -160,8 +162,15 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
     f.click_y = cy;
     t.frames.push_back(f);
 
+    std::vector<std::uint8_t> executed = agent::grid_actions(cx, cy, W, H);
+    if (c.action_noise > 0 && std::uniform_real_distribution<double>(0, 1)(noise_rng) < c.action_noise) {
+      const int clicked = agent::grid_choice(cx, cy, W, H);
+      int other = std::uniform_int_distribution<int>(0, clicked >= 0 ? 3 : 4)(noise_rng);  // another cell
+      if (other >= clicked && clicked >= 0) ++other;
+      executed = agent::choice_actions(other);
+    }
     bool moved = false;
-    for (std::uint8_t code : agent::grid_actions(cx, cy, W, H)) {
+    for (std::uint8_t code : executed) {
       if (int(t.actions.size()) >= c.max_actions) break;
       const auto a = static_cast<sim::Action>(code);
       const sim::StepResult r = sim::step(grid, s, a, body);
@@ -170,7 +179,7 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
       moved |= a == sim::Action::move_forward && r.distance_moved > 0.05f;
       t.actions.emplace_back(sim::action_name(a));
     }
-    const bool wanted_forward = cy < 0.8f * H;
+    const bool wanted_forward = std::find(executed.begin(), executed.end(), agent::kForward) != executed.end();
     stuck = wanted_forward && !moved ? stuck + 1 : (stuck >= 2 ? stuck - 1 : 0);
   }
   write_worker_graph(t, dir);

@@ -31,6 +31,13 @@ struct DemonstratorConfig {
   float room_margin = 0.6f;         ///< metres inside a room's footprint that count as "in the room"
   float visit_radius = 1.5f;        ///< a room is visited once the demonstrator is this close to its middle
   int jpeg_quality = 90;
+  /// DART-style disturbances: the probability that a click's actions are replaced by another
+  /// cell's, chosen at random, while the frame keeps the demonstrator's click. The
+  /// trajectory then visits states off the demonstrator's own path (turned the wrong
+  /// way, facing a wall) labelled with how it would recover: what a WayNet driving
+  /// the agent meets and the clean demonstrations never show. The recorded actions
+  /// are those executed, so such data is for WayNet, not behaviour cloning.
+  double action_noise = 0;
 };
 
 struct DemonstrationSummary {
