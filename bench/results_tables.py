@@ -20,6 +20,7 @@ NAMES = {
     'paper_stop_rule': "ablation: the paper's stop rule",
     'keep_turn': 'worker: one turn direction on the spot',
     'keep_turn_circle': 'worker: one turn direction, forward after a circle',
+    'dart': 'FeudalNav, WayNet trained on DART demonstrations',
     'glimpse': 'FeudalNav heading for glimpsed goals (>= 0.3)',
     'twin_glimpse': 'twin heading for glimpsed goals (>= 0.3)',
     'feudal_depth_twin': 'learning-free twin',
@@ -41,6 +42,8 @@ PAIRS = [('feudalnav', 'feudal_depth_twin', "FeudalNav vs its learning-free twin
          ('keep_turn', 'feudalnav', "one turn direction vs FeudalNav"),
          ('keep_turn_circle', 'feudalnav', "one direction + circle limit vs FeudalNav"),
          ('keep_turn', 'feudal_depth_twin', "one turn direction vs the twin"),
+         ('dart', 'feudalnav', "DART WayNet vs FeudalNav"),
+         ('dart', 'feudal_depth_twin', "DART WayNet vs the twin"),
          ('glimpse', 'feudalnav', "glimpse vs FeudalNav"),
          ('twin_glimpse', 'feudal_depth_twin', "twin with glimpse vs the twin"),
          ('glimpse', 'twin_glimpse', "glimpse: FeudalNav vs its twin")]

@@ -2,7 +2,8 @@
 # The whole learning chain from nothing, on 2 cores: demonstrations, keypoint
 # clusters, the high-level manager's encoder (SMoG-style, and MoCo-style as
 # the baseline), its evaluation and alpha, every WayNet variant (heatmap
-# head), the behaviour-cloning baseline, and the manifest of models/. Every step keeps what is already done (collect and
+# head), the behaviour-cloning baseline, FeudalNav's WayNet on DART-style
+# demonstrations, and the manifest of models/. Every step keeps what is already done (collect and
 # cluster keep finished trajectories; a model that exists is not retrained;
 # an interrupted training resumes from its checkpoint), so running it again
 # after a stop continues. FORCE=1 retrains the models.
@@ -39,6 +40,12 @@ done
 
 step "behaviour cloning"
 need models/bc.pt && "$FN" train bc --data data/demos --val data/demos-val --seed "$SEED" --steps 3000 --threads 1 --out models/bc.pt
+
+step "WayNet on DART-style demonstrations (graphs/ablations/dart.yaml)"
+"$FN" collect --split train --trajectories "${TRAJECTORIES:-360}" --out data/demos-dart --seed "$SEED" --action-noise 0.3
+mkdir -p docs/learning/dart
+need models/waynet-rgbd-mpm-dart.pt && "$FN" train waynet --variant rgbd_mpm --data data/demos-dart --val data/demos-val --seed "$SEED" \
+  --steps 8000 --threads 2 --encoder models/hlm-encoder.pt --figure-dir docs/learning/dart --out models/waynet-rgbd-mpm-dart.pt
 
 step "manifest"
 "$FN" manifest models
