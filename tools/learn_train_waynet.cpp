@@ -12,37 +12,12 @@
 
 #include "cli.hpp"
 #include "learn_train.hpp"
+#include "learn_waynet_frames.hpp"
 #include "learning/dataset.hpp"
 #include "learning/evaluation.hpp"
 
 namespace fn::tools {
 namespace {
-
-/// Adds the memory proxy maps the agent would see to a frame set.
-void add_maps(learning::FrameSet& set, const std::vector<std::string>& dirs, const nets::Net& encoder, double alpha) {
-  const auto& es = encoder.spec();
-  Progress p("maps: encoder frames", 1, "frames");
-  const learning::FrameSet enc = learning::load_frame_set(dirs, es.input_width, es.input_height, 2, [&](long d, long t) {
-    p.set_total(t), p.update(d);
-  });
-  p.finish();
-  const std::vector<float> features = learning::encode_frames(encoder, enc);
-  agent::MpmConfig mc;
-  mc.alpha = alpha;
-  mc.map_width = set.width, mc.map_height = set.height;  // the graph draws the map at WayNet's input size
-  learning::build_maps(set, features, es.outputs, mc);
-}
-
-double alpha_of(const std::string& encoder_file) {
-  std::ifstream in(encoder_file + ".json");
-  if (!in) return -1;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    return j.contains("alpha") ? j["alpha"].get<double>() : -1;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(encoder_file + ".json: " + e.what());
-  }
-}
 
 int run_train_waynet(const std::vector<std::string>& argv) {
   TrainRun run;
@@ -85,16 +60,11 @@ int run_train_waynet(const std::vector<std::string>& argv) {
     std::shared_ptr<nets::Net> enc;
     if (maps) {
       enc = nets::Net::load(encoder);
-      if (alpha < 0) alpha = alpha_of(encoder);
+      if (alpha < 0) alpha = calibrated_alpha(encoder);
       if (alpha < 0) throw UsageError("no --alpha and " + encoder + ".json has none: run eval-encoders or give --alpha");
     }
     const auto dirs = dataset_dirs(data);
-    Progress loading("load frames", 1, "frames");
-    learning::FrameSet set = learning::load_frame_set(dirs, spec.input_width, spec.input_height, 2, [&](long d, long t) {
-      loading.set_total(t), loading.update(d);
-    });
-    loading.finish(std::to_string(set.size()) + " frames of " + std::to_string(dirs.size()) + " trajectories");
-    if (maps) add_maps(set, dirs, *enc, alpha);
+    learning::FrameSet set = load_waynet_frames(dirs, spec.input_width, spec.input_height, spec.variant, enc.get(), alpha);
     std::ofstream log;
     auto bar = start_training(run, "waynet " + spec.variant, log);
     nets::Net net(spec, run.options.seed);
@@ -116,8 +86,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
     std::printf("train waynet: %s -> %s, final loss %.5f, %.0f s\n", spec.variant.c_str(), run.out.c_str(), loss, seconds);
     if (!val.empty()) {
       const auto vdirs = dataset_dirs(val);
-      learning::FrameSet vset = learning::load_frame_set(vdirs, spec.input_width, spec.input_height, 2);
-      if (maps) add_maps(vset, vdirs, *enc, alpha);
+      learning::FrameSet vset = load_waynet_frames(vdirs, spec.input_width, spec.input_height, spec.variant, enc.get(), alpha);
       std::vector<int> rows(vset.size());
       for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = int(i);
       const auto predicted = learning::predict_clicks(net, vset, rows);

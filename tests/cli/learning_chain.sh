@@ -2,7 +2,7 @@
 # The learning chain from the command line on a tiny dataset: collect (train
 # and held-out trajectories), cluster, train both encoders, score them and
 # calibrate alpha, train a map WayNet and a plain one and the behaviour-cloning
-# baseline, write the manifest; an
+# baseline, score WayNets with eval-waynet, write the manifest; an
 # interrupted training resumes; bad input is refused by name.
 set -euo pipefail
 F=$1; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
@@ -32,6 +32,19 @@ grep -q "held out" "$T/wn.out" && test -s "$T/fig/waynet-rgbd_mpm.png"
 "$F" train waynet --variant rgb --data "$T/demos" --val "" --steps 20 "${tiny[@]}" --out "$T/m/b.pt" > "$T/resume" 2>&1
 grep -q "resuming from" "$T/resume"
 grep -q '"resumed_from_step": 10' "$T/m/b.pt.json" && grep -q '"resumed_from_step": 0' "$T/m/a.pt.json"
+# eval-waynet: both WayNets on the held-out frames, each on its own inputs; the confusion's rows
+# hold every frame once.
+"$F" eval-waynet "$T/m/waynet-rgbd-mpm.pt" "$T/m/a.pt" --val "$T/val" --encoder "$T/m/enc.pt" --out "$T/ev.json" \
+  > "$T/ev.out" 2> /dev/null
+grep -q "held-out frames of 2 trajectories" "$T/ev.out" && grep -q "^| forward |" "$T/ev.out"
+python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert [m['variant'] for m in r] == ['rgbd_mpm', 'rgb'], r
+for m in r: assert sum(map(sum, m['cells'])) == m['frames'] > 0, m
+" "$T/ev.json"
+if "$F" eval-waynet "$T/m/enc.pt" --val "$T/val" > /dev/null 2> "$T/err"; then exit 1; fi
+grep -q "enc.pt: a model of kind 'encoder', not a WayNet" "$T/err" || { cat "$T/err"; exit 1; }
 grep "^step 20 " "$T/m/a.pt.log" > "$T/a20"; grep "^step 20 " "$T/m/b.pt.log" > "$T/b20"; cmp "$T/a20" "$T/b20"
 # The behaviour-cloning baseline: windows of 4 observations, scored on the held-out choices.
 "$F" train bc --data "$T/demos" --val "$T/val" --steps 10 --window 4 --hidden 8 --width 4 --input-width 32 --input-height 24 \
@@ -45,6 +58,8 @@ if "$F" train waynet --variant rgbd_mpm --data "$T/demos" --encoder "$T/nope.pt"
 grep -q "nope.pt does not exist" "$T/err" || { cat "$T/err"; exit 1; }
 if "$F" train encoder --data "$T/val/nothing" > /dev/null 2> "$T/err"; then exit 1; fi
 grep -q "no such directory" "$T/err" || { cat "$T/err"; exit 1; }
+if "$F" collect --action-noise 1.5 --out "$T/x" > /dev/null 2> "$T/err"; then exit 1; fi
+grep -q "action-noise" "$T/err" || { cat "$T/err"; exit 1; }
 if "$F" train frobnicate > /dev/null 2> "$T/err"; then exit 1; fi
 grep -q "unknown subcommand 'frobnicate'" "$T/err"
 echo "learning chain: ok"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -157,6 +158,35 @@ std::vector<float> predict_clicks(const nets::Net& waynet, const FrameSet& set, 
   return out;
 }
 
+int cell_index(float x, float y, int width, int height) { return agent::grid_choice(x, y, width, height) + 1; }
+
+const char* cell_name(int index) {
+  static const char* const names[kGridCells] = {"no action", "left + forward", "forward", "right + forward",
+                                                "turn left", "turn right"};
+  return index >= 0 && index < kGridCells ? names[index] : "?";
+}
+
+std::string cell_confusion_markdown(const ClickScore& score) {
+  std::string out = "| demonstrated \\ predicted |";
+  for (int p = 0; p < kGridCells; ++p) out += std::string(" ") + cell_name(p) + " |";
+  out += " frames |\n|---|";
+  for (int p = 0; p < kGridCells; ++p) out += "---|";
+  out += "---|\n";
+  for (int d = 0; d < kGridCells; ++d) {
+    int n = 0;
+    for (int p = 0; p < kGridCells; ++p) n += score.cells[std::size_t(d)][std::size_t(p)];
+    if (n == 0) continue;
+    out += std::string("| ") + cell_name(d) + " |";
+    for (int p = 0; p < kGridCells; ++p) {
+      char cell[32];
+      std::snprintf(cell, sizeof cell, " %.1f |", 100.0 * score.cells[std::size_t(d)][std::size_t(p)] / n);
+      out += cell;
+    }
+    out += " " + std::to_string(n) + " |\n";
+  }
+  return out;
+}
+
 ClickScore score_clicks(const FrameSet& set, const std::vector<int>& rows, const std::vector<float>& p) {
   ClickScore s;
   std::vector<double> err;
@@ -167,6 +197,7 @@ ClickScore score_clicks(const FrameSet& set, const std::vector<int>& rows, const
     const float px = p[2 * i] * W, py = p[2 * i + 1] * H;
     err.push_back(std::hypot(px - tx, py - ty));
     same += agent::grid_actions(px, py, int(W), int(H)) == agent::grid_actions(tx, ty, int(W), int(H));
+    ++s.cells[std::size_t(cell_index(tx, ty, int(W), int(H)))][std::size_t(cell_index(px, py, int(W), int(H)))];
   }
   s.samples = int(rows.size());
   if (err.empty()) return s;

@@ -5,6 +5,8 @@
 // here to judge, never by the agent.
 #pragma once
 
+#include <array>
+
 #include <string>
 #include <vector>
 
@@ -43,12 +45,23 @@ void write_matrices_png(const std::string& file, const std::vector<std::vector<f
 /// WayNet's predicted clicks (fractions of the image) for `rows`.
 std::vector<float> predict_clicks(const nets::Net& waynet, const FrameSet& set, const std::vector<int>& rows);
 
+/// The worker grid's six cells as confusion-matrix indices: agent::grid_choice + 1
+/// (0 = bottom middle, "no action"; 1-3 the top row left to right; 4, 5 turn left, right).
+constexpr int kGridCells = 6;
+int cell_index(float x, float y, int width, int height);
+const char* cell_name(int index);
+
 struct ClickScore {
   double mean_px = 0, median_px = 0;  ///< error in pixels of the observation
   double same_cell = 0;               ///< share in the demonstrator's worker-grid cell
   int samples = 0;
+  /// cells[demonstrated][predicted]: frames by the demonstrator's cell and the predicted one (cell_index).
+  std::array<std::array<int, kGridCells>, kGridCells> cells{};
 };
 ClickScore score_clicks(const FrameSet& set, const std::vector<int>& rows, const std::vector<float>& predicted);
+
+/// The cell confusion as a Markdown table (rows: demonstrated, columns: predicted, % of the row).
+std::string cell_confusion_markdown(const ClickScore& score);
 
 /// The qualitative figure: `rows`' observations (RGB planes of the set,
 /// enlarged) with the worker grid, the demonstrated click (green) and the
