@@ -63,9 +63,10 @@ int run_eval_waynet(const std::vector<std::string>& argv) {
       const auto score = learning::score_clicks(set, rows, learning::predict_clicks(*nets[k], set, rows));
       // Of the demonstrator's turns on the spot: the same turn, the opposite one, a cell that walks.
       const auto& c = score.cells;
-      const int turns = c[4][0] + c[4][1] + c[4][2] + c[4][3] + c[4][4] + c[4][5] + c[5][0] + c[5][1] + c[5][2] +
-                        c[5][3] + c[5][4] + c[5][5];
-      const int same = c[4][4] + c[5][5], opposite = c[4][5] + c[5][4];
+      constexpr std::size_t kLeft = 4, kRight = 5;  // cell_index of the turns on the spot
+      int turns = 0;
+      for (std::size_t p = 0; p < c[kLeft].size(); ++p) turns += c[kLeft][p] + c[kRight][p];
+      const int same = c[kLeft][kLeft] + c[kRight][kRight], opposite = c[kLeft][kRight] + c[kRight][kLeft];
       std::printf("\n## %s (%s)\n%d held-out frames of %zu trajectories: click error mean %.1f px, median %.1f px; "
                   "in the demonstrator's cell %.1f %%\n",
                   models[k].c_str(), s.variant.c_str(), score.samples, dirs.size(), score.mean_px, score.median_px,

@@ -21,10 +21,10 @@ class WayNet : public Actor {
   Param<std::string> model{this, "model", Required{}, "WayNet model file (kind waynet)"};
   Param<std::string> variant{this, "variant", "", "expected input variant (checked against the model file; empty = any)"};
 
-  // Off by default: on 2 cores a batch runs on one core while the other waits (docs/BENCHMARKS.md).
   Param<double> steer_confidence{this, "steer_confidence", 0,
                                  "also head for goal matches this confident, below beta (0 = only seen goals)",
                                  Range{0, 1}};
+  // Off by default: on 2 cores a batch runs on one core while the other waits (docs/BENCHMARKS.md).
   Param<bool> batched{this, "batched", false, "join other pipelines' samples into one forward pass (same results)"};
 
   Input<fn_Image> rgb{this, "rgb"};

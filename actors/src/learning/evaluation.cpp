@@ -190,13 +190,11 @@ std::string cell_confusion_markdown(const ClickScore& score) {
 ClickScore score_clicks(const FrameSet& set, const std::vector<int>& rows, const std::vector<float>& p) {
   ClickScore s;
   std::vector<double> err;
-  int same = 0;
   const float W = float(set.image_width), H = float(set.image_height);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const float tx = set.click[2 * std::size_t(rows[i])] * W, ty = set.click[2 * std::size_t(rows[i]) + 1] * H;
     const float px = p[2 * i] * W, py = p[2 * i + 1] * H;
     err.push_back(std::hypot(px - tx, py - ty));
-    same += agent::grid_actions(px, py, int(W), int(H)) == agent::grid_actions(tx, ty, int(W), int(H));
     ++s.cells[std::size_t(cell_index(tx, ty, int(W), int(H)))][std::size_t(cell_index(px, py, int(W), int(H)))];
   }
   s.samples = int(rows.size());
@@ -204,6 +202,8 @@ ClickScore score_clicks(const FrameSet& set, const std::vector<int>& rows, const
   s.mean_px = std::accumulate(err.begin(), err.end(), 0.0) / double(err.size());
   std::nth_element(err.begin(), err.begin() + long(err.size() / 2), err.end());
   s.median_px = err[err.size() / 2];
+  int same = 0;  // each cell has its own actions, so the same cell is the same actions
+  for (int c = 0; c < kGridCells; ++c) same += s.cells[std::size_t(c)][std::size_t(c)];
   s.same_cell = double(same) / double(rows.size());
   return s;
 }
