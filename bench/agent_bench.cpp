@@ -139,6 +139,17 @@ void BM_MpmUpdateAndDraw(benchmark::State& st) {
 }
 BENCHMARK(BM_MpmUpdateAndDraw)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
 
+// The rare, costly case: a new cluster re-runs Isomap over every centre
+// (distances, k-NN shortest paths, classical MDS with a full eigensolve).
+void BM_MpmRelayout(benchmark::State& st) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::MatrixXd points(st.range(0), 128);
+  for (Eigen::Index i = 0; i < points.size(); ++i) points.data()[i] = n(rng);
+  for (auto _ : st) benchmark::DoNotOptimize(agent::isomap_2d(points, 5));
+}
+BENCHMARK(BM_MpmRelayout)->Arg(50)->Arg(100)->Arg(200)->Arg(360)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
