@@ -4,6 +4,7 @@
 
 #include <dlfcn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -159,13 +160,12 @@ TopicGrants topic_grants(const GraphSpec& graph, const std::string& group) {
   return {{pub.begin(), pub.end()}, {sub.begin(), sub.end()}};
 }
 
-void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
-  const fs::path dir = init.dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
-  if (fs::exists(dir / "ca.pem"))
-    throw std::runtime_error(dir.string() + " already holds a deployment (ca.pem); choose an empty directory");
+namespace {
+
+/// The identities a deployment's files are named after: the graph's deploy
+/// groups, then the observers. Refused when two would share files, or one
+/// would overwrite the CA's or the governance's.
+std::vector<std::string> security_identities(const GraphSpec& graph, const SecurityInit& init) {
   std::vector<std::string> identities = graph.groups();
   if (identities.size() < 2)
     throw std::runtime_error("graph " + graph.file + " has no deploy groups: nothing to secure");
@@ -174,6 +174,21 @@ void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
       throw std::runtime_error("observer name '" + o + "' must be a plain word");
     identities.push_back(o);
   }
+  std::set<std::string> seen;
+  for (const auto& id : identities) {
+    if (id == "ca" || id == "governance")
+      throw std::runtime_error("identity '" + id + "' would overwrite the deployment's own " + id +
+                               " files: name the deploy group or observer otherwise");
+    if (!seen.insert(id).second)
+      throw std::runtime_error("identity '" + id + "' is named twice (deploy groups and --observer " +
+                               "names share one directory): choose another observer name");
+  }
+  return identities;
+}
+
+/// Every file of the deployment, written into `dir` (an empty directory).
+void write_security_files(const fs::path& dir, const GraphSpec& graph, const SecurityInit& init,
+                          const std::vector<std::string>& identities) {
   const std::string days = std::to_string(init.days);
   const std::string ca = quoted((dir / "ca.pem").string()), ca_key = quoted((dir / "ca.key").string());
   openssl("ecparam -name prime256v1 -genkey -noout -out " + ca_key, "make the CA's key");
@@ -204,9 +219,36 @@ void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
             "sign " + xml.filename().string());
   }
   fs::remove(dir / "ca.srl");
+  std::error_code ec;
   fs::permissions(dir / "ca.key", fs::perms::owner_read | fs::perms::owner_write, ec);
   for (const auto& id : identities)
     fs::permissions(dir / (id + ".key"), fs::perms::owner_read | fs::perms::owner_write, ec);
+}
+
+}  // namespace
+
+void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
+  const fs::path dir = init.dir;
+  if (fs::exists(dir / "ca.pem"))
+    throw std::runtime_error(dir.string() + " already holds a deployment (ca.pem); choose an empty directory");
+  const std::vector<std::string> identities = security_identities(graph, init);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  // Made whole in a hidden staging directory beside it, then moved in: a failed
+  // openssl step leaves `dir` as it was, so the same command can be run again.
+  const fs::path staging = dir / (".partial-" + std::to_string(::getpid()));
+  fs::remove_all(staging, ec);
+  fs::create_directory(staging, ec);
+  if (ec) throw std::runtime_error("cannot create " + staging.string() + ": " + ec.message());
+  try {
+    write_security_files(staging, graph, init, identities);
+    for (const auto& entry : fs::directory_iterator(staging)) fs::rename(entry.path(), dir / entry.path().filename());
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  fs::remove_all(staging, ec);
 }
 
 dds_qos_t* security_qos(const std::string& dir, const std::string& identity) {

@@ -56,6 +56,19 @@ fails 2 "go together" "$F" tap "$G" camera.frame --security sec --duration 1
 fails 1 "already holds a deployment" "$F" security init sec --graph "$G"
 fails 2 "encrypt, sign or none" "$F" security init other --graph "$G" --protection rot13
 fails 2 "unknown action" "$F" security create other --graph "$G"
+fails 1 "is named twice" "$F" security init other3 --graph "$G" --observer camera
+fails 1 "overwrite the deployment's own ca" "$F" security init other3 --graph "$G" --observer ca
+[ ! -e other3 ] || { echo "a refused security init made its directory"; exit 1; }
+# An openssl step that fails half-way (here: signing the consumer's certificate)
+# leaves the directory as it was, so the same command then succeeds.
+mkdir -p bin other4
+REAL_OPENSSL=$(command -v openssl)
+printf '#!/bin/sh\ncase "$*" in *consumer.csr*-CA*) echo "simulated failure" >&2; exit 1;; esac\nexec %s "$@"\n' "$REAL_OPENSSL" > bin/openssl
+chmod +x bin/openssl
+fails 1 "consumer" env PATH="$PWD/bin:$PATH" "$F" security init other4 --graph "$G"
+[ -z "$(ls -A other4)" ] || { echo "a failed security init left files behind:"; ls -A other4; exit 1; }
+"$F" security init other4 --graph "$G" > /dev/null
+[ -s other4/consumer.permissions.p7s ]
 fails 1 "has no deploy groups" "$F" security init other2 --graph "$ROOT/graphs/examples/counter_chain.yaml"
 rm sec/consumer.key
 fails 1 "sec/consumer.key is missing" "$F" run "$G" --group consumer --run-id "x$$" --security sec --out g.jsonl --quiet
