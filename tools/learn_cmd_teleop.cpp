@@ -4,6 +4,7 @@
 // keys: s = stop (ends the trajectory), u = undo the last click, q or Esc =
 // save and quit. The trajectory goes to OUT in the LAVN layout
 // (actors/src/learning/teleop_session.hpp does the recording).
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/highgui.hpp>
@@ -61,6 +62,21 @@ void on_mouse(int event, int x, int y, int, void* data) {
   }
 }
 
+/// Why no window can open here, or "" when one may. OpenCV's Qt backend aborts
+/// the process without a display, before any exception, so look first: DISPLAY
+/// (or WAYLAND_DISPLAY) set, and for a local X display (":N") its socket there.
+std::string display_problem() {
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if (wayland && *wayland) return "";
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) return "DISPLAY is not set";
+  const std::string d = display;
+  if (d[0] != ':') return "";  // host:N: only connecting can tell
+  const std::string number = d.substr(1, d.find('.') == std::string::npos ? std::string::npos : d.find('.') - 1);
+  if (!std::filesystem::exists("/tmp/.X11-unix/X" + number)) return "no X server on DISPLAY " + d;
+  return "";
+}
+
 int run_teleop(const std::vector<std::string>& argv) {
   std::string scene, out, screenshot;
   int width = 640, height = 480, max_actions = 500;
@@ -81,6 +97,8 @@ int run_teleop(const std::vector<std::string>& argv) {
       std::string name = scene.rfind("gen:", 0) == 0 ? scene.substr(4) : std::filesystem::path(scene).stem().string();
       out = "data/teleop/Virtual/FeudalNav/" + learning::trajectory_dir_name(name);
     }
+    if (const std::string why = display_problem(); !why.empty())
+      throw std::runtime_error("cannot open a window: " + why + " (start one, e.g. `Xvfb :99 &` and DISPLAY=:99)");
     learning::TeleopSession session(scene, out, seed, width, height, max_actions);
     Window w{&session, ""};
     const std::string title = "feudalnav teleop " + scene;

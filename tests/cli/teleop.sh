@@ -2,9 +2,15 @@
 # `feudalnav teleop` in a real window on a virtual display (Xvfb), driven by
 # synthetic mouse clicks and keys (xdotool) as a person would: go forward, mark
 # a landmark, turn-and-go, turn, undo, stop, quit. The recorded LAVN trajectory
-# must hold exactly those frames, actions and the landmark.
+# must hold exactly those frames, actions and the landmark. Without a display
+# it refuses with a message instead of crashing.
 set -euo pipefail
 F=$1; T=$(mktemp -d)
+# Without a display it says so (OpenCV's Qt backend would abort the process).
+for d in "" ":4999"; do
+  set +e; env -u WAYLAND_DISPLAY DISPLAY="$d" "$F" teleop gen:train/2 --out "$T/none" > /dev/null 2> "$T/err"; rc=$?; set -e
+  [ $rc -eq 1 ] && grep -q "cannot open a window: .*DISPLAY" "$T/err" || { echo "teleop with DISPLAY='$d': exit $rc"; cat "$T/err"; exit 1; }
+done
 command -v Xvfb > /dev/null && command -v xdotool > /dev/null || { echo "SKIP: needs Xvfb and xdotool (tools/setup.sh installs them)"; exit 77; }
 DISPLAY_NUM=$(( 100 + $$ % 400 ))
 Xvfb ":$DISPLAY_NUM" -screen 0 1024x768x24 -nolisten tcp > "$T/xvfb.log" 2>&1 &
