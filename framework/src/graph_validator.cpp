@@ -1,8 +1,10 @@
 // Checks a parsed graph against the actor classes before anything runs.
 #include <algorithm>
+#include <iomanip>
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include "feudalnav/framework/graph.hpp"
 #include "feudalnav/framework/registry.hpp"
@@ -81,6 +83,13 @@ void validate_graph(const GraphSpec& g) {
     if (!a.clock.on.empty() && !actor->find_input(a.clock.on))
       diags.push_back({a.clock.where, "clock of '" + a.name + "' is `on: " + a.clock.on + "` but it has no such input",
                        suggest(a.clock.on, names_of(actor->inputs()))});
+    // A clock key of the other mode would be dropped without a word: refuse it.
+    if (g.mode != "free_running" && a.clock.hz > 0)
+      diags.push_back({a.clock.where, "clock of '" + a.name + "' has `hz`, which only a free-running graph uses",
+                       "count ticks with clock: {every: N}, or set mode: free_running"});
+    if (g.mode == "free_running" && (a.clock.every != 1 || a.clock.offset != 0))
+      diags.push_back({a.clock.where, "clock of '" + a.name + "' has `every`/`offset`, which count the ticks of a lockstep graph",
+                       "give a free-running actor clock: {hz: <rate>} or clock: {on: <input>}"});
     if (g.mode == "free_running" && a.clock.hz <= 0 && a.clock.on.empty())
       diags.push_back({a.clock.where, "actor '" + a.name + "' has no rate for free-running mode",
                        "add clock: {hz: 10} or clock: {on: <input>}"});
@@ -208,6 +217,15 @@ std::vector<int> firing_order(const GraphSpec& g) {
   return order;
 }
 
+namespace {
+/// A rate as a person writes it: 10, 2.5, 0.001 (no trailing zeros).
+std::string format_hz(double hz) {
+  std::ostringstream out;
+  out << std::setprecision(6) << hz;
+  return out.str();
+}
+}  // namespace
+
 std::string to_dot(const GraphSpec& g) {
   std::string s = "digraph \"" + g.name + "\" {\n  rankdir=LR;\n  node [shape=box, style=rounded, fontname=Helvetica];\n";
   std::map<std::string, std::vector<const ActorSpec*>> by_group;
@@ -217,7 +235,7 @@ std::string to_dot(const GraphSpec& g) {
     if (grouped) s += "  subgraph \"cluster_" + group + "\" {\n    label=\"group: " + group + "\";\n";
     for (const auto* a : actors) {
       std::string clock = !a->clock.on.empty() ? "on " + a->clock.on
-                          : a->clock.hz > 0    ? std::to_string(a->clock.hz) + " Hz"
+                          : a->clock.hz > 0    ? format_hz(a->clock.hz) + " Hz"
                                                : "every " + std::to_string(a->clock.every);
       s += std::string(grouped ? "    " : "  ") + "\"" + a->name + "\" [label=\"" + a->name + "\\n" + a->type + "\\n(" +
            clock + ")\"];\n";
