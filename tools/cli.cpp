@@ -1,7 +1,10 @@
 #include "cli.hpp"
 
+#include <cerrno>
+#include <climits>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 namespace fn::tools {
 
@@ -21,13 +24,40 @@ int guarded(const char* command, const std::function<int()>& body) {
 
 namespace fn::tools::cli {
 
-const CLI::Validator Integer(
-    [](std::string& s) -> std::string {
-      char* end = nullptr;
-      std::strtoll(s.c_str(), &end, 10);
-      return s.empty() || *end != '\0' ? "expects an integer, got '" + s + "'" : std::string();
-    },
-    "");
+namespace {
+/// "" when `s` is a whole integer in [lo, hi], else what is wrong with it.
+std::string integer_problem(const std::string& s, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0') return "expects an integer, got '" + s + "'";
+  if (errno == ERANGE || v < lo || v > hi)
+    return "expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + s;
+  return "";
+}
+}  // namespace
+
+const CLI::Validator Integer([](std::string& s) { return integer_problem(s, LLONG_MIN, LLONG_MAX); }, "");
+
+CLI::Validator integer_in(long long lo, long long hi) {
+  return CLI::Validator([lo, hi](std::string& s) { return integer_problem(s, lo, hi); }, "");
+}
+
+CLI::Validator number_in(double lo, double hi, bool lo_open, bool hi_open) {
+  return CLI::Validator(
+      [lo, hi, lo_open, hi_open](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0') return "expects a number, got '" + s + "'";
+        if (!(lo_open ? v > lo : v >= lo) || !(hi_open ? v < hi : v <= hi)) {
+          std::ostringstream range;
+          range << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+          return "expects a number in " + range.str() + ", got " + s;
+        }
+        return "";
+      },
+      "");
+}
 
 const CLI::Validator Number(
     [](std::string& s) -> std::string {
@@ -62,16 +92,16 @@ int run(const std::string& name, CLI::App& app, const std::vector<std::string>& 
 }
 
 CLI::Option* seed(CLI::App& app, std::uint64_t& value, const std::string& help) {
-  return app.add_option("--seed", value, help)->check(Integer);
+  return app.add_option("--seed", value, help)->check(integer_in(0, LLONG_MAX));
 }
 CLI::Option* threads(CLI::App& app, int& value) {
-  return app.add_option("--threads", value, "worker threads (0 = cores)")->check(Integer);
+  return app.add_option("--threads", value, "worker threads (0 = cores)")->check(integer_in(0, 1024));
 }
 CLI::Option* pipelines(CLI::App& app, int& value) {
-  return app.add_option("--pipelines", value, "graph instances (0 = threads)")->check(Integer);
+  return app.add_option("--pipelines", value, "graph instances (0 = threads)")->check(integer_in(0, 4096));
 }
 CLI::Option* episodes(CLI::App& app, int& value, const std::string& help) {
-  return app.add_option("--episodes", value, help)->check(Integer);
+  return app.add_option("--episodes", value, help)->check(integer_in(1, INT_MAX));
 }
 CLI::Option* out(CLI::App& app, std::string& value, const std::string& help) { return app.add_option("--out", value, help); }
 CLI::Option* sets(CLI::App& app, std::vector<std::string>& values) {
@@ -83,7 +113,7 @@ CLI::Option* sets(CLI::App& app, std::vector<std::string>& values) {
 }
 CLI::Option* quiet(CLI::App& app, bool& value, const std::string& help) { return app.add_flag("--quiet", value, help); }
 CLI::Option* domain(CLI::App& app, int& value) {
-  return app.add_option("--domain", value, "DDS domain id")->check(Integer);
+  return app.add_option("--domain", value, "DDS domain id")->check(integer_in(0, 232));  // DDS allows 0-232
 }
 
 CLI::Option* integer(CLI::App& app, const std::string& name, int& value, const std::string& help) {

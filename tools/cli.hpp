@@ -39,6 +39,10 @@ int run(const std::string& name, CLI::App& app, const std::vector<std::string>& 
 /// Validators whose messages say what was expected ("expects an integer, got 'x'").
 extern const CLI::Validator Integer;
 extern const CLI::Validator Number;
+/// An integer in [lo, hi]; out of range says the range ("expects an integer in [0, 1024], got -1").
+CLI::Validator integer_in(long long lo, long long hi);
+/// A number in [lo, hi]; `lo_open` / `hi_open` leave out that end.
+CLI::Validator number_in(double lo, double hi, bool lo_open = false, bool hi_open = false);
 
 // Options several commands share. Each returns the option for further tuning.
 CLI::Option* seed(CLI::App& app, std::uint64_t& value, const std::string& help = "run seed: fixes every episode's seed");

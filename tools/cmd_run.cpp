@@ -1,5 +1,6 @@
 // `feudalnav run GRAPH`: run episodes of a graph, in one process or as one
 // deploy group of a multi-process run; results stream to a JSON-lines file.
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -123,7 +124,7 @@ int run_run(const std::vector<std::string>& argv) {
   app->add_option("--run-id", o.run_id, "shared by the processes of one run (default: graph name)");
   app->add_option("--security", o.security,
                   "DDS Security directory (from `feudalnav security init`) for a deployed run; overrides the "
-                  "graph's security:");
+                  "graph's `security:` key");
   cli::out(*app, o.out, "results file (JSON lines)");
   app->add_option("--record", o.record, "record every channel of the run to this MCAP file (read by Foxglove, the mcap CLI, ROS 2 tools, --replay)");
   app->add_option("--replay", o.replay, "replay this recording (MCAP, or the FNREC1 format of earlier versions) in place of the --replace actors");
@@ -133,7 +134,7 @@ int run_run(const std::vector<std::string>& argv) {
   cli::domain(*app, o.domain);
   cli::sets(*app, o.sets);
   app->add_flag("--digest", o.digest, "add per-channel digests of all messages (bit-identity checks)");
-  app->add_flag("--profile", o.profile, "report each actor's CPU seconds per episode (cpu_seconds.<actor>) and the episode's");
+  app->add_flag("--profile", o.profile, "report each actor's CPU seconds per episode (cpu_seconds.<actor>) and the whole episode's (cpu_seconds.episode)");
   app->add_option("--foxglove", o.foxglove,
                   "serve the run live to Foxglove (WebSocket protocol) on [HOST:]PORT; HOST defaults to localhost")
       ->type_name("[HOST:]PORT");
@@ -152,9 +153,24 @@ int run_run(const std::vector<std::string>& argv) {
       validate_graph(g);
     } catch (const GraphError& e) {
       std::cerr << e.what() << "\n";
+      // A bad --set value is a mistake on the command line, like any bad option.
+      for (const auto& d : e.diagnostics())
+        if (d.where.file.rfind("--set ", 0) == 0) return 2;
       return 1;
     }
+    if (!o.group.empty()) {
+      const std::vector<std::string> groups = g.groups();
+      if (std::find(groups.begin(), groups.end(), o.group) == groups.end()) {
+        std::string list;
+        for (const auto& name : groups) list += (list.empty() ? "" : ", ") + name;
+        throw UsageError("--group " + o.group + ": " + o.graph + " has no such deploy group (it has: " + list + ")");
+      }
+    }
     if (g.mode == "free_running") {
+      for (const char* lockstep_only : {"--episodes", "--episodes-file", "--out", "--pipelines"})
+        if (app->count(lockstep_only))
+          throw UsageError(std::string(lockstep_only) + " is for lockstep graphs: " + o.graph +
+                           " is free-running, one run of --duration seconds");
       Resources res;
       const auto r = run_free(g, res, EpisodeInfo{0, o.seed, "", 0},
                               std::chrono::milliseconds(int(o.duration * 1000)));

@@ -123,7 +123,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
   app->add_option("--protocol", protocol_name, "paper or code");
   cli::integer(*app, "--houses", houses, "use only the first N houses of the split (0 = all)");
   cli::integer(*app, "--max-paths", max_paths, "start/goal paths tried per house at most");
-  cli::number(*app, "--cell", cell, "navigation grid cell size, metres");
+  cli::number(*app, "--cell", cell, "navigation grid cell size, metres")->check(cli::number_in(0, 1, true));
   app->add_option("--floor", floor_arg, "storeys that get episodes: floors, all, lowest, or a height in metres");
   bool drop_repeats = false;
   app->add_flag("--drop-repeats", drop_repeats,

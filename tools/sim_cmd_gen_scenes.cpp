@@ -40,6 +40,7 @@ int run_gen_scenes(const std::vector<std::string>& argv) {
       for (const auto& s : fn::sim::split_scene_specs(split)) std::cout << s << "\n";
       return 0;
     }
+    if (app->count("--count") && count < 1) throw fn::tools::UsageError("--count must be at least 1, got " + std::to_string(count));
     if (count < 0) count = n - first;
     if (first < 0 || count < 0 || first + count > n)
       throw fn::tools::UsageError("--first/--count outside the split (it has " + std::to_string(n) + " houses)");

@@ -24,11 +24,16 @@ int run_init_model(const std::vector<std::string>& argv) {
   cli::integer(*app, "--width", spec.width, "channels of the first ResNet stage (64 = full)")->capture_default_str();
   cli::integer(*app, "--input-width", spec.input_width, "input width, pixels")->capture_default_str();
   cli::integer(*app, "--input-height", spec.input_height, "input height, pixels")->capture_default_str();
-  cli::integer(*app, "--outputs", spec.outputs, "outputs (2 for a WayNet; feature dimension for an encoder)");
+  cli::integer(*app, "--outputs", spec.outputs, "outputs (default: 2 for a WayNet, 128 features for an encoder)")
+      ->default_str("");  // the default depends on --kind
   cli::seed(*app, seed, "weight initialisation seed");
   cli::out(*app, out, "model file to write (required)");
   return cli::run("init-model", *app, argv, [&] {
     if (out.empty()) throw UsageError("--out is required: the model file to write");
+    if (spec.kind == "bc")  // its GRU and action head are sized by training
+      throw UsageError("--kind bc: a behaviour-cloning network is made by `feudalnav train bc`");
+    if (spec.kind != "waynet" && spec.kind != "encoder")
+      throw UsageError("--kind must be waynet or encoder, got '" + spec.kind + "'");
     if (spec.kind == "encoder" && app->count("--outputs") == 0) spec.outputs = 128;
     try {
       spec.check();

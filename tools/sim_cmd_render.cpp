@@ -80,7 +80,7 @@ int run_render(const std::vector<std::string>& argv) {
   cli::out(*app, prefix, "output prefix");
   cli::integer(*app, "--width", cam.width, "image width");
   cli::integer(*app, "--height", cam.height, "image height");
-  cli::number(*app, "--hfov", hfov, "horizontal field of view, degrees");
+  cli::number(*app, "--hfov", hfov, "horizontal field of view, degrees")->check(cli::number_in(0, 180, true, true));
   cli::number(*app, "--sensor-height", sensor_height, "camera height above the agent's position, metres");
   cli::number(*app, "--max-depth", max_depth, "depth clip, metres");
   app->add_flag("--depth16", depth16, "write depth as 16-bit millimetre PNG instead of a colourised preview");

@@ -35,8 +35,8 @@ int run_topdown(const std::vector<std::string>& argv) {
                            "--floor-level, or the lowest; --levels lists the levels found.");
   app->add_option("SCENE", scene_arg, "scene spec or file (default with --episodes: the episode's scene)");
   cli::out(*app, out, "PNG to write");
-  cli::number(*app, "--ppm", ppm_arg, "pixels per metre");
-  cli::number(*app, "--cell", cell, "grid cell size, metres");
+  cli::number(*app, "--ppm", ppm_arg, "pixels per metre")->check(cli::number_in(0, 1000, true));
+  cli::number(*app, "--cell", cell, "grid cell size, metres")->check(cli::number_in(0, 1, true));
   cli::number(*app, "--radius", radius, "agent radius, metres");
   auto* floor_opt = cli::number(*app, "--floor-level", floor_level, "draw the storey nearest this height, metres");
   floor_opt->default_str("the lowest, or the episode's");

@@ -26,10 +26,24 @@ expect "feudalnav run: --threads: expects an integer, got '2x'" run g.yaml --thr
 expect "feudalnav run: --pipelines: expects an integer, got 'many'" run g.yaml --pipelines=many
 expect "feudalnav tap: --domain: expects an integer, got 'x'" tap g.yaml a.b --domain x
 expect "feudalnav run: --peer-timeout: expects a number, got '3s'" run g.yaml --peer-timeout 3s
+# Values out of their range are refused, not quietly changed.
+expect "feudalnav run: --episodes: expects an integer in [1, " run g.yaml --episodes 0
+expect "feudalnav run: --threads: expects an integer in [0, 1024], got -1" run g.yaml --threads -1
+expect "feudalnav run: --seed: expects an integer in [0, " run g.yaml --seed -1
+expect "feudalnav tap: --domain: expects an integer in [0, 232], got 300" tap g.yaml a.b --domain 300
+# Options that do not apply to the graph, or name what it does not have.
+EX=$(cd "$(dirname "$0")/../../graphs/examples" && pwd)
+expect "--episodes is for lockstep graphs" run "$EX/free_camera.yaml" --episodes 3
+expect "has no such deploy group (it has: camera, consumer)" run "$EX/camera_split.yaml" --group nosuch
+expect "(Counter) has no parameter 'nosuch'" run "$EX/counter_chain.yaml" --set source.nosuch=3
 if echo "$COMMANDS" | grep -qx bench; then
   expect "feudalnav bench: --threads: expects an integer, got '2x'" bench c.yaml --threads 2x
   expect "feudalnav gen-episodes: --seed: expects an integer, got 'abc'" gen-episodes --seed abc
   expect "feudalnav render: --position expects x,y,z (got '1,2,3,4')" render gen:test/0 --position 1,2,3,4
+  expect "feudalnav render: --hfov: expects a number in (0, 180), got 500" render gen:test/0 --hfov 500
+  expect "feudalnav topdown: --ppm: expects a number in (0, 1000], got 0" topdown gen:test/0 --ppm 0
+  expect "feudalnav gen-scenes: --count must be at least 1" gen-scenes --count -1
+  expect "feudalnav init-model: --kind bc: a behaviour-cloning network is made by" init-model --kind bc --out x.pt
 fi
 expect "feudalnav run: GRAPH is required" run
 expect "feudalnav run: --set: 1 required" run g.yaml --set
