@@ -47,6 +47,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
   cli::integer(*app, "--input-height", spec.input_height, "input height, pixels")->capture_default_str();
   app->add_option("--figure-dir", figure_dir, "where the held-out figure goes (waynet-VARIANT.png)")->capture_default_str();
   add_train_options(*app, run, "");
+  app->get_option("--out")->default_str("models/waynet-VARIANT.pt, the bundled graphs' weights");
   return cli::run("train waynet", *app, argv, [&] {
     if (head == "regress") spec.bins_x = spec.bins_y = 0;
     spec.check();

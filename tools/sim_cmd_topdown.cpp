@@ -41,7 +41,8 @@ int run_topdown(const std::vector<std::string>& argv) {
   auto* floor_opt = cli::number(*app, "--floor-level", floor_level, "draw the storey nearest this height, metres");
   floor_opt->default_str("the lowest, or the episode's");
   app->add_flag("--levels", list_levels,
-                "print the levels where an agent can stand (height, area, indoor share, the drawn grid's cells there)");
+                "also print the levels where an agent can stand (height, area, indoor share, the drawn grid's cells there); "
+                "the map is drawn to --out as without it");
   app->add_option("--episodes", episodes, "an episode file (*.json.gz) to draw one episode of");
   app->add_option("--episode", episode_id, "episode id in --episodes");
   app->add_option("--video", video, "also write an MP4 of the follower walking the episode");

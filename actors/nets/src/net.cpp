@@ -100,8 +100,14 @@ void Net::save(const std::string& path) const {
 }
 
 std::shared_ptr<Net> Net::load(const std::string& path) {
-  if (!std::filesystem::exists(path))
-    throw std::runtime_error("model file " + path + " does not exist (train one, or point the graph at models/)");
+  if (!std::filesystem::exists(path)) {
+    // Graphs name models relative to where they are run from (the repository root for the bundled ones).
+    const std::string where = std::filesystem::path(path).is_relative()
+                                  ? " (relative to the current directory " + std::filesystem::current_path().string() +
+                                        ": run from the repository root, or train one)"
+                                  : " (train one, or name another file)";
+    throw std::runtime_error("model file " + path + " does not exist" + where);
+  }
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("model file " + path + " is not a file");
   std::string bytes;  // read once: the checks and the load see the same file
   {
