@@ -278,7 +278,8 @@ class Loader {
         throw GraphError(diags_);
       }
     } catch (const YAML::ParserException& e) {
-      diags_.push_back({{file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg, "fix the YAML syntax"});
+      diags_.push_back({{file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg,
+                        "check the indentation, colons and brackets at and just before this line"});
       throw GraphError(diags_);
     }
     if (!root.IsMap()) {

@@ -74,7 +74,8 @@ void validate_graph(const GraphSpec& g) {
       }
       if (std::string e = p->assign(value); !e.empty())
         diags.push_back({value.where, "parameter '" + key + "' of '" + a.name + "': " + e,
-                         "give a " + p->type_name() + (p->help().empty() ? "" : " (" + p->help() + ")")});
+                         std::string(std::string("aeiou").find(p->type_name()[0]) != std::string::npos ? "give an " : "give a ") +
+                             p->type_name() + (p->help().empty() ? "" : ": " + p->help())});
     }
     for (auto* p : actor->params())
       if (p->required() && !a.params.count(p->name()))
