@@ -39,7 +39,14 @@ int run_security(const std::vector<std::string>& argv) {
     }
     if (init.days < 1) throw UsageError("--days must be at least 1");
     init.observers = observers;
-    const GraphSpec g = load_graph_file(graph_file);
+    GraphSpec g;
+    try {  // a graph that would not run gets its own errors, not "no deploy groups"
+      g = load_graph_file(graph_file);
+      validate_graph(g);
+    } catch (const GraphError& e) {
+      std::cerr << e.what() << "\n";
+      return 1;
+    }
     make_security_dir(g, init);
     std::cout << "DDS Security for " << graph_file << " in " << init.dir << " (data: " << protection << ")\n";
     for (const auto& group : g.groups()) std::cout << "  group " << group << ": " << group << ".pem, " << group << ".key\n";

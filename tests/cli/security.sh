@@ -69,6 +69,8 @@ fails 1 "consumer" env PATH="$PWD/bin:$PATH" "$F" security init other4 --graph "
 [ -z "$(ls -A other4)" ] || { echo "a failed security init left files behind:"; ls -A other4; exit 1; }
 "$F" security init other4 --graph "$G" > /dev/null
 [ -s other4/consumer.permissions.p7s ]
+printf 'name: typo\nactors:\n  a: {type: Countr}\ndeploy:\n  l: [a]\n' > typo.yaml
+fails 1 "unknown actor type 'Countr'" "$F" security init other5 --graph typo.yaml
 fails 1 "has no deploy groups" "$F" security init other2 --graph "$ROOT/graphs/examples/counter_chain.yaml"
 rm sec/consumer.key
 fails 1 "sec/consumer.key is missing" "$F" run "$G" --group consumer --run-id "x$$" --security sec --out g.jsonl --quiet
