@@ -145,11 +145,15 @@ void validate_graph(const GraphSpec& g) {
     if (g.mode == "free_running" && c.delay > 0)
       diags.push_back({c.where, "delay has no meaning in free-running mode", "remove `delay:`"});
   }
+  // An input some connection names counts as connected even when that
+  // connection's producer had its own error: report the cause, not its echo.
+  std::set<std::string> named_inputs;
+  for (const auto& c : g.connections) named_inputs.insert(c.to.str());
   for (const auto& a : g.actors) {
     auto it = instances.find(a.name);
     if (it == instances.end()) continue;
     for (auto* in : it->second->inputs())
-      if (in->required() && !input_sources.count(a.name + "." + in->name()))
+      if (in->required() && !named_inputs.count(a.name + "." + in->name()))
         diags.push_back({a.where, "required input " + a.name + "." + in->name() + " (" + in->type().name + ") is not connected",
                          "add a connection `<producer>.<port> -> " + a.name + "." + in->name() + "`"});
   }

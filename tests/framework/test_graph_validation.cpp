@@ -162,6 +162,17 @@ TEST(GraphValidation, ReportsEveryProblemAtOnce) {
   }
 }
 
+TEST(GraphValidation, AnInputFedByAMistypedActorIsNotAlsoReportedUnconnected) {
+  try {
+    fn::validate_graph(fn::parse_graph("actors:\n  a: {type: Countr}\n  b: {type: Accumulator}\nconnect:\n  - a.count -> b.value\n",
+                                       "bad.yaml"));
+    FAIL() << "accepted";
+  } catch (const fn::GraphError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_NE(e.diagnostics()[0].message.find("unknown actor type 'Countr'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GraphValidation, AValidGraphPassesAndHasAnOrder) {
   const auto g = fn::parse_graph(
       "actors:\n  b: {type: Accumulator}\n  a: {type: Counter}\nconnect:\n  - a.count -> b.value\n  - {from: b.sum, to: a.feedback, delay: 1}\n",
