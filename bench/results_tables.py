@@ -4,7 +4,9 @@ results.jsonl files (any subset, read as one by bench/results_so_far.py):
   1. success [Wilson 95 %] / SPL per graph, straight and curved averages, beside
      the paper's Gibson numbers;
   2. the paired comparisons the issue's targets rest on (McNemar p);
-  3. how much each agent walks: forward moves as a share of its actions.
+  3. how much each agent walks: forward moves as a share of its actions;
+  4. the issue's targets, each with its figure and whether it is met (a paired
+     "beats" needs the difference's sign and McNemar p < 0.05).
 Graphs missing from the files are left out. Prints Markdown.
 Usage: bench/results_tables.py results/learned-100/shard-*-of-10/results.jsonl [more results.jsonl ...]"""
 import json, os, statistics, subprocess, sys
@@ -47,6 +49,13 @@ PAIRS = [('feudalnav', 'feudal_depth_twin', "FeudalNav vs its learning-free twin
          ('glimpse', 'feudalnav', "glimpse vs FeudalNav"),
          ('twin_glimpse', 'feudal_depth_twin', "twin with glimpse vs the twin"),
          ('glimpse', 'twin_glimpse', "glimpse: FeudalNav vs its twin")]
+# The learned variants of the feudal agent, each against the learning-free twin.
+LEARNED = ['feudalnav', 'stacked_feudalnav', 'waynet_rgbd', 'waynet_rgbd3', 'waynet_rgb', 'hlm_every_1',
+           'hlm_every_4', 'paper_stop_rule']
+# "With MPM beats without": each map variant against the same WayNet input without the map.
+WITH_MAP = [('feudalnav', 'waynet_rgbd'), ('stacked_feudalnav', 'waynet_rgbd3')]
+# FeudalNav's success targets (the paper's Gibson figures), straight and curved averages.
+SUCCESS_TARGETS = [('straight', 1, 47.6), ('curved', 2, 30.8)]
 SO_FAR = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'results_so_far.py')
 
 
@@ -109,6 +118,52 @@ def main(files):
             continue
         median = statistics.median(r['numbers']['path_length'] for r in failed)
         print(f'| {label} | {forward_share(runs):.1f} | {forward_share(failed):.1f} | {median:.1f} m |')
+
+    print()
+    targets(files, graphs, rows)
+
+
+def first_number(text):
+    return float(text.split()[0].replace('+', ''))
+
+
+def verdict(diff, p):
+    shown = 'p < 0.001' if p < 0.001 else f'p = {p:.3f}'
+    if p < 0.05:
+        return f'**met** ({shown})' if diff > 0 else f'**no**: the other is ahead ({shown})'
+    return f'not shown ({shown})'
+
+
+def paired_all(files, a, b):
+    for c in map(cells, so_far(files, '--paired', a, b).splitlines()):
+        if len(c) == 8 and c[0] == 'all':
+            return c
+    return None
+
+
+def targets(files, graphs, rows):
+    lines = []
+    if 'feudalnav' in rows:
+        for kind, column, goal in SUCCESS_TARGETS:
+            got = first_number(rows['feudalnav'][column])
+            state = f'**met** (+{got - goal:.1f})' if got >= goal else f'missed by {goal - got:.1f} points'
+            lines.append(f'| FeudalNav {kind} success >= {goal} % | {got:.1f} % | {state} |')
+    for g in LEARNED:
+        if g in graphs and 'feudal_depth_twin' in graphs:
+            c = paired_all(files, g, 'feudal_depth_twin')
+            if c:
+                lines.append(f'| {NAMES[g]} beats the twin (all episodes) | {c[2]} vs {c[3]}: {c[4]}, {c[5]} '
+                      f'| {verdict(first_number(c[4]), float(c[6].lstrip("<")))} |')
+    for a, b in WITH_MAP:
+        if a in graphs and b in graphs:
+            c = paired_all(files, a, b)
+            if c:
+                lines.append(f'| {NAMES[a]} beats {NAMES[b].replace("ablation: ", "")} | {c[2]} vs {c[3]}: {c[4]}, {c[5]} '
+                      f'| {verdict(first_number(c[4]), float(c[6].lstrip("<")))} |')
+    if lines:
+        print('| target | figure | met? |')
+        print('|---|---|---|')
+        print('\n'.join(lines))
 
 
 if __name__ == '__main__':
