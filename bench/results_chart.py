@@ -30,8 +30,8 @@ def main(out, files):
     colours = {'straight': 'steelblue', 'curved': 'dark-orange'}
     script = [f'set terminal pngcairo size 1000,{170 + 40 * n} font "Sans,10"',
               f'set output "{out}"',
-              'set title "Success [Wilson 95 %], averages of easy, medium and hard; ' + episodes + ' episodes a graph; '
-              'dashed: the paper\'s FeudalNav on Gibson"',
+              'set title "Success [Wilson 95 %], averages of easy, medium and hard; ' + episodes + ' episodes a graph\\n'
+              'dashed: the paper\'s FeudalNav on Gibson, straight and curved"',
               f'set yrange [-0.7:{n - 0.3}]', 'set xrange [0:105]', 'set grid xtics', 'set xlabel "success, %"',
               'set style fill solid 0.7 border -1', 'set key outside below center horizontal',
               'set ytics (' + ', '.join(f'"{label}" {n - 1 - i}' for i, (label, _, _) in enumerate(data)) + ')']
