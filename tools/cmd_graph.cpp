@@ -1,5 +1,8 @@
 // `feudalnav graph GRAPH`: the graph as Graphviz DOT (and PNG with graphviz).
+#include <sys/wait.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -29,12 +32,19 @@ int run_graph(const std::vector<std::string>& argv) {
     const std::string dot = to_dot(g);
     std::cout << dot;
     if (!png.empty()) {
-      const std::string cmd = "dot -Tpng -o '" + png + "'";
+      const std::filesystem::path parent = std::filesystem::path(png).parent_path();
+      if (!parent.empty() && !std::filesystem::is_directory(parent))
+        throw std::runtime_error("--png " + png + ": no directory " + parent.string());
+      std::string quoted = "'";  // the path as one shell word, whatever it holds
+      for (char c : png) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      const std::string cmd = "dot -Tpng -o " + quoted + "'";
       FILE* p = popen(cmd.c_str(), "w");
       if (!p) throw std::runtime_error("cannot run graphviz `dot`");
       std::fwrite(dot.data(), 1, dot.size(), p);
-      if (pclose(p) != 0)
-        throw std::runtime_error("graphviz `dot` failed writing " + png + " (is graphviz installed? apt-get install graphviz)");
+      const int status = pclose(p);
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+        throw std::runtime_error("graphviz `dot` is not installed (apt-get install graphviz)");
+      if (status != 0) throw std::runtime_error("graphviz `dot` failed writing " + png);
       std::cerr << "wrote " << png << "\n";
     }
     return 0;

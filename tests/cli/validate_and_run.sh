@@ -14,6 +14,12 @@ YAML
 if "$F" validate "$T/bad.yaml" 2> "$T/err"; then echo "bad graph accepted"; exit 1; fi
 grep -q "bad.yaml:5:5: error: 'b' (Accumulator) has no input 'valu' (fix: did you mean 'value'?)" "$T/err" || { cat "$T/err"; exit 1; }
 "$F" graph "$ROOT/graphs/examples/camera_split.yaml" | grep -q "cluster_camera"
+if command -v dot > /dev/null; then  # --png: any file name, a missing directory named
+  "$F" graph "$ROOT/graphs/examples/camera_split.yaml" --png "$T/it's a graph.png" > /dev/null 2>&1
+  [ "$(head -c 4 "$T/it's a graph.png" | tail -c 3)" = PNG ] || { echo "graph --png wrote no PNG"; exit 1; }
+  if "$F" graph "$ROOT/graphs/examples/camera_split.yaml" --png "$T/none/g.png" > /dev/null 2> "$T/err"; then exit 1; fi
+  grep -q "no directory $T/none" "$T/err" || { cat "$T/err"; exit 1; }
+fi
 "$F" run "$ROOT/graphs/examples/counter_chain.yaml" --episodes 5 --out "$T/r.jsonl" --quiet 2> /dev/null
 [ "$(wc -l < "$T/r.jsonl")" -eq 5 ] || { echo "expected 5 result lines"; exit 1; }
 grep -c '"status":"ok"' "$T/r.jsonl" | grep -q 5
