@@ -236,8 +236,12 @@ int run_run(const std::vector<std::string>& argv) {
     if (!out) throw std::runtime_error("cannot write results file " + o.out);
     std::size_t done = 0, failed = 0;
     const bool quiet = o.quiet;
-    std::cerr << "running " << episodes.size() << " episodes of " << g.name << " on " << ex.pipelines()
-              << " pipelines, " << ex.threads() << " threads" << (eo.group.empty() ? "" : ", group " + eo.group) << "\n";
+    const auto count = [](std::size_t n, const char* what) {
+      return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
+    std::cerr << "running " << count(episodes.size(), "episode") << " of " << g.name << " on "
+              << count(std::size_t(ex.pipelines()), "pipeline") << ", " << count(std::size_t(ex.threads()), "thread")
+              << (eo.group.empty() ? "" : ", group " + eo.group) << "\n";
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<EpisodeResult> all;
     ex.run(episodes, [&](const EpisodeResult& r) {

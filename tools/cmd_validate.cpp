@@ -38,8 +38,11 @@ int run_validate(const std::vector<std::string>& argv) {
     try {
       GraphSpec g = load_graph_file(graph);
       validate_graph(g);
-      std::cout << graph << ": ok (" << g.actors.size() << " actors, " << g.connections.size()
-                << " connections, mode " << g.mode << ", groups:";
+      const auto count = [](std::size_t n, const char* what) {
+        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+      };
+      std::cout << graph << ": ok (" << count(g.actors.size(), "actor") << ", " << count(g.connections.size(), "connection")
+                << ", mode " << g.mode << ", groups:";
       for (const auto& grp : g.groups()) std::cout << " " << grp;
       std::cout << ")\n";
       return 0;
