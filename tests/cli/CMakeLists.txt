@@ -9,6 +9,10 @@ add_test(NAME cli.outside_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outsid
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:feudalnav_outside_reader>)
 set_tests_properties(cli.outside_reader PROPERTIES LABELS cli TIMEOUT 120)
 
+# The scripts behind docs/RESULTS.md's figures, on a results file with known numbers.
+add_test(NAME cli.results_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_scripts.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.results_scripts PROPERTIES LABELS cli TIMEOUT 120)
+
 add_test(NAME cli.security COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.security PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
 
