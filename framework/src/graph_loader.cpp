@@ -304,7 +304,7 @@ class Loader {
     if (const YAML::Node p = root["plugins"]) {
       if (!p.IsSequence()) error(p, "plugins must be a list of shared libraries");
       else
-        for (const auto& e : p) g.plugins.push_back(e.Scalar());
+        for (const auto& e : p) g.plugins.push_back(e.Scalar()), g.plugins_where.push_back(at(e));
     }
     const YAML::Node actors = root["actors"];
     if (!actors || !actors.IsMap() || actors.size() == 0) {

@@ -48,11 +48,13 @@ std::vector<std::string> names_of(const std::vector<P*>& ports) {
 void validate_graph(const GraphSpec& g) {
   std::vector<Diagnostic> diags;
   auto& registry = ActorRegistry::instance();
-  for (const auto& p : g.plugins) {
+  for (std::size_t i = 0; i < g.plugins.size(); ++i) {
     try {
-      registry.load_plugin(p);
+      registry.load_plugin(g.plugins[i]);
     } catch (const std::exception& e) {
-      diags.push_back({{g.file, 0, 0}, e.what(), "check the plugins: list"});
+      // A graph built in code may name plugins without locations.
+      const SourceLocation where = i < g.plugins_where.size() ? g.plugins_where[i] : SourceLocation{g.file, 0, 0};
+      diags.push_back({where, e.what(), "check the path (relative to the current directory) and that it is a built library"});
     }
   }
 

@@ -25,6 +25,7 @@ TEST(Plugins, AMissingLibraryIsAGraphError) {
   } catch (const fn::GraphError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot load actor plugin /nonexistent/libnothing.so"), std::string::npos)
         << e.what();
+    EXPECT_NE(std::string(e.what()).find("plugin.yaml:2:"), std::string::npos) << "no line of the plugins entry: " << e.what();
   }
 }
 

@@ -82,6 +82,7 @@ struct GraphSpec {
   std::vector<ConnectionSpec> connections;
   std::map<std::string, std::vector<std::string>> deploy;  ///< group -> actor names
   std::vector<std::string> plugins;
+  std::vector<SourceLocation> plugins_where;  ///< where each plugin is named, for its load error
   SourceLocation deploy_where;
   /// `security:` of the graph file: the DDS Security directory of a deployment
   /// (dds_security.hpp), resolved against the graph file's folder; "" = none.
