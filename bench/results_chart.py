@@ -51,7 +51,7 @@ def main(out, files):
 
 if __name__ == '__main__':
     args = sys.argv[1:]
-    if '--out' not in args or len(args) < 3 or args[0] in ('-h', '--help'):
+    if '--out' not in args or args.index('--out') + 1 >= len(args) or len(args) < 3 or args[0] in ('-h', '--help'):
         sys.exit(__doc__)
     i = args.index('--out')
     out = args[i + 1]

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The three tables of docs/RESULTS.md's learned table, from the shards'
+"""The four tables of docs/RESULTS.md's learned table, from the shards'
 results.jsonl files (any subset, read as one by bench/results_so_far.py):
   1. success [Wilson 95 %] / SPL per graph, straight and curved averages, beside
      the paper's Gibson numbers;
@@ -9,7 +9,7 @@ results.jsonl files (any subset, read as one by bench/results_so_far.py):
      "beats" needs the difference's sign and McNemar p < 0.05).
 Graphs missing from the files are left out. Prints Markdown.
 Usage: bench/results_tables.py results/learned-100/shard-*-of-10/results.jsonl [more results.jsonl ...]"""
-import json, os, statistics, subprocess, sys
+import json, math, os, statistics, subprocess, sys
 
 NAMES = {
     'feudalnav': 'FeudalNav (RGB-D + MPM)',
@@ -134,6 +134,17 @@ def verdict(diff, p):
     return f'not shown ({shown})'
 
 
+def mcnemar_p(discordant):
+    """Exact two-sided McNemar p from the "only A / only B" cell, unrounded (the
+    table prints 3 decimals; a verdict must not depend on the rounding)."""
+    b, c = (int(x) for x in discordant.split('/'))
+    n = b + c
+    if n == 0:
+        return 1.0
+    tail = sum(math.comb(n, i) for i in range(min(b, c) + 1)) / 2 ** n
+    return min(1.0, 2 * tail)
+
+
 def paired_all(files, a, b):
     for c in map(cells, so_far(files, '--paired', a, b).splitlines()):
         if len(c) == 8 and c[0] == 'all':
@@ -153,13 +164,13 @@ def targets(files, graphs, rows):
             c = paired_all(files, g, 'feudal_depth_twin')
             if c:
                 lines.append(f'| {NAMES[g]} beats the twin (all episodes) | {c[2]} vs {c[3]}: {c[4]}, {c[5]} '
-                      f'| {verdict(first_number(c[4]), float(c[6].lstrip("<")))} |')
+                      f'| {verdict(first_number(c[4]), mcnemar_p(c[5]))} |')
     for a, b in WITH_MAP:
         if a in graphs and b in graphs:
             c = paired_all(files, a, b)
             if c:
                 lines.append(f'| {NAMES[a]} beats {NAMES[b].replace("ablation: ", "")} | {c[2]} vs {c[3]}: {c[4]}, {c[5]} '
-                      f'| {verdict(first_number(c[4]), float(c[6].lstrip("<")))} |')
+                      f'| {verdict(first_number(c[4]), mcnemar_p(c[5]))} |')
     if lines:
         print('| target | figure | met? |')
         print('|---|---|---|')

@@ -39,6 +39,18 @@ std::string integer_problem(const std::string& s, long long lo, long long hi) {
 
 const CLI::Validator Integer([](std::string& s) { return integer_problem(s, LLONG_MIN, LLONG_MAX); }, "");
 
+const CLI::Validator Unsigned64(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      errno = 0;
+      std::strtoull(s.c_str(), &end, 10);
+      if (s.empty() || *end != '\0' || s.find('-') != std::string::npos)
+        return "expects a whole number >= 0, got '" + s + "'";
+      if (errno == ERANGE) return "expects a number below 2^64, got " + s;
+      return "";
+    },
+    "");
+
 CLI::Validator integer_in(long long lo, long long hi) {
   return CLI::Validator([lo, hi](std::string& s) { return integer_problem(s, lo, hi); }, "");
 }
@@ -92,7 +104,7 @@ int run(const std::string& name, CLI::App& app, const std::vector<std::string>& 
 }
 
 CLI::Option* seed(CLI::App& app, std::uint64_t& value, const std::string& help) {
-  return app.add_option("--seed", value, help)->check(integer_in(0, LLONG_MAX));
+  return app.add_option("--seed", value, help)->check(Unsigned64);  // episode seeds use all 64 bits
 }
 CLI::Option* threads(CLI::App& app, int& value) {
   return app.add_option("--threads", value, "worker threads (0 = cores)")->check(integer_in(0, 1024));
@@ -113,7 +125,7 @@ CLI::Option* sets(CLI::App& app, std::vector<std::string>& values) {
 }
 CLI::Option* quiet(CLI::App& app, bool& value, const std::string& help) { return app.add_flag("--quiet", value, help); }
 CLI::Option* domain(CLI::App& app, int& value) {
-  return app.add_option("--domain", value, "DDS domain id")->check(integer_in(0, 232));  // DDS allows 0-232
+  return app.add_option("--domain", value, "DDS domain id")->check(integer_in(0, 230));  // Cyclone DDS's range
 }
 
 CLI::Option* integer(CLI::App& app, const std::string& name, int& value, const std::string& help) {

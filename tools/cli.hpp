@@ -39,6 +39,8 @@ int run(const std::string& name, CLI::App& app, const std::vector<std::string>& 
 /// Validators whose messages say what was expected ("expects an integer, got 'x'").
 extern const CLI::Validator Integer;
 extern const CLI::Validator Number;
+/// A 64-bit unsigned integer (a seed): no sign, below 2^64.
+extern const CLI::Validator Unsigned64;
 /// An integer in [lo, hi]; out of range says the range ("expects an integer in [0, 1024], got -1").
 CLI::Validator integer_in(long long lo, long long hi);
 /// A number in [lo, hi]; `lo_open` / `hi_open` leave out that end.

@@ -1,6 +1,7 @@
 // `feudalnav graph GRAPH`: the graph as Graphviz DOT (and PNG with graphviz).
 #include <sys/wait.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,10 +39,16 @@ int run_graph(const std::vector<std::string>& argv) {
       std::string quoted = "'";  // the path as one shell word, whatever it holds
       for (char c : png) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
       const std::string cmd = "dot -Tpng -o " + quoted + "'";
+      // A dot that is missing closes the pipe early: that must end in our message, not SIGPIPE.
+      const auto previous = std::signal(SIGPIPE, SIG_IGN);
       FILE* p = popen(cmd.c_str(), "w");
-      if (!p) throw std::runtime_error("cannot run graphviz `dot`");
+      if (!p) {
+        std::signal(SIGPIPE, previous);
+        throw std::runtime_error("cannot run graphviz `dot`");
+      }
       std::fwrite(dot.data(), 1, dot.size(), p);
       const int status = pclose(p);
+      std::signal(SIGPIPE, previous);
       if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
         throw std::runtime_error("graphviz `dot` is not installed (apt-get install graphviz)");
       if (status != 0) throw std::runtime_error("graphviz `dot` failed writing " + png);

@@ -167,8 +167,12 @@ int run_run(const std::vector<std::string>& argv) {
       }
     }
     if (g.mode == "free_running") {
-      for (const char* lockstep_only : {"--episodes", "--episodes-file", "--out", "--pipelines"})
-        if (app->count(lockstep_only))
+      // What run_free takes is the graph, the seed and --duration; every other option would be ignored.
+      for (const char* lockstep_only :
+           {"--episodes", "--episodes-file", "--out", "--pipelines", "--threads", "--group", "--run-id", "--security",
+            "--record", "--replay", "--replace", "--tap", "--digest", "--profile", "--foxglove", "--monitor",
+            "--peer-timeout", "--domain"})
+        if (const CLI::Option* opt = app->get_option_no_throw(lockstep_only); opt && opt->count())
           throw UsageError(std::string(lockstep_only) + " is for lockstep graphs: " + o.graph +
                            " is free-running, one run of --duration seconds");
       Resources res;

@@ -22,7 +22,7 @@ int run_security(const std::vector<std::string>& argv) {
       "document granting only its own channels. Start each group with `run GRAPH --group G --security\n"
       "DIR` (or `security: DIR` in the graph). Keep ca.key off the hosts; copy each host its own key.");
   app->add_option("ACTION", action, "init")->required();
-  app->add_option("DIR", init.dir, "directory to create (must not hold a deployment already)")->required();
+  app->add_option("DIR", init.dir, "directory to create (new, or empty)")->required();
   // Checked in the body, so that an unknown option is the error reported first.
   app->add_option("--graph", graph_file, "the deployed graph (its deploy groups and channels); required");
   app->add_option("--observer", observers,
@@ -40,9 +40,8 @@ int run_security(const std::vector<std::string>& argv) {
     if (init.days < 1) throw UsageError("--days must be at least 1");
     init.observers = observers;
     GraphSpec g;
-    try {  // a graph that would not run gets its own errors, not "no deploy groups"
+    try {  // the file's own errors, in the usual form; actor types need not be built here
       g = load_graph_file(graph_file);
-      validate_graph(g);
     } catch (const GraphError& e) {
       std::cerr << e.what() << "\n";
       return 1;

@@ -4,7 +4,13 @@
 // keys: s = stop (ends the trajectory), u = undo the last click, q or Esc =
 // save and quit. The trajectory goes to OUT in the LAVN layout
 // (actors/src/learning/teleop_session.hpp does the recording).
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/highgui.hpp>
@@ -62,18 +68,35 @@ void on_mouse(int event, int x, int y, int, void* data) {
   }
 }
 
+/// True when a Unix socket at `path` accepts a connection (a leading '@' is
+/// Linux's abstract namespace, where X servers listen too).
+bool socket_answers(const std::string& path) {
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  if (path.size() >= sizeof addr.sun_path) return false;
+  std::memcpy(addr.sun_path, path.data(), path.size());
+  if (path[0] == '@') addr.sun_path[0] = '\0';
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  if (fd < 0) return false;
+  const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), socklen_t(offsetof(sockaddr_un, sun_path) + path.size())) == 0;
+  ::close(fd);
+  return ok;
+}
+
 /// Why no window can open here, or "" when one may. OpenCV's Qt backend aborts
-/// the process without a display, before any exception, so look first: DISPLAY
-/// (or WAYLAND_DISPLAY) set, and for a local X display (":N") its socket there.
+/// the process without a display, before any exception, so look first: a Qt
+/// platform chosen by the user, WAYLAND_DISPLAY, or DISPLAY, and for a local X
+/// display (":N") a server answering on its socket.
 std::string display_problem() {
-  const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  if (wayland && *wayland) return "";
+  for (const char* set_by_user : {"QT_QPA_PLATFORM", "WAYLAND_DISPLAY"})
+    if (const char* v = std::getenv(set_by_user); v && *v) return "";
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) return "DISPLAY is not set";
   const std::string d = display;
-  if (d[0] != ':') return "";  // host:N: only connecting can tell
+  if (d[0] != ':') return "";  // host:N: only Qt's own connection can tell
   const std::string number = d.substr(1, d.find('.') == std::string::npos ? std::string::npos : d.find('.') - 1);
-  if (!std::filesystem::exists("/tmp/.X11-unix/X" + number)) return "no X server on DISPLAY " + d;
+  const std::string socket = "/tmp/.X11-unix/X" + number;
+  if (!socket_answers(socket) && !socket_answers("@" + socket)) return "no X server answers on DISPLAY " + d;
   return "";
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -54,7 +55,7 @@ std::string kind_text(DataProtection p) {
   return p == DataProtection::Encrypt ? "ENCRYPT" : p == DataProtection::Sign ? "SIGN" : "NONE";
 }
 
-// Every domain id a run may use (DDSI allows 0-232).
+// Every domain id a run may use: Cyclone DDS takes 0-230 (its governance parser refuses a larger max).
 const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
 
 std::string governance_xml(DataProtection protection) {
@@ -176,8 +177,8 @@ std::vector<std::string> security_identities(const GraphSpec& graph, const Secur
   }
   std::set<std::string> seen;
   for (const auto& id : identities) {
-    if (id == "ca" || id == "governance")
-      throw std::runtime_error("identity '" + id + "' would overwrite the deployment's own " + id +
+    if (id == "ca" || id == "governance")  // ca.key, ca.pem; governance.* beside governance.xml would confuse
+      throw std::runtime_error("identity '" + id + "' is reserved for the deployment's own " + id +
                                " files: name the deploy group or observer otherwise");
     if (!seen.insert(id).second)
       throw std::runtime_error("identity '" + id + "' is named twice (deploy groups and --observer " +
@@ -228,27 +229,26 @@ void write_security_files(const fs::path& dir, const GraphSpec& graph, const Sec
 }  // namespace
 
 void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
-  const fs::path dir = init.dir;
-  if (fs::exists(dir / "ca.pem"))
-    throw std::runtime_error(dir.string() + " already holds a deployment (ca.pem); choose an empty directory");
-  const std::vector<std::string> identities = security_identities(graph, init);
+  const fs::path dir = fs::absolute(init.dir).lexically_normal();
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
-  // Made whole in a hidden staging directory beside it, then moved in: a failed
-  // openssl step leaves `dir` as it was, so the same command can be run again.
-  const fs::path staging = dir / (".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging, ec);
-  fs::create_directory(staging, ec);
-  if (ec) throw std::runtime_error("cannot create " + staging.string() + ": " + ec.message());
+  if (fs::exists(dir / "ca.pem"))
+    throw std::runtime_error(init.dir + " already holds a deployment (ca.pem); choose an empty directory");
+  if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir, ec)))
+    throw std::runtime_error(init.dir + " is not an empty directory: a deployment's files go into a new or empty one");
+  const std::vector<std::string> identities = security_identities(graph, init);
+  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+  // Made whole in a staging directory beside it, then renamed into place in one
+  // step: a failed openssl step leaves nothing, so the same command can be run again.
+  std::string pattern = (dir.parent_path() / ("." + dir.filename().string() + ".partial-XXXXXX")).string();
+  if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a staging directory beside " + init.dir);
+  const fs::path staging = pattern;
   try {
     write_security_files(staging, graph, init, identities);
-    for (const auto& entry : fs::directory_iterator(staging)) fs::rename(entry.path(), dir / entry.path().filename());
+    fs::rename(staging, dir);  // replaces an empty directory
   } catch (...) {
     fs::remove_all(staging, ec);
     throw;
   }
-  fs::remove_all(staging, ec);
 }
 
 dds_qos_t* security_qos(const std::string& dir, const std::string& identity) {

@@ -54,7 +54,7 @@ void validate_graph(const GraphSpec& g) {
     } catch (const std::exception& e) {
       // A graph built in code may name plugins without locations.
       const SourceLocation where = i < g.plugins_where.size() ? g.plugins_where[i] : SourceLocation{g.file, 0, 0};
-      diags.push_back({where, e.what(), "check the path (relative to the current directory) and that it is a built library"});
+      diags.push_back({where, e.what(), "a name without '/' is searched on the library path (LD_LIBRARY_PATH), a path is taken from the current directory"});
     }
   }
 

@@ -57,7 +57,7 @@ fails 1 "already holds a deployment" "$F" security init sec --graph "$G"
 fails 2 "encrypt, sign or none" "$F" security init other --graph "$G" --protection rot13
 fails 2 "unknown action" "$F" security create other --graph "$G"
 fails 1 "is named twice" "$F" security init other3 --graph "$G" --observer camera
-fails 1 "overwrite the deployment's own ca" "$F" security init other3 --graph "$G" --observer ca
+fails 1 "'ca' is reserved for the deployment's own ca files" "$F" security init other3 --graph "$G" --observer ca
 [ ! -e other3 ] || { echo "a refused security init made its directory"; exit 1; }
 # An openssl step that fails half-way (here: signing the consumer's certificate)
 # leaves the directory as it was, so the same command then succeeds.
@@ -67,10 +67,14 @@ printf '#!/bin/sh\ncase "$*" in *consumer.csr*-CA*) echo "simulated failure" >&2
 chmod +x bin/openssl
 fails 1 "consumer" env PATH="$PWD/bin:$PATH" "$F" security init other4 --graph "$G"
 [ -z "$(ls -A other4)" ] || { echo "a failed security init left files behind:"; ls -A other4; exit 1; }
+fails 1 "consumer" env PATH="$PWD/bin:$PATH" "$F" security init other7 --graph "$G"
+[ ! -e other7 ] && [ -z "$(ls -A . | grep partial || true)" ] || { echo "a failed security init left a directory"; ls -A; exit 1; }
 "$F" security init other4 --graph "$G" > /dev/null
 [ -s other4/consumer.permissions.p7s ]
-printf 'name: typo\nactors:\n  a: {type: Countr}\ndeploy:\n  l: [a]\n' > typo.yaml
-fails 1 "unknown actor type 'Countr'" "$F" security init other5 --graph typo.yaml
+printf 'name: typo\nactors:\n  a: {type: Counter, clock: {every: 0}}\ndeploy:\n  l: [a]\n' > typo.yaml
+fails 1 "typo.yaml:3:.*clock.every must be >= 1" "$F" security init other5 --graph typo.yaml
+mkdir other6 && touch other6/notes.txt
+fails 1 "is not an empty directory" "$F" security init other6 --graph "$G"
 fails 1 "has no deploy groups" "$F" security init other2 --graph "$ROOT/graphs/examples/counter_chain.yaml"
 rm sec/consumer.key
 fails 1 "sec/consumer.key is missing" "$F" run "$G" --group consumer --run-id "x$$" --security sec --out g.jsonl --quiet

@@ -5,10 +5,10 @@
 # must hold exactly those frames, actions and the landmark. Without a display
 # it refuses with a message instead of crashing.
 set -euo pipefail
-F=$1; T=$(mktemp -d)
+F=$1; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 # Without a display it says so (OpenCV's Qt backend would abort the process).
 for d in "" ":4999"; do
-  set +e; env -u WAYLAND_DISPLAY DISPLAY="$d" "$F" teleop gen:train/2 --out "$T/none" > /dev/null 2> "$T/err"; rc=$?; set -e
+  set +e; env -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM DISPLAY="$d" "$F" teleop gen:train/2 --out "$T/none" > /dev/null 2> "$T/err"; rc=$?; set -e
   [ $rc -eq 1 ] && grep -q "cannot open a window: .*DISPLAY" "$T/err" || { echo "teleop with DISPLAY='$d': exit $rc"; cat "$T/err"; exit 1; }
 done
 command -v Xvfb > /dev/null && command -v xdotool > /dev/null || { echo "SKIP: needs Xvfb and xdotool (tools/setup.sh installs them)"; exit 77; }

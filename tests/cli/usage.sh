@@ -29,11 +29,15 @@ expect "feudalnav run: --peer-timeout: expects a number, got '3s'" run g.yaml --
 # Values out of their range are refused, not quietly changed.
 expect "feudalnav run: --episodes: expects an integer in [1, " run g.yaml --episodes 0
 expect "feudalnav run: --threads: expects an integer in [0, 1024], got -1" run g.yaml --threads -1
-expect "feudalnav run: --seed: expects an integer in [0, " run g.yaml --seed -1
-expect "feudalnav tap: --domain: expects an integer in [0, 232], got 300" tap g.yaml a.b --domain 300
+expect "feudalnav run: --seed: expects a whole number >= 0, got '-1'" run g.yaml --seed -1
+expect "feudalnav run: --seed: expects a number below 2^64" run g.yaml --seed 18446744073709551616
+expect "feudalnav tap: --domain: expects an integer in [0, 230], got 231" tap g.yaml a.b --domain 231
 # Options that do not apply to the graph, or name what it does not have.
 EX=$(cd "$(dirname "$0")/../../graphs/examples" && pwd)
 expect "--episodes is for lockstep graphs" run "$EX/free_camera.yaml" --episodes 3
+expect "--tap is for lockstep graphs" run "$EX/free_camera.yaml" --tap
+"$F" run "$EX/counter_chain.yaml" --episodes 1 --seed 10451216379200822465 --out "$T/big_seed.jsonl" --quiet 2> /dev/null \
+  || { echo "a full 64-bit seed was refused"; exit 1; }
 expect "has no such deploy group (it has: camera, consumer)" run "$EX/camera_split.yaml" --group nosuch
 expect "(Counter) has no parameter 'nosuch'" run "$EX/counter_chain.yaml" --set source.nosuch=3
 if echo "$COMMANDS" | grep -qx bench; then

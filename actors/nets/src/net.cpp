@@ -32,6 +32,13 @@ const VariantInfo& variant_info(const std::string& v) {
   throw std::invalid_argument("unknown input variant '" + v + "' (one of " + names + ")");
 }
 // torch::manual_seed is process-wide: initialising two nets at once would interleave their draws.
+/// The current directory for a message; never throws (it may have been removed).
+std::string current_directory() {
+  std::error_code ec;
+  const auto here = std::filesystem::current_path(ec);
+  return ec ? std::string("(unknown)") : here.string();
+}
+
 std::mutex& seed_mutex() {
   static std::mutex m;
   return m;
@@ -103,7 +110,7 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     // Graphs name models relative to where they are run from (the repository root for the bundled ones).
     const std::string where = std::filesystem::path(path).is_relative()
-                                  ? " (relative to the current directory " + std::filesystem::current_path().string() +
+                                  ? " (relative to the current directory " + current_directory() +
                                         ": run from the repository root, or train one)"
                                   : " (train one, or name another file)";
     throw std::runtime_error("model file " + path + " does not exist" + where);

@@ -52,8 +52,8 @@ TopicGrants topic_grants(const GraphSpec& graph, const std::string& group);
 /// Writes a security directory for every deploy group of `graph` and each
 /// observer, with the `openssl` command. Throws std::runtime_error naming the
 /// step and file that failed, or the identity that would overwrite another's
-/// files (an observer named like a group, `ca`, `governance`, or twice); on a
-/// failure the directory is left as it was.
+/// files (an observer named like a group, `ca`, `governance`, or twice). The
+/// directory must be new or empty; on a failure it is left as it was.
 void make_security_dir(const GraphSpec& graph, const SecurityInit& init);
 
 /// A participant QoS (delete with dds_delete_qos) that turns DDS Security on
