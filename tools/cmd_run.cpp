@@ -269,7 +269,7 @@ int run_run(const std::vector<std::string>& argv) {
     for (const auto& [channel, n] : ex.foreign())
       std::cerr << "ignored " << n << " DDS sample(s) on " << channel
                 << " written by a participant that is not the run's process for that channel (an outside writer)\n";
-    std::cerr << done << " episodes (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
+    std::cerr << count(done, "episode") << " (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
     if (foxglove)
       std::cerr << "foxglove: " << foxglove->sent() << " messages sent, " << foxglove->dropped()
                 << " dropped (clients too slow)\n";
