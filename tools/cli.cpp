@@ -20,6 +20,8 @@ int guarded(const char* command, const std::function<int()>& body) {
   }
 }
 
+std::string counted(std::size_t n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 }  // namespace fn::tools
 
 namespace fn::tools::cli {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -23,6 +24,9 @@ struct UsageError : std::runtime_error {
 /// Runs `body`, turning UsageError into exit 2 and other exceptions into exit 1,
 /// each with a one-line message on stderr.
 int guarded(const char* command, const std::function<int()>& body);
+
+/// "1 episode", "3 episodes": a count with its noun, in the singular for one.
+std::string counted(std::size_t n, const std::string& noun);
 
 }  // namespace fn::tools
 

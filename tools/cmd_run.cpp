@@ -240,11 +240,8 @@ int run_run(const std::vector<std::string>& argv) {
     if (!out) throw std::runtime_error("cannot write results file " + o.out);
     std::size_t done = 0, failed = 0;
     const bool quiet = o.quiet;
-    const auto count = [](std::size_t n, const char* what) {
-      return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-    };
-    std::cerr << "running " << count(episodes.size(), "episode") << " of " << g.name << " on "
-              << count(std::size_t(ex.pipelines()), "pipeline") << ", " << count(std::size_t(ex.threads()), "thread")
+    std::cerr << "running " << counted(episodes.size(), "episode") << " of " << g.name << " on "
+              << counted(std::size_t(ex.pipelines()), "pipeline") << ", " << counted(std::size_t(ex.threads()), "thread")
               << (eo.group.empty() ? "" : ", group " + eo.group) << "\n";
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<EpisodeResult> all;
@@ -269,7 +266,7 @@ int run_run(const std::vector<std::string>& argv) {
     for (const auto& [channel, n] : ex.foreign())
       std::cerr << "ignored " << n << " DDS sample(s) on " << channel
                 << " written by a participant that is not the run's process for that channel (an outside writer)\n";
-    std::cerr << count(done, "episode") << " (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
+    std::cerr << counted(done, "episode") << " (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
     if (foxglove)
       std::cerr << "foxglove: " << foxglove->sent() << " messages sent, " << foxglove->dropped()
                 << " dropped (clients too slow)\n";

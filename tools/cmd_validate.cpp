@@ -38,10 +38,7 @@ int run_validate(const std::vector<std::string>& argv) {
     try {
       GraphSpec g = load_graph_file(graph);
       validate_graph(g);
-      const auto count = [](std::size_t n, const char* what) {
-        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-      };
-      std::cout << graph << ": ok (" << count(g.actors.size(), "actor") << ", " << count(g.connections.size(), "connection")
+      std::cout << graph << ": ok (" << counted(g.actors.size(), "actor") << ", " << counted(g.connections.size(), "connection")
                 << ", mode " << g.mode << ", groups:";
       for (const auto& grp : g.groups()) std::cout << " " << grp;
       std::cout << ")\n";
