@@ -2,8 +2,10 @@
 // thread: render, goal matcher (ORB detect + match + RANSAC), worker
 // re-finding (ORB detect + homography), Hamming k-NN (OpenCV's and ours), network input assembly, encoder and
 // WayNet forward passes at the default size (ResNet-18, width 32, 96 x 128;
-// batch 1, 2, 4, 8 per sample), memory proxy map update + draw. The weights
-// are untrained (cost does not depend on them).
+// batch 1, 2, 4, 8 per sample), memory proxy map update + draw, and a WayNet
+// training step at the bundled size beside the paper's full network (what the
+// 60-minute training budget traded). The weights are untrained (cost does not
+// depend on them).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
@@ -14,6 +16,7 @@
 #include "agent/net_input.hpp"
 #include "feudalnav/framework/messages.hpp"
 #include "feudalnav/nets/net.hpp"
+#include "feudalnav/nets/train.hpp"
 #include "feudalnav/sim/agent.hpp"
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
@@ -118,6 +121,33 @@ BENCHMARK_CAPTURE(BM_Net, waynet_rgbd_mpm, "waynet", "rgbd_mpm", 2)
     ->Args({1, 1})->Args({2, 1})->Args({4, 1})->Args({8, 1})->Args({2, 2})->Args({4, 2})->Args({8, 2})
     ->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Net, encoder_rgb, "encoder", "rgb", 128)->Args({1, 1})->Unit(benchmark::kMillisecond);
+
+// One optimiser step of WayNet (RGB-D + MPM, heatmap head, batch 32, 1 thread)
+// at a first-stage width and input size: the bundled 16 at 96 x 72 against
+// wider networks on larger inputs, up to the paper's full ResNet-18 (64) on the
+// camera's 640 x 480. The bundled schedule is 8000 such steps.
+void BM_WayNetTrainStep(benchmark::State& st) {
+  nets::set_torch_threads(1);
+  nets::NetSpec s;
+  s.variant = "rgbd_mpm", s.width = int(st.range(0)), s.input_width = int(st.range(1)), s.input_height = int(st.range(2));
+  s.bins_x = 16, s.bins_y = 12;
+  nets::Net net(s, 1);
+  constexpr int kBatch = 32;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(0, 1);
+  std::vector<float> inputs(std::size_t(kBatch) * std::size_t(s.input_channels()) * std::size_t(s.input_height * s.input_width));
+  for (auto& v : inputs) v = u(rng);
+  std::vector<float> targets(2 * kBatch);
+  for (auto& v : targets) v = u(rng);
+  nets::TrainOptions o;
+  o.steps = 1, o.batch = kBatch;
+  for (auto _ : st) benchmark::DoNotOptimize(nets::train_waynet(net, inputs, targets, o));
+  st.counters["samples_per_s"] = benchmark::Counter(double(kBatch), benchmark::Counter::kIsIterationInvariantRate);
+}
+// Args: first-stage width, input width, input height.
+BENCHMARK(BM_WayNetTrainStep)
+    ->Args({16, 96, 72})->Args({32, 96, 72})->Args({64, 96, 72})->Args({16, 320, 240})->Args({64, 320, 240})
+    ->Args({64, 640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_MpmUpdateAndDraw(benchmark::State& st) {
   agent::MpmConfig c;

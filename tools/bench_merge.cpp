@@ -88,7 +88,7 @@ int merge_shards(const std::vector<std::string>& dirs, const std::string& out_ar
         fs::copy(fs::path(d) / sub, fs::path(out) / sub,
                  fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   const ReportSummary s = write_report(merged, all, out);
-  std::cerr << "bench: merged " << count << " shards: " << s.scored << " episodes scored, " << s.failed
+  std::cerr << "bench: merged " << counted(std::size_t(count), "shard") << ": " << counted(std::size_t(s.scored), "episode") << " scored, " << s.failed
             << " failed; table in " << out << "/table.{md,csv,json}\n";
   if (!s.chart_problem.empty()) std::cerr << "bench: no chart: " << s.chart_problem << "\n";
   return s.failed > 0 || !s.chart_problem.empty() ? 1 : 0;

@@ -25,8 +25,9 @@ struct UsageError : std::runtime_error {
 /// each with a one-line message on stderr.
 int guarded(const char* command, const std::function<int()>& body);
 
-/// "1 episode", "3 episodes": a count with its noun, in the singular for one.
-std::string counted(std::size_t n, const std::string& noun);
+/// "1 episode", "3 episodes": a count with its noun, in the singular for one;
+/// `plural` for a noun that does not just add an s ("trajectories").
+std::string counted(std::size_t n, const std::string& noun, const std::string& plural = "");
 
 }  // namespace fn::tools
 

@@ -335,12 +335,12 @@ int run_benchmark(const BenchOptions& o) {
   for (const auto& [key, r] : latest)
     if (shard.owns(key.second) && key.second < std::uint64_t(total)) mine.push_back(r);
   const ReportSummary s = write_report(manifest, mine, out);
-  std::cerr << "bench: " << s.scored << " episodes scored, " << s.failed << " failed; table in " << out
+  std::cerr << "bench: " << counted(std::size_t(s.scored), "episode") << " scored, " << s.failed << " failed; table in " << out
             << "/table.{md,csv,json}" << (s.chart_problem.empty() ? ", chart " + out + "/chart.png" : std::string())
             << "\n";
   if (!s.chart_problem.empty()) std::cerr << "bench: no chart: " << s.chart_problem << "\n";
   if (s.failed > 0)
-    std::cerr << "bench: " << s.failed << " episodes failed (their lines in " << results_path
+    std::cerr << "bench: " << counted(std::size_t(s.failed), "episode") << " failed (their lines in " << results_path
               << " say why); run the same command again to retry them\n";
   return s.failed > 0 || drawing_failed > 0 || !s.chart_problem.empty() ? 1 : 0;
 }

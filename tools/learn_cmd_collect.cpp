@@ -64,7 +64,7 @@ int run_collect(const std::vector<std::string>& argv) {
       }
       jobs.push_back({"gen:" + split + "/" + std::to_string(house), dir, seed * 1000003ULL + std::uint64_t(k)});
     }
-    if (kept) std::cerr << "collect: " << kept << " trajectories already recorded in " << root << ", kept\n";
+    if (kept) std::cerr << "collect: " << counted(std::size_t(kept), "trajectory", "trajectories") << " already recorded in " << root << ", kept\n";
     Progress progress("collect", long(jobs.size()) * c.max_actions, "actions");
     std::atomic<std::size_t> next{0};
     std::atomic<long> frames{0}, actions{0}, rooms{0}, visited{0};
@@ -97,9 +97,9 @@ int run_collect(const std::vector<std::string>& argv) {
     for (auto& t : pool) t.join();
     progress.finish();
     const double secs = progress.elapsed_seconds();
-    std::printf("collect: %zu trajectories, %ld frames, %ld actions, rooms visited %ld of %ld, %.1f frames/s (%d threads) -> %s\n",
+    std::printf("collect: %zu trajectories, %ld frames, %ld actions, rooms visited %ld of %ld, %.1f frames/s (%s) -> %s\n",
                 jobs.size() - std::size_t(failures.load()), frames.load(), actions.load(), visited.load(), rooms.load(),
-                secs > 0 ? frames.load() / secs : 0.0, threads, root.c_str());
+                secs > 0 ? frames.load() / secs : 0.0, counted(std::size_t(std::max(1, threads)), "thread").c_str(), root.c_str());
     return failures ? 1 : 0;
   });
 }

@@ -139,7 +139,12 @@ void write_matrices_png(const std::string& file, const std::vector<std::vector<f
     cv::resize(colour, big, cv::Size(side, side), 0, 0, cv::INTER_NEAREST);
     const int x = pad + int(m) * (side + pad);
     big.copyTo(canvas(cv::Rect(x, title_h, side, side)));
-    cv::putText(canvas, m < titles.size() ? titles[m] : "", {x, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
+    // A long title is drawn smaller so that it stays over its own panel.
+    const std::string title = m < titles.size() ? titles[m] : "";
+    int baseline = 0;
+    const int wide = cv::getTextSize(title, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width;
+    const double scale = wide > side ? 0.45 * side / wide : 0.45;
+    cv::putText(canvas, title, {x, 18}, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, 1, cv::LINE_AA);
   }
   if (!cv::imwrite(file, canvas)) throw std::runtime_error(file + ": cannot write PNG");
 }
