@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -51,10 +52,11 @@ const std::string& demo_dir() {
   return dir;
 }
 
-/// Writes a trajectory in the published set's exact layout: Virtual/Gibson,
-/// absolute image paths of the authors' machine, 8-bit JPEG depth.
-std::string write_published_sample(const std::string& root, int frames) {
-  const std::string dir = root + "/Virtual/Gibson/traj_Copemish";
+/// Writes a trajectory in the published set's exact layout: Virtual/Gibson
+/// (or Virtual/Matterport), absolute image paths of the authors' machine,
+/// 8-bit JPEG depth.
+std::string write_published_sample(const std::string& root, int frames, const std::string& dataset = "Gibson") {
+  const std::string dir = root + "/Virtual/" + dataset + "/traj_Copemish";
   fs::create_directories(dir);
   nlohmann::json j;
   for (int i = 1; i <= frames; ++i) {
@@ -110,6 +112,18 @@ TEST(Lavn, ReadsThePublishedLayoutWithForeignAbsolutePathsAndJpegDepth) {
   EXPECT_EQ(im.width, 64);
   EXPECT_EQ(im.height, 48);
   EXPECT_NEAR(im.depth[0], 4.0f, 0.1f);  // 8-bit depth 102 of 255 = 4 m
+}
+
+TEST(Lavn, FindsGibsonAndMatterportTrajectoriesUnderOneRoot) {
+  const std::string root = temp_dir("published-both");
+  write_published_sample(root, 2, "Gibson");
+  write_published_sample(root, 3, "Matterport");
+  const auto found = find_trajectories(root);
+  ASSERT_EQ(found.size(), 2u);
+  std::vector<std::size_t> frames;
+  for (const auto& d : found) frames.push_back(read_trajectory(d).frames.size());
+  std::sort(frames.begin(), frames.end());
+  EXPECT_EQ(frames, (std::vector<std::size_t>{2, 3}));
 }
 
 TEST(Lavn, WriterAndReaderAgree) {
