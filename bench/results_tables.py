@@ -31,7 +31,9 @@ NAMES = {
     'oracle': 'shortest-path oracle',
 }
 PAPER = ["| *paper: FeudalNav (Gibson)* | *47.57 / 38.41* | *30.83 / 15.83* | |",
-         "| *paper: Stacked FeudalNav (Gibson)* | *50.17 / 30.74* | *40.50 / 15.36* | |"]
+         "| *paper: Stacked FeudalNav (Gibson)* | *50.17 / 30.74* | *40.50 / 15.36* | |",
+         "| *paper: NRNS, no noise (Gibson)* | *46.97 / 41.49* | *23.97 / 12.43* | |",
+         "| *paper: DD-PPO RL, 100M steps (Gibson)* | *29.01 / 26.88* | *15.70 / 12.91* | |"]
 PAIRS = [('feudalnav', 'feudal_depth_twin', "FeudalNav vs its learning-free twin"),
          ('stacked_feudalnav', 'feudal_depth_twin', "Stacked FeudalNav vs the twin"),
          ('feudalnav', 'waynet_rgbd', "FeudalNav vs RGB-D without the map"),
