@@ -1,7 +1,7 @@
 # The main job (tools/main_job.sh): FeudalNav with the bundled weights
 # (models/) beside its learning-free twin and the baselines, on the bundled
 # NRNS test episodes: 5 per category on the 14 generated test houses (30 in
-# all), made on first use; about 6 minutes on 2 cores. configs/learned.yaml
+# all), made on first use; about 5 minutes on 2 cores. configs/learned.yaml
 # is the full comparison (every learned variant, 100 per category).
 name: main
 episodes:
