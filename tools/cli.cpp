@@ -1,10 +1,12 @@
 #include "cli.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 namespace fn::tools {
 
@@ -112,6 +114,9 @@ CLI::Option* seed(CLI::App& app, std::uint64_t& value, const std::string& help) 
 }
 CLI::Option* threads(CLI::App& app, int& value) {
   return app.add_option("--threads", value, "worker threads (0 = cores)")->check(integer_in(0, 1024));
+}
+int thread_count(int requested) {
+  return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency()));
 }
 CLI::Option* pipelines(CLI::App& app, int& value) {
   return app.add_option("--pipelines", value, "graph instances (0 = threads)")->check(integer_in(0, 4096));

@@ -54,6 +54,8 @@ CLI::Validator number_in(double lo, double hi, bool lo_open = false, bool hi_ope
 // Options several commands share. Each returns the option for further tuning.
 CLI::Option* seed(CLI::App& app, std::uint64_t& value, const std::string& help = "run seed: fixes every episode's seed");
 CLI::Option* threads(CLI::App& app, int& value);
+/// A --threads value for a command that starts its own threads: 0 is this machine's cores.
+int thread_count(int requested);
 CLI::Option* pipelines(CLI::App& app, int& value);
 CLI::Option* episodes(CLI::App& app, int& value, const std::string& help = "number of episodes");
 CLI::Option* out(CLI::App& app, std::string& value, const std::string& help);

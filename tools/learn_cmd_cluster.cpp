@@ -102,7 +102,7 @@ int run_cluster(const std::vector<std::string>& argv) {
       }
     };
     std::vector<std::thread> pool;
-    for (int i = 0; i < std::max(1, threads); ++i) pool.emplace_back(work);
+    for (int i = 0; i < cli::thread_count(threads); ++i) pool.emplace_back(work);
     for (auto& t : pool) t.join();
     if (!error.empty()) throw std::runtime_error(error);
     progress.finish();

@@ -93,13 +93,13 @@ int run_collect(const std::vector<std::string>& argv) {
       }
     };
     std::vector<std::thread> pool;
-    for (int i = 0; i < std::max(1, threads); ++i) pool.emplace_back(worker);
+    for (int i = 0; i < cli::thread_count(threads); ++i) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
     progress.finish();
     const double secs = progress.elapsed_seconds();
-    std::printf("collect: %zu trajectories, %ld frames, %ld actions, rooms visited %ld of %ld, %.1f frames/s (%s) -> %s\n",
-                jobs.size() - std::size_t(failures.load()), frames.load(), actions.load(), visited.load(), rooms.load(),
-                secs > 0 ? frames.load() / secs : 0.0, counted(std::size_t(std::max(1, threads)), "thread").c_str(), root.c_str());
+    std::printf("collect: %s, %ld frames, %ld actions, rooms visited %ld of %ld, %.1f frames/s (%s) -> %s\n",
+                counted(jobs.size() - std::size_t(failures.load()), "trajectory", "trajectories").c_str(), frames.load(), actions.load(), visited.load(), rooms.load(),
+                secs > 0 ? frames.load() / secs : 0.0, counted(std::size_t(cli::thread_count(threads)), "thread").c_str(), root.c_str());
     return failures ? 1 : 0;
   });
 }

@@ -35,7 +35,7 @@ int run_eval_waynet(const std::vector<std::string>& argv) {
   cli::threads(*app, threads);
   app->add_option("--out", out, "also write the scores and confusions to this JSON file");
   return cli::run("eval-waynet", *app, argv, [&] {
-    nets::set_torch_threads(std::max(1, threads));
+    nets::set_torch_threads(cli::thread_count(threads));
     std::vector<std::shared_ptr<nets::Net>> nets;
     for (const auto& m : models) {
       nets.push_back(nets::Net::load(m));

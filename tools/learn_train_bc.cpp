@@ -42,16 +42,16 @@ std::pair<double, int> held_out_agreement(const nets::Net& net, const learning::
   const nets::NetSpec& s = net.spec();
   std::vector<float> input(std::size_t(s.input_channels()) * set.plane()), hidden(std::size_t(s.hidden)),
       scores(std::size_t(s.outputs));
-  int agree = 0, counted = 0;
+  int agree = 0, scored = 0;
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (std::find(set.first.begin(), set.first.end(), int(i)) != set.first.end()) std::fill(hidden.begin(), hidden.end(), 0.0f);
     learning::fill_variant(set, s.variant, {int(i)}, input.data());
     net.step(input.data(), hidden.data(), scores.data());
     if (labels[i] < 0) continue;
     agree += int(std::max_element(scores.begin(), scores.end()) - scores.begin()) == labels[i];
-    ++counted;
+    ++scored;
   }
-  return {counted ? double(agree) / counted : 0.0, counted};
+  return {scored ? double(agree) / scored : 0.0, scored};
 }
 
 int run_train_bc(const std::vector<std::string>& argv) {

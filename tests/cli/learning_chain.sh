@@ -12,7 +12,10 @@ grep -q "collect: 3 trajectories" "$T/collect.out" || { cat "$T/collect.out"; ex
 test "$(ls -d "$T"/demos/Virtual/FeudalNav/traj_train_* | wc -l)" = 3
 "$F" collect --trajectories 3 --out "$T/demos" "${small[@]}" > "$T/again" 2>&1
 grep -q "3 trajectories already recorded" "$T/again"  # kept, not recorded again
-"$F" collect --split val --trajectories 2 --out "$T/val" "${small[@]}" > /dev/null 2>&1
+"$F" collect --split val --trajectories 2 --out "$T/val" "${small[@]}" --threads 0 > "$T/val.out" 2> /dev/null
+cores=$(getconf _NPROCESSORS_ONLN)  # --threads 0 is this machine's cores, in the singular for one
+if [ "$cores" = 1 ]; then want="(1 thread)"; else want="($cores threads)"; fi
+grep -qF "$want" "$T/val.out" || { echo "want $want:"; cat "$T/val.out"; exit 1; }
 "$F" cluster "$T/demos" --report "$T/clusters.md" > /dev/null 2>&1
 grep -q "all 3 houses" "$T/clusters.md"
 "$F" cluster "$T/val" > /dev/null 2>&1
