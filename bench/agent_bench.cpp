@@ -126,7 +126,7 @@ BENCHMARK_CAPTURE(BM_Net, encoder_rgb, "encoder", "rgb", 128)->Args({1, 1})->Uni
 // at a first-stage width and input size: the bundled 16 at 96 x 72 against
 // wider networks on larger inputs, up to the paper's full ResNet-18 (64) on the
 // camera's 640 x 480. The bundled schedule is 8000 such steps. The largest
-// takes about 40 s a step and several GB: filter it out for a quick run.
+// takes about 40 s a step: filter it out for a quick run.
 void BM_WayNetTrainStep(benchmark::State& st) {
   nets::set_torch_threads(1);
   nets::NetSpec s;

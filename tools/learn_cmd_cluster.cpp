@@ -35,7 +35,7 @@ int room_at(const std::vector<sim::Room>& rooms, float x, float z) {
 int run_cluster(const std::vector<std::string>& argv) {
   learning::ClusterConfig c;
   std::string data, report;
-  int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = 0;  // 0 = cores
   auto app = cli::make_app("cluster",
                            "Builds the keypoint-matching clusters of every trajectory under DATA (LAVN layout):\n"
                            "each frame joins the cluster centre it matches best when the confidence exceeds psi,\n"
@@ -101,8 +101,9 @@ int run_cluster(const std::vector<std::string>& argv) {
         if (i < error_at) error_at = i, error = e.what();
       }
     };
+    const int workers = cli::thread_count(threads);
     std::vector<std::thread> pool;
-    for (int i = 0; i < cli::thread_count(threads); ++i) pool.emplace_back(work);
+    for (int i = 0; i < workers; ++i) pool.emplace_back(work);
     for (auto& t : pool) t.join();
     if (!error.empty()) throw std::runtime_error(error);
     progress.finish();

@@ -20,7 +20,7 @@ namespace {
 int run_collect(const std::vector<std::string>& argv) {
   learning::DemonstratorConfig c;
   std::string split = "train", out = "data/demos";
-  int trajectories = 120, threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  int trajectories = 120, threads = 0;  // 0 = cores
   std::uint64_t seed = 1;
   auto app = cli::make_app("collect",
                            "Records demonstrations with the scripted demonstrator: on each house of the split it\n"
@@ -92,14 +92,15 @@ int run_collect(const std::vector<std::string>& argv) {
         }
       }
     };
+    const int workers = cli::thread_count(threads);
     std::vector<std::thread> pool;
-    for (int i = 0; i < cli::thread_count(threads); ++i) pool.emplace_back(worker);
+    for (int i = 0; i < workers; ++i) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
     progress.finish();
     const double secs = progress.elapsed_seconds();
     std::printf("collect: %s, %ld frames, %ld actions, rooms visited %ld of %ld, %.1f frames/s (%s) -> %s\n",
                 counted(jobs.size() - std::size_t(failures.load()), "trajectory", "trajectories").c_str(), frames.load(), actions.load(), visited.load(), rooms.load(),
-                secs > 0 ? frames.load() / secs : 0.0, counted(std::size_t(cli::thread_count(threads)), "thread").c_str(), root.c_str());
+                secs > 0 ? frames.load() / secs : 0.0, counted(std::size_t(workers), "thread").c_str(), root.c_str());
     return failures ? 1 : 0;
   });
 }
