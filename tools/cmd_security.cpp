@@ -37,7 +37,9 @@ int run_security(const std::vector<std::string>& argv) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
-    if (init.days < 1) throw UsageError("--days must be at least 1");
+    if (init.days < 1 || init.days > kMaxDays)
+      throw UsageError("--days must be from 1 to " + std::to_string(kMaxDays) + " (100 years)");
+    if (init.dir.empty()) throw UsageError("DIR is empty: name a new or empty directory for the deployment's files");
     init.observers = observers;
     GraphSpec g;
     try {  // the file's own errors, in the usual form; actor types need not be built here

@@ -3,10 +3,13 @@
 #include "feudalnav/framework/dds_security.hpp"
 
 #include <dlfcn.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -23,26 +26,44 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-/// Runs `openssl ARGS`; throws with its output when it fails.
-void openssl(const std::string& args, const std::string& what) {
-  const std::string cmd = "openssl " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run openssl (install Debian's openssl package) to " + what);
+/// Runs `openssl ARGS...` without a shell (each argument is passed as it is,
+/// so no name or path can be read as a command); throws with its output when it fails.
+void openssl(const std::vector<std::string>& args, const std::string& what) {
+  int out_pipe[2];
+  if (::pipe(out_pipe) != 0) throw std::runtime_error("cannot run openssl to " + what + ": no pipe");
+  std::vector<char*> argv;
+  std::vector<std::string> owned = {"openssl"};
+  owned.insert(owned.end(), args.begin(), args.end());
+  for (auto& a : owned) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], 2);
+  posix_spawn_file_actions_addclose(&actions, out_pipe[0]);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "openssl", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(out_pipe[1]);
   std::string out;
-  char buf[512];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int status = pclose(p);
-  if (status != 0) {
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-      throw std::runtime_error("the openssl command is not installed (Debian's openssl package): needed to " + what);
-    throw std::runtime_error("openssl failed to " + what + ": " + out);
+  if (spawned == 0) {
+    char buf[512];
+    for (ssize_t n; (n = ::read(out_pipe[0], buf, sizeof buf)) != 0;) {
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) break;
+      if (out.size() < 64 * 1024) out.append(buf, std::size_t(n));
+    }
   }
+  ::close(out_pipe[0]);
+  if (spawned != 0) {
+    if (spawned == ENOENT)
+      throw std::runtime_error("the openssl command is not installed (Debian's openssl package): needed to " + what);
+    throw std::runtime_error("cannot run openssl to " + what + ": " + std::strerror(spawned));
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("openssl failed to " + what + ": " + out);
 }
 
 void write_text(const fs::path& path, const std::string& text) {
@@ -170,9 +191,12 @@ std::vector<std::string> security_identities(const GraphSpec& graph, const Secur
   std::vector<std::string> identities = graph.groups();
   if (identities.size() < 2)
     throw std::runtime_error("graph " + graph.file + " has no deploy groups: nothing to secure");
+  for (const auto& group : identities)  // the loader refuses these too; a GraphSpec may come from elsewhere
+    if (const std::string problem = identity_name_problem(group); !problem.empty())
+      throw std::runtime_error("deploy group name '" + printable(group) + "' " + problem);
   for (const auto& o : init.observers) {
-    if (o.empty() || o.find_first_of("/\\'\" ,=") != std::string::npos)
-      throw std::runtime_error("observer name '" + o + "' must be a plain word");
+    if (const std::string problem = identity_name_problem(o); !problem.empty())
+      throw std::runtime_error("observer name '" + printable(o) + "' " + problem);
     identities.push_back(o);
   }
   std::set<std::string> seen;
@@ -191,22 +215,24 @@ std::vector<std::string> security_identities(const GraphSpec& graph, const Secur
 void write_security_files(const fs::path& dir, const GraphSpec& graph, const SecurityInit& init,
                           const std::vector<std::string>& identities) {
   const std::string days = std::to_string(init.days);
-  const std::string ca = quoted((dir / "ca.pem").string()), ca_key = quoted((dir / "ca.key").string());
-  openssl("ecparam -name prime256v1 -genkey -noout -out " + ca_key, "make the CA's key");
-  openssl("req -x509 -new -sha256 -key " + ca_key + " -days " + days + " -subj '/O=FeudalNav/CN=FeudalNav CA' -out " + ca,
+  const std::string ca = (dir / "ca.pem").string(), ca_key = (dir / "ca.key").string();
+  openssl({"ecparam", "-name", "prime256v1", "-genkey", "-noout", "-out", ca_key}, "make the CA's key");
+  openssl({"req", "-x509", "-new", "-sha256", "-key", ca_key, "-days", days, "-subj", "/O=FeudalNav/CN=FeudalNav CA",
+           "-out", ca},
           "make the CA certificate");
+  auto sign = [&](const fs::path& in, const fs::path& out) {
+    openssl({"smime", "-sign", "-text", "-in", in.string(), "-out", out.string(), "-signer", ca, "-inkey", ca_key},
+            "sign " + in.filename().string());
+  };
   write_text(dir / "governance.xml", governance_xml(init.protection));
-  openssl("smime -sign -text -in " + quoted((dir / "governance.xml").string()) + " -out " +
-              quoted((dir / "governance.p7s").string()) + " -signer " + ca + " -inkey " + ca_key,
-          "sign governance.xml");
+  sign(dir / "governance.xml", dir / "governance.p7s");
   for (const auto& id : identities) {
     const fs::path key = dir / (id + ".key"), csr = dir / (id + ".csr"), cert = dir / (id + ".pem");
-    openssl("ecparam -name prime256v1 -genkey -noout -out " + quoted(key.string()), "make " + id + "'s key");
-    openssl("req -new -sha256 -key " + quoted(key.string()) + " -subj '/O=FeudalNav/CN=" + id + "' -out " +
-                quoted(csr.string()),
+    openssl({"ecparam", "-name", "prime256v1", "-genkey", "-noout", "-out", key.string()}, "make " + id + "'s key");
+    openssl({"req", "-new", "-sha256", "-key", key.string(), "-subj", "/O=FeudalNav/CN=" + id, "-out", csr.string()},
             "make " + id + "'s certificate request");
-    openssl("x509 -req -sha256 -in " + quoted(csr.string()) + " -CA " + ca + " -CAkey " + ca_key +
-                " -CAcreateserial -days " + days + " -out " + quoted(cert.string()),
+    openssl({"x509", "-req", "-sha256", "-in", csr.string(), "-CA", ca, "-CAkey", ca_key, "-CAcreateserial", "-days", days,
+             "-out", cert.string()},
             "sign " + id + "'s certificate");
     fs::remove(csr);
     const bool observer = std::find(init.observers.begin(), init.observers.end(), id) != init.observers.end();
@@ -215,9 +241,7 @@ void write_security_files(const fs::path& dir, const GraphSpec& graph, const Sec
     const TopicGrants grants = observer ? TopicGrants{{}, {"fn_*_announce", "fn_tap_*"}} : topic_grants(graph, id);
     const fs::path xml = dir / (id + ".permissions.xml");
     write_text(xml, permissions_xml(id, grants, init.days));
-    openssl("smime -sign -text -in " + quoted(xml.string()) + " -out " +
-                quoted((dir / (id + ".permissions.p7s")).string()) + " -signer " + ca + " -inkey " + ca_key,
-            "sign " + xml.filename().string());
+    sign(xml, dir / (id + ".permissions.p7s"));
   }
   fs::remove(dir / "ca.srl");
   std::error_code ec;
@@ -229,7 +253,14 @@ void write_security_files(const fs::path& dir, const GraphSpec& graph, const Sec
 }  // namespace
 
 void make_security_dir(const GraphSpec& graph, const SecurityInit& init) {
-  const fs::path dir = fs::absolute(init.dir).lexically_normal();
+  if (init.dir.empty()) throw std::runtime_error("the security directory is empty: name a new or empty directory");
+  if (init.days < 1 || init.days > kMaxDays)
+    throw std::runtime_error("certificates must be valid for 1 to " + std::to_string(kMaxDays) + " days, not " +
+                             std::to_string(init.days));
+  fs::path dir = fs::absolute(init.dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // DIR/ names DIR
+  if (dir.filename().empty() || dir == dir.root_path())
+    throw std::runtime_error(init.dir + " cannot hold a deployment: name a new or empty directory below it");
   std::error_code ec;
   if (fs::exists(dir / "ca.pem"))
     throw std::runtime_error(init.dir + " already holds a deployment (ca.pem); choose an empty directory");

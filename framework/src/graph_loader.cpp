@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -372,6 +373,11 @@ class Loader {
       } else {
         for (auto it = d.begin(); it != d.end(); ++it) {
           const std::string group = it->first.Scalar();
+          if (const std::string problem = identity_name_problem(group); !problem.empty()) {
+            error(it->first, "deploy group name '" + printable(group) + "' " + problem,
+                  "name it with letters, digits, _ and - (e.g. planner)");
+            continue;
+          }
           // A named copy: `it->second` lives in a temporary that a range-for would outlive.
           const YAML::Node members = it->second;
           if (!members.IsSequence()) {
@@ -403,6 +409,32 @@ class Loader {
 }  // namespace
 
 GraphSpec parse_graph(const std::string& text, const std::string& file) { return Loader(file).parse(text); }
+
+std::string identity_name_problem(const std::string& name) {
+  if (name.empty()) return "is empty";
+  if (name.size() > 64) return "is " + std::to_string(name.size()) + " characters long, more than 64";
+  if (name[0] == '-') return "starts with '-' (it would read as an option)";
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
+      return "holds '" + printable(std::string(1, c)) + "': only letters, digits, _ and - (it names files and certificates)";
+  return "";
+}
+
+std::string printable(const std::string& text, std::size_t limit) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= limit) return out + "...";
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
+}
 
 GraphSpec load_graph_file(const std::string& path) {
   std::error_code ec;

@@ -76,6 +76,33 @@ fails 1 "typo.yaml:3:.*clock.every must be >= 1" "$F" security init other5 --gra
 mkdir other6 && touch other6/notes.txt
 fails 1 "is not an empty directory" "$F" security init other6 --graph "$G"
 fails 1 "has no deploy groups" "$F" security init other2 --graph "$ROOT/graphs/examples/counter_chain.yaml"
+# Hostile deploy-group names: no shell ever reads them, and no file is written
+# outside DIR; they are refused (by validate too) at the group's line.
+hostile() {  # FILE GROUP-NAME: a copy of the example with its camera group renamed
+  python3 - "$G" "$1" "$2" <<'PY'
+import sys
+src, out, name = sys.argv[1:]
+text = open(src).read().replace("\n  camera: [", "\n  " + name + ": [", 1)
+open(out, "w").write(text)
+PY
+}
+hostile inject.yaml "\"x'; touch INJECTED; echo '\""
+fails 1 "inject.yaml:.*deploy group name .*only letters, digits" "$F" security init sec-i --graph inject.yaml
+fails 1 "inject.yaml:.*deploy group name" "$F" validate inject.yaml
+[ ! -e INJECTED ] || { echo "a deploy-group name ran a shell command"; exit 1; }
+hostile escaped.yaml '"../escaped"'
+fails 1 "escaped.yaml:.*deploy group name '../escaped'" "$F" security init sub/sec-e --graph escaped.yaml
+hostile absolute.yaml "\"$T/abs\""
+fails 1 "absolute.yaml:.*deploy group name" "$F" security init sub/sec-a --graph absolute.yaml
+[ ! -e escaped.key ] && [ ! -e sub/escaped.key ] && [ ! -e abs.key ] && [ ! -e sub ] || { echo "security init wrote outside DIR"; ls -R; exit 1; }
+hostile dot.yaml '".."'
+fails 1 "deploy group name '..'" "$F" validate dot.yaml
+fails 1 "observer name 'a/b'" "$F" security init sec-o --graph "$G" --observer a/b
+fails 2 "DIR is empty" "$F" security init "" --graph "$G"
+fails 2 "days must be from 1 to 36500" "$F" security init sec-d --graph "$G" --days 2147483647
+# A trailing slash names the same directory.
+"$F" security init slash/ --graph "$G" > /dev/null
+[ -s slash/camera.pem ] && [ -z "$(ls -A | grep partial || true)" ] || { echo "security init DIR/ failed"; ls -A . slash; exit 1; }
 rm sec/consumer.key
 fails 1 "sec/consumer.key is missing" "$F" run "$G" --group consumer --run-id "x$$" --security sec --out g.jsonl --quiet
 echo "security: init, a secure run equal to one process, security: in the graph, outsiders kept out, an observer taps, bad input refused"

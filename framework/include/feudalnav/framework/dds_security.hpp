@@ -33,6 +33,10 @@ enum class DataProtection {
 /// Parses "encrypt", "sign" or "none"; throws std::invalid_argument otherwise.
 DataProtection parse_data_protection(const std::string& text);
 
+/// The longest validity `security init` grants (100 years): openssl and the
+/// permissions' dates overflow long before INT_MAX days.
+constexpr int kMaxDays = 36500;
+
 /// What `feudalnav security init` makes.
 struct SecurityInit {
   std::string dir;                      ///< created if missing; existing files are refused

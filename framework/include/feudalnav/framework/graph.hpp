@@ -100,6 +100,16 @@ GraphSpec load_graph_file(const std::string& path);
 /// Parses graph text; `file` names it in diagnostics.
 GraphSpec parse_graph(const std::string& text, const std::string& file);
 
+/// Why `name` cannot name a deploy group or a security identity, or "" when it
+/// can. Such names become file names (`DIR/<name>.key`), certificate subjects
+/// and topic names, so they are 1-64 letters, digits, '_' and '-', not
+/// starting with '-' (no path, no quote, no space, no control character).
+std::string identity_name_problem(const std::string& name);
+
+/// `text` for a message: printable ASCII as it is, anything else as \xNN,
+/// cut to `limit` characters (so a hostile name cannot reorder or hide text).
+std::string printable(const std::string& text, std::size_t limit = 80);
+
 /// Checks the graph against the registered actor classes; throws GraphError
 /// listing every problem. Loads the graph's plugins first.
 void validate_graph(const GraphSpec& graph);
