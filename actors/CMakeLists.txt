@@ -17,7 +17,7 @@ feudalnav_embed_text(FEUDALNAV_NAV_IDL_TEXT feudalnav_nav_idl_text ${CMAKE_CURRE
 file(GLOB FEUDALNAV_NET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nets/src/*.cpp)
 add_library(feudalnav_nets STATIC ${FEUDALNAV_NET_SOURCES})
 target_include_directories(feudalnav_nets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/nets/include)
-target_link_libraries(feudalnav_nets PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+target_link_libraries(feudalnav_nets PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json)
 # libtorch's headers are not -Wextra clean; they are system headers to us.
 target_include_directories(feudalnav_nets SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 

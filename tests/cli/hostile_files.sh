@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Damaged and hostile files a user could hand the command line, each refused
 # with an error that names the file and the fault (and never a crash):
-#   - model files whose weights do not match their declared spec, whose tensor
-#     data is cut short (also with the total kept right), whose tensor starts
-#     past its data, or that are a directory;
+#   - model files whose weights do not match their declared spec, cut short,
+#     with sizes that do not add up, a header bomb (deep, huge, not JSON), an
+#     unknown or repeated tensor, libtorch archives (code is never read), 3 GiB,
+#     a directory or a FIFO; an old archive converts, acting as it did;
 #   - episode files that are a directory, name nothing, carry binary bytes, or
 #     end their lines with CRLF (accepted);
 #   - LAVN demonstrations with a cut-short JPEG (bytes after a JPEG's end are
@@ -31,55 +32,72 @@ expect_error() {
 sed 's/max_ticks: *[0-9]*/max_ticks: 4/' "$ROOT/graphs/ablations/waynet_rgb.yaml" > "$T/g.yaml"
 run=("$F" run "$T/g.yaml" --episodes 1 --threads 1 --out "$T/r.jsonl" --set sim.episodes="$T/eps" --quiet)
 "${run[@]}" --set mlm.model="$T/w.pt" > /dev/null 2>&1 || fail "an intact model did not run"
-# Rewrite one entry of a model's zip archive: a spec integer in data.pkl, or a tensor's data cut to N bytes.
+# Hostile weight files (the FNWEIGHT layout of actors/nets/src/weight_file.hpp), made from the intact one.
 python3 - "$T" <<'PY'
-import sys, zipfile
+import json, struct, sys, zipfile
 t = sys.argv[1]
-def rewrite(src, dst, change):
-    zi = zipfile.ZipFile(src)
-    with zipfile.ZipFile(dst, "w", zipfile.ZIP_STORED) as zo:
-        for info in zi.infolist():
-            zo.writestr(info.filename, change(info.filename, zi.read(info.filename)))
-def width_8(name, data):  # the pickled spec says width 8; the weights are width 4's
-    if not name.endswith("/data.pkl"): return data
-    d = bytearray(data)
-    key = b"feudalnav.width"
-    i = d.find(b"X" + len(key).to_bytes(4, "little") + key) + 5 + len(key)
-    i += {ord("q"): 2, ord("r"): 5}.get(d[i], 0)  # a memo opcode may follow the key
-    assert d[i] == ord("K") and d[i + 1] == 4, d[i:i + 2]
-    d[i + 1] = 8
-    return bytes(d)
-def short_data(name, data):
-    return data[:4] if name.endswith("/data/0") else data
-zi = zipfile.ZipFile(t + "/w.pt")
-first = next(zi.read(n) for n in zi.namelist() if n.endswith("/data/0"))
-def balanced(name, data):  # data/0 cut short and data/1 padded by as much: the total stays right
-    if name.endswith("/data/0"): return data[:4]
-    return data + first[4:] if name.endswith("/data/1") else data
-def offset_64(name, data):  # the first tensor starts 64 elements into its storage
-    if not name.endswith("/data.pkl"): return data
-    d = bytearray(data)
-    i = d.find(b"Q", d.find(b"FloatStorage")) + 1  # BINPERSID ends the first storage's id
-    i += {ord("q"): 2, ord("r"): 5}.get(d[i], 0)
-    assert d[i:i + 2] == b"K\x00", d[i:i + 2]  # the storage offset, BININT1 0
-    d[i + 1] = 64
-    return bytes(d)
-rewrite(t + "/w.pt", t + "/wrong_spec.pt", width_8)
-rewrite(t + "/w.pt", t + "/short.pt", short_data)
-rewrite(t + "/w.pt", t + "/balanced.pt", balanced)
-rewrite(t + "/w.pt", t + "/offset.pt", offset_64)
+raw = open(t + "/w.pt", "rb").read()
+assert raw[:8] == b"FNWEIGHT", raw[:8]
+n = struct.unpack("<I", raw[12:16])[0]
+header, data = json.loads(raw[16:16 + n]), raw[16 + n:]
+def write(name, h, d=data, prefix=None):
+    text = h if isinstance(h, bytes) else json.dumps(h).encode()
+    open(t + "/" + name, "wb").write((prefix or b"FNWEIGHT" + struct.pack("<II", 1, len(text))) + text + d)
+def changed(f):
+    h = json.loads(json.dumps(header)); f(h); return h
+write("wrong_spec.pt", changed(lambda h: h["meta"].update(width=8)))      # the weights are width 4's
+write("short.pt", header, data[:len(data) // 2])                           # cut short
+write("bytes.pt", changed(lambda h: h["tensors"][0].update(bytes=h["tensors"][0]["bytes"] + 4)))
+write("huge_dim.pt", changed(lambda h: h["tensors"][0].update(shape=[2 ** 62, 2 ** 62])))
+write("extra.pt", changed(lambda h: h["tensors"].append(dict(h["tensors"][0], name="smuggled"))))
+write("twice.pt", changed(lambda h: h["tensors"].append(dict(h["tensors"][0]))))
+write("deep.pt", b'{"meta": {}, "tensors": ' + b"[" * 100000 + b"]" * 100000 + b"}")
+write("big_header.pt", b"", prefix=b"FNWEIGHT" + struct.pack("<II", 1, 2 ** 31))
+write("not_json.pt", b"{meta: nope")
+# A libtorch archive whose code nests 10,000 parentheses: it crashed libtorch's parser. Never read now.
+with zipfile.ZipFile(t + "/code.pt", "w") as z:
+    z.writestr("code/code/__torch__.py", "x = " + "(" * 10000 + "1" + ")" * 10000 + "\n")
+    z.writestr("code/data.pkl", b"\x80\x02}q\x00.")
 PY
 expect_error "weights of another width" "model file $T/wrong_spec.pt: tensor '" \
   "${run[@]}" --set mlm.model="$T/wrong_spec.pt"
-grep -qF "its spec needs Float [" "$T/err" || fail "the shape mismatch is not spelled out"
-expect_error "tensor data cut short" "model file $T/short.pt: its tensor data data/0 is 4 bytes" \
-  "${run[@]}" --set mlm.model="$T/short.pt"
-expect_error "one entry short, another long" "model file $T/balanced.pt: its tensor data data/0 is 4 bytes" \
-  "${run[@]}" --set mlm.model="$T/balanced.pt"
-expect_error "a tensor offset past its data" "model file $T/offset.pt: a tensor reaches past the end of its data" \
-  "${run[@]}" --set mlm.model="$T/offset.pt"
+grep -qF "its spec needs float32 [" "$T/err" || fail "the shape mismatch is not spelled out"
+expect_error "tensor data cut short" "model file $T/short.pt: tensor '" "${run[@]}" --set mlm.model="$T/short.pt"
+grep -qF "reaches past the end of the file (cut short?)" "$T/err" || fail "a cut-short model is not called so"
+expect_error "bytes that do not match the shape" "model file $T/bytes.pt: tensor '" "${run[@]}" --set mlm.model="$T/bytes.pt"
+expect_error "a shape of 2^124 elements" "a size in its shape is not a whole number within the file's data" \
+  "${run[@]}" --set mlm.model="$T/huge_dim.pt"
+expect_error "a tensor the net does not have" "holds tensor 'smuggled', which its network does not have" \
+  "${run[@]}" --set mlm.model="$T/extra.pt"
+expect_error "a tensor listed twice" "is listed twice" "${run[@]}" --set mlm.model="$T/twice.pt"
+expect_error "a nesting bomb in the header" "model file $T/deep.pt: its header nests deeper than 8" \
+  "${run[@]}" --set mlm.model="$T/deep.pt"
+expect_error "a 2 GiB header" "declares a 2147483648-byte header" "${run[@]}" --set mlm.model="$T/big_header.pt"
+expect_error "a header that is not JSON" "model file $T/not_json.pt: its header is not JSON" \
+  "${run[@]}" --set mlm.model="$T/not_json.pt"
+expect_error "a libtorch archive with hostile code" "model file $T/code.pt: is a libtorch archive" \
+  "${run[@]}" --set mlm.model="$T/code.pt"
+truncate -s 3G "$T/huge.pt"  # sparse: refused by its size, before any byte is read
+expect_error "a 3 GiB model file" "model file $T/huge.pt: is 3072 MiB, more than a model file may be (512 MiB)" \
+  "${run[@]}" --set mlm.model="$T/huge.pt"
 mkdir "$T/dir.pt"
-expect_error "a directory for a model" "model file $T/dir.pt is not a file" "${run[@]}" --set mlm.model="$T/dir.pt"
+expect_error "a directory for a model" "model file $T/dir.pt: not a regular file" "${run[@]}" --set mlm.model="$T/dir.pt"
+mkfifo "$T/fifo.pt"
+expect_error "a FIFO for a model" "model file $T/fifo.pt: not a regular file" \
+  timeout 60 "${run[@]}" --set mlm.model="$T/fifo.pt"
+# An old libtorch archive (a width-4 RGB WayNet made by init-model before weight files) converts once,
+# and the converted weights drive exactly the actions the archive did (digest taken with the old build).
+cp "$ROOT/tests/data/legacy-waynet-rgb-w4.pt" "$T/legacy.pt"
+LEGACY_WAYPOINTS=$(printf '"mlm.waypoint":"%s" ' 12aebcf4a741adc5 f1a32f4e7cca486f)
+expect_error "an unconverted archive" "convert it once with \`feudalnav convert-model FILE\`" \
+  "${run[@]}" --set mlm.model="$T/legacy.pt"
+"$F" convert-model "$T/legacy.pt" > /dev/null || fail "convert-model failed on an old archive"
+"$F" run "$T/g.yaml" --episodes 2 --threads 1 --out "$T/legacy.jsonl" --set sim.episodes="$T/eps" --quiet \
+  --set mlm.model="$T/legacy.pt" --digest > /dev/null 2>&1 || fail "the converted model did not run"
+waypoints=$(grep -o '"mlm.waypoint":"[0-9a-f]*"' "$T/legacy.jsonl" | sort | tr '\n' ' ')
+[ "$waypoints" = "$LEGACY_WAYPOINTS" ] || fail "the converted model's waypoints differ from the archive's: $waypoints"
+expect_error "convert-model on a file that is not an archive" "legacy model archive $T/not_json.pt" \
+  "$F" convert-model "$T/not_json.pt"
 
 # --- episode files -----------------------------------------------------------
 good=(--set mlm.model="$T/w.pt")

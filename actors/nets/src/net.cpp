@@ -2,14 +2,12 @@
 #include <malloc.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
 #include "resnet.hpp"
-#include "torch_errors.hpp"
-#include "weights_check.hpp"
+#include "legacy_archive.hpp"
+#include "weight_file.hpp"
 
 namespace fn::nets {
 
@@ -89,21 +87,39 @@ Net::Net(const NetSpec& spec, std::uint64_t seed) : spec_(spec) {
 
 Net::~Net() = default;
 
+namespace {
+nlohmann::json spec_meta(const NetSpec& s) {
+  return {{"format", "feudalnav-net"}, {"kind", s.kind},       {"variant", s.variant}, {"width", s.width},
+          {"input_height", s.input_height}, {"input_width", s.input_width}, {"outputs", s.outputs},
+          {"bins_x", s.bins_x},   {"bins_y", s.bins_y},   {"hidden", s.hidden}};
+}
+
+/// The spec a weight file's meta describes; throws std::runtime_error naming the missing or mistyped field.
+NetSpec spec_of(const nlohmann::json& meta) {
+  if (meta.value("format", std::string()) != "feudalnav-net")
+    throw std::runtime_error("it holds no network (meta.format is not \"feudalnav-net\"; a training checkpoint?)");
+  auto text = [&](const char* key) {
+    if (!meta.contains(key) || !meta[key].is_string()) throw std::runtime_error(std::string("its meta has no text '") + key + "'");
+    return meta[key].get<std::string>();
+  };
+  auto number = [&](const char* key) {
+    if (!meta.contains(key) || !meta[key].is_number_integer() || meta[key].get<std::int64_t>() < 0 ||
+        meta[key].get<std::int64_t>() > 1 << 20)
+      throw std::runtime_error(std::string("its meta has no whole number '") + key + "' in [0, 1048576]");
+    return int(meta[key].get<std::int64_t>());
+  };
+  NetSpec spec;
+  spec.kind = text("kind"), spec.variant = text("variant");
+  spec.width = number("width"), spec.input_height = number("input_height"), spec.input_width = number("input_width");
+  spec.outputs = number("outputs"), spec.bins_x = number("bins_x"), spec.bins_y = number("bins_y");
+  spec.hidden = number("hidden");
+  spec.check();
+  return spec;
+}
+}  // namespace
+
 void Net::save(const std::string& path) const {
-  torch::serialize::OutputArchive archive;
-  impl_->model->save(archive);
-  archive.write("feudalnav.kind", c10::IValue(spec_.kind));
-  archive.write("feudalnav.variant", c10::IValue(spec_.variant));
-  archive.write("feudalnav.width", c10::IValue(std::int64_t(spec_.width)));
-  archive.write("feudalnav.input_height", c10::IValue(std::int64_t(spec_.input_height)));
-  archive.write("feudalnav.input_width", c10::IValue(std::int64_t(spec_.input_width)));
-  archive.write("feudalnav.outputs", c10::IValue(std::int64_t(spec_.outputs)));
-  archive.write("feudalnav.bins_x", c10::IValue(std::int64_t(spec_.bins_x)));
-  archive.write("feudalnav.bins_y", c10::IValue(std::int64_t(spec_.bins_y)));
-  archive.write("feudalnav.hidden", c10::IValue(std::int64_t(spec_.hidden)));
-  const std::string tmp = path + ".tmp";
-  archive.save_to(tmp);
-  std::filesystem::rename(tmp, path);
+  write_weight_file(path, spec_meta(spec_), module_state(*impl_->model));
 }
 
 std::shared_ptr<Net> Net::load(const std::string& path) {
@@ -115,56 +131,30 @@ std::shared_ptr<Net> Net::load(const std::string& path) {
                                   : " (train one, or name another file)";
     throw std::runtime_error("model file " + path + " does not exist" + where);
   }
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("model file " + path + " is not a file");
-  std::string bytes;  // read once: the checks and the load see the same file
-  {
-    std::ifstream in(path, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (!in && !in.eof()) throw std::runtime_error("model file " + path + " cannot be read");
-  }
-  torch::serialize::InputArchive archive;
+  const WeightFile file = read_weight_file(path);  // names the file in its errors
   try {
-    archive.load_from(bytes.data(), bytes.size());
-  } catch (const std::exception& e) {
-    throw std::runtime_error("model file " + path + " is not a FeudalNav model archive (" + torch_error_text(e) + ")");
-  }
-  auto text = [&](const char* key) {
-    c10::IValue v;
-    if (!archive.try_read(key, v) || !v.isString())
-      throw std::runtime_error("model file " + path + " has no '" + key + "' entry (not made by FeudalNav?)");
-    return v.toStringRef();
-  };
-  auto number = [&](const char* key) {
-    c10::IValue v;
-    if (!archive.try_read(key, v) || !v.isInt())
-      throw std::runtime_error("model file " + path + " has no integer '" + key + "' entry");
-    return int(v.toInt());
-  };
-  NetSpec spec;
-  spec.kind = text("feudalnav.kind");
-  spec.variant = text("feudalnav.variant");
-  spec.width = number("feudalnav.width");
-  spec.input_height = number("feudalnav.input_height");
-  spec.input_width = number("feudalnav.input_width");
-  spec.outputs = number("feudalnav.outputs");
-  c10::IValue bins;  // absent in regression WayNets made before the heatmap head
-  if (archive.try_read("feudalnav.bins_x", bins) && bins.isInt()) spec.bins_x = int(bins.toInt());
-  if (archive.try_read("feudalnav.bins_y", bins) && bins.isInt()) spec.bins_y = int(bins.toInt());
-  if (archive.try_read("feudalnav.hidden", bins) && bins.isInt()) spec.hidden = int(bins.toInt());
-  try {
-    spec.check();
+    auto net = std::make_shared<Net>(spec_of(file.meta), 0);
+    std::vector<std::string> used;
+    load_module_state(*net->impl_->model, file, "", used);
+    refuse_unused(file, used);
+    net->impl_->model->eval();
+    return net;
   } catch (const std::exception& e) {
     throw std::runtime_error("model file " + path + ": " + e.what());
   }
-  auto net = std::make_shared<Net>(spec, 0);
+}
+
+void Net::convert_legacy(const std::string& in, const std::string& out) {
+  const WeightFile file = read_legacy_archive(in);
   try {
-    check_tensor_storage(bytes);
-    load_exact(*net->impl_->model, archive);
+    Net net(spec_of(file.meta), 0);
+    std::vector<std::string> used;
+    load_module_state(*net.impl_->model, file, "", used);
+    refuse_unused(file, used);
+    net.save(out);
   } catch (const std::exception& e) {
-    throw std::runtime_error("model file " + path + ": " + e.what());
+    throw std::runtime_error("legacy model archive " + in + ": " + e.what());
   }
-  net->impl_->model->eval();
-  return net;
 }
 
 void Net::forward(const float* input, int batch, float* output) const {

@@ -5,8 +5,7 @@
 #include <stdexcept>
 
 #include "resnet.hpp"
-#include "torch_errors.hpp"
-#include "weights_check.hpp"
+#include "weight_file.hpp"
 
 namespace fn::nets {
 
@@ -25,41 +24,92 @@ torch::Tensor batch_of(const BatchFill& fill, const std::vector<int>& rows, cons
 
 torch::Tensor unit(const torch::Tensor& x) { return F::normalize(x, F::NormalizeFuncOptions().dim(1)); }
 
-/// What a trainer keeps besides the net and the optimiser (momentum encoder, groups, queue).
+/// What a trainer keeps besides the net and the optimiser (momentum encoder,
+/// groups, queue): tensors and numbers added to, and read back from, its checkpoint.
 struct Extra {
-  std::function<void(torch::serialize::OutputArchive&)> save;
-  std::function<void(torch::serialize::InputArchive&)> load;
+  std::function<void(nlohmann::json& meta, NamedTensors& tensors)> save;
+  std::function<void(const WeightFile& file, std::vector<std::string>& used)> load;
 };
 
+/// A tensor of a checkpoint, or std::runtime_error naming it.
+const torch::Tensor& checkpoint_tensor(const WeightFile& file, const std::string& name, std::vector<std::string>& used) {
+  const auto it = file.tensors.find(name);
+  if (it == file.tensors.end()) throw std::runtime_error("it has no tensor '" + name + "'");
+  used.push_back(name);
+  return it->second;
+}
+
+/// A whole number of a checkpoint's meta, or std::runtime_error naming it.
+std::int64_t checkpoint_number(const WeightFile& file, const char* key) {
+  if (!file.meta.contains(key) || !file.meta[key].is_number_integer())
+    throw std::runtime_error(std::string("its meta has no whole number '") + key + "'");
+  return file.meta[key].get<std::int64_t>();
+}
+
+/// Copies `from` into `to` when their shapes and types agree (a checkpoint's state tensors).
+void restore(torch::Tensor& to, const torch::Tensor& from, const std::string& name) {
+  if (from.sizes() != to.sizes() || from.scalar_type() != to.scalar_type())
+    throw std::runtime_error("tensor '" + name + "' has another shape or type than this training's");
+  torch::NoGradGuard no_grad;
+  to.copy_(from);
+}
+
+// The checkpoint: the net's weights ("model/..."), Adam's moments per
+// parameter ("adam/I/exp_avg", "adam/I/exp_avg_sq"; steps in meta), the step
+// and the trainer's extra state, in the weight-file format (no code in it).
 void write_checkpoint(const std::string& path, Net& net, torch::optim::Adam& adam, int step, const Extra& extra) {
-  torch::serialize::OutputArchive a, model, optim;
-  net.impl().model->save(model);
-  adam.save(optim);
-  a.write("model", model);
-  a.write("optimiser", optim);
-  a.write("step", c10::IValue(std::int64_t(step)));
-  if (extra.save) extra.save(a);
-  const std::string tmp = path + ".tmp";
-  a.save_to(tmp);
-  std::filesystem::rename(tmp, path);
+  nlohmann::json meta = {{"format", "feudalnav-checkpoint"}, {"step", step}};
+  NamedTensors tensors = module_state(*net.impl().model, "model/");
+  const auto params = net.impl().model->parameters();
+  std::vector<std::int64_t> steps;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const auto it = adam.state().find(c10::guts::to_string(params[i].unsafeGetTensorImpl()));
+    if (it == adam.state().end()) {
+      steps.push_back(-1);  // no step has touched it yet
+      continue;
+    }
+    auto& st = static_cast<torch::optim::AdamParamState&>(*it->second);
+    steps.push_back(st.step());
+    tensors.emplace_back("adam/" + std::to_string(i) + "/exp_avg", st.exp_avg());
+    tensors.emplace_back("adam/" + std::to_string(i) + "/exp_avg_sq", st.exp_avg_sq());
+  }
+  meta["adam_steps"] = steps;
+  if (extra.save) extra.save(meta, tensors);
+  write_weight_file(path, meta, tensors);
 }
 
 /// Loads a checkpoint if there is one; returns the step it was taken after (0 = none).
 int read_checkpoint(const std::string& path, Net& net, torch::optim::Adam& adam, const Extra& extra) {
   if (path.empty() || !std::filesystem::exists(path)) return 0;
   try {
-    torch::serialize::InputArchive a, model, optim;
-    a.load_from(path);
-    a.read("model", model);
-    a.read("optimiser", optim);
-    load_exact(*net.impl().model, model);
-    adam.load(optim);
-    c10::IValue step;
-    a.read("step", step);
-    if (extra.load) extra.load(a);
-    return int(step.toInt());
+    const WeightFile file = read_weight_file(path);
+    if (file.meta.value("format", std::string()) != "feudalnav-checkpoint")
+      throw std::runtime_error("it is not a training checkpoint (meta.format)");
+    std::vector<std::string> used;
+    load_module_state(*net.impl().model, file, "model/", used);
+    const auto params = net.impl().model->parameters();
+    const nlohmann::json& steps = file.meta.value("adam_steps", nlohmann::json());
+    if (!steps.is_array() || steps.size() != params.size())
+      throw std::runtime_error("its adam_steps do not list one step count per parameter");
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      if (!steps[i].is_number_integer()) throw std::runtime_error("its adam_steps hold a value that is not a number");
+      const std::int64_t n = steps[i].get<std::int64_t>();
+      if (n < 0) continue;
+      const std::string base = "adam/" + std::to_string(i) + "/";
+      auto st = std::make_unique<torch::optim::AdamParamState>();
+      st->step(n);
+      torch::Tensor avg = torch::zeros_like(params[i]), avg_sq = torch::zeros_like(params[i]);
+      restore(avg, checkpoint_tensor(file, base + "exp_avg", used), base + "exp_avg");
+      restore(avg_sq, checkpoint_tensor(file, base + "exp_avg_sq", used), base + "exp_avg_sq");
+      st->exp_avg(avg);
+      st->exp_avg_sq(avg_sq);
+      adam.state()[c10::guts::to_string(params[i].unsafeGetTensorImpl())] = std::move(st);
+    }
+    if (extra.load) extra.load(file, used);
+    refuse_unused(file, used);
+    return int(checkpoint_number(file, "step"));
   } catch (const std::exception& e) {
-    throw std::runtime_error("checkpoint " + path + " cannot be resumed (" + torch_error_text(e, 240) +
+    throw std::runtime_error("checkpoint " + path + " cannot be resumed (" + std::string(e.what()) +
                              "); delete it or pass --restart to start again (was it made with another variant, size "
                              "or head?)");
   }
@@ -134,15 +184,11 @@ class MomentumEncoder {
     torch::NoGradGuard no_grad;
     return unit(key_.impl().model->forward(x));
   }
-  void save(torch::serialize::OutputArchive& a) {
-    torch::serialize::OutputArchive k;
-    key_.impl().model->save(k);
-    a.write("key_encoder", k);
+  void save(NamedTensors& tensors) const {
+    for (auto& t : module_state(*key_.impl().model, "key_encoder/")) tensors.push_back(std::move(t));
   }
-  void load(torch::serialize::InputArchive& a) {
-    torch::serialize::InputArchive k;
-    a.read("key_encoder", k);
-    key_.impl().model->load(k);
+  void load(const WeightFile& file, std::vector<std::string>& used) {
+    load_module_state(*key_.impl().model, file, "key_encoder/", used);
   }
 
  private:
@@ -259,18 +305,17 @@ double train_encoder(Net& net, int count, const BatchFill& fill, const std::func
     // Queue of past keys (negatives); filled with the first batches' keys as they come.
     torch::Tensor queue = torch::zeros({std::max(1, c.queue), s.outputs});
     long filled = 0, head = 0;
-    extra.save = [&](torch::serialize::OutputArchive& a) {
-      key.save(a);
-      a.write("queue", queue);
-      a.write("queue_filled", c10::IValue(std::int64_t(filled)));
-      a.write("queue_head", c10::IValue(std::int64_t(head)));
+    extra.save = [&](nlohmann::json& meta, NamedTensors& tensors) {
+      key.save(tensors);
+      tensors.emplace_back("queue", queue);
+      meta["queue_filled"] = filled, meta["queue_head"] = head;
     };
-    extra.load = [&](torch::serialize::InputArchive& a) {
-      key.load(a);
-      a.read("queue", queue);
-      c10::IValue v;
-      a.read("queue_filled", v), filled = v.toInt();
-      a.read("queue_head", v), head = v.toInt();
+    extra.load = [&](const WeightFile& file, std::vector<std::string>& used) {
+      key.load(file, used);
+      restore(queue, checkpoint_tensor(file, "queue", used), "queue");
+      filled = long(checkpoint_number(file, "queue_filled")), head = long(checkpoint_number(file, "queue_head"));
+      if (filled < 0 || filled > queue.size(0) || head < 0 || head >= queue.size(0))
+        throw std::runtime_error("its queue_filled or queue_head is outside the queue");
     };
     return optimise(
         net, count, anchors, o,
@@ -295,16 +340,17 @@ double train_encoder(Net& net, int count, const BatchFill& fill, const std::func
   // SMoG: groups initialised from the first batch's keys, updated by momentum from the keys assigned to them.
   torch::Tensor groups = torch::zeros({std::max(1, c.groups), s.outputs});
   bool groups_ready = false;
-  extra.save = [&](torch::serialize::OutputArchive& a) {
-    key.save(a);
-    a.write("groups", groups);
-    a.write("groups_ready", c10::IValue(groups_ready));
+  extra.save = [&](nlohmann::json& meta, NamedTensors& tensors) {
+    key.save(tensors);
+    tensors.emplace_back("groups", groups);
+    meta["groups_ready"] = groups_ready;
   };
-  extra.load = [&](torch::serialize::InputArchive& a) {
-    key.load(a);
-    a.read("groups", groups);
-    c10::IValue v;
-    a.read("groups_ready", v), groups_ready = v.toBool();
+  extra.load = [&](const WeightFile& file, std::vector<std::string>& used) {
+    key.load(file, used);
+    restore(groups, checkpoint_tensor(file, "groups", used), "groups");
+    if (!file.meta.contains("groups_ready") || !file.meta["groups_ready"].is_boolean())
+      throw std::runtime_error("its meta has no true/false 'groups_ready'");
+    groups_ready = file.meta["groups_ready"].get<bool>();
   };
   return optimise(
       net, count, anchors, o,

@@ -61,7 +61,13 @@ class Net {
 
   /// Loads a model file; throws std::runtime_error naming the file and what is wrong.
   static std::shared_ptr<Net> load(const std::string& path);
-  /// Writes the weights and spec to `path` (atomically: a temporary file, then rename).
+  /// Converts a model file in the libtorch archive format FeudalNav wrote
+  /// before its weight files into a weight file at `out` (which may be `in`),
+  /// checking it against its spec as load() does. Reads no code from the
+  /// archive; meant for one's own old model files. Throws std::runtime_error.
+  static void convert_legacy(const std::string& in, const std::string& out);
+  /// Writes the weights and spec to `path` as a FeudalNav weight file (named
+  /// tensors and a JSON header, no code), atomically: a temporary file, then rename.
   void save(const std::string& path) const;
 
   const NetSpec& spec() const { return spec_; }
