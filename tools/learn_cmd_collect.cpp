@@ -6,12 +6,16 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/house_generator.hpp"
+#include "learn_waynet_frames.hpp"
 #include "learning/demonstrator.hpp"
+#include "learning/waynet_learner.hpp"
 #include "progress.hpp"
 
 namespace fn::tools {
@@ -38,12 +42,37 @@ int run_collect(const std::vector<std::string>& argv) {
                   "the click); for WayNet training data, not behaviour cloning")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  std::string dagger, encoder = "models/hlm-encoder.pt";
+  double alpha = -1;
+  app->add_option("--dagger", dagger,
+                  "DAgger: this WayNet drives the rollout (each frame's actions are its click's with probability\n"
+                  "1 - beta) while every frame keeps the demonstrator's click as its label; train houses only");
+  app->add_option("--beta", c.expert_share, "DAgger: probability that the demonstrator's actions are executed")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app->add_option("--encoder", encoder, "DAgger, map variants: the high-level manager's encoder")->capture_default_str();
+  cli::number(*app, "--alpha", alpha, "DAgger, map variants: memory proxy map alpha (default: ENCODER.json's)");
   cli::threads(*app, threads);
   cli::seed(*app, seed, "fixes every trajectory's start, route and clicks");
   cli::out(*app, out, "dataset root");
   return cli::run("collect", *app, argv, [&] {
     if (trajectories < 1) throw UsageError("--trajectories must be at least 1");
     if (c.max_actions < 1) throw UsageError("--max-actions must be at least 1");
+    if (!dagger.empty() && split != "train")
+      throw UsageError("--dagger rolls out on train houses only (--split train): val and test stay unseen");
+    if (dagger.empty() && (app->count("--beta") || app->count("--alpha")))
+      throw UsageError("--beta and --alpha are DAgger's: give --dagger MODEL");
+    std::shared_ptr<const nets::Net> waynet, enc;
+    if (!dagger.empty()) {
+      nets::set_torch_threads(1);  // one rollout a thread; the workers own the cores
+      waynet = nets::Net::load(dagger);
+      if (waynet->spec().kind != "waynet") throw UsageError("--dagger " + dagger + " is a " + waynet->spec().kind + ", not a WayNet");
+      if (nets::variant_has_map(waynet->spec().variant)) {
+        enc = nets::Net::load(encoder);
+        if (alpha < 0) alpha = calibrated_alpha(encoder);
+        if (alpha < 0) throw UsageError("no --alpha and " + encoder + ".json has none: run eval-encoders or give --alpha");
+      }
+    }
     const int houses = sim::split_size(split);
     const std::string root = out + "/Virtual/FeudalNav";
     std::filesystem::create_directories(root);
@@ -67,7 +96,7 @@ int run_collect(const std::vector<std::string>& argv) {
     if (kept) std::cerr << "collect: " << counted(std::size_t(kept), "trajectory", "trajectories") << " already recorded in " << root << ", kept\n";
     Progress progress("collect", long(jobs.size()) * c.max_actions, "actions");
     std::atomic<std::size_t> next{0};
-    std::atomic<long> frames{0}, actions{0}, rooms{0}, visited{0};
+    std::atomic<long> frames{0}, actions{0}, rooms{0}, visited{0}, learner_frames{0};
     std::atomic<int> failures{0};
     std::mutex log_mutex;
     std::ofstream log(out + "/collect.log", std::ios::app);
@@ -75,11 +104,20 @@ int run_collect(const std::vector<std::string>& argv) {
       for (std::size_t j; (j = next++) < jobs.size();) {
         try {
           std::filesystem::remove_all(jobs[j].dir);  // an interrupted trajectory starts again
-          const auto s = learning::demonstrate(jobs[j].spec, jobs[j].dir, jobs[j].seed, c);
+          learning::LearnerClick learner;
+          std::shared_ptr<learning::WayNetLearner> net_learner;
+          if (waynet) {
+            net_learner = std::make_shared<learning::WayNetLearner>(waynet, enc, alpha);
+            learner = [net_learner](const sim::RgbdFrame& f) {
+              return net_learner->click(f.rgb.data(), f.depth.data(), f.width, f.height);
+            };
+          }
+          const auto s = learning::demonstrate(jobs[j].spec, jobs[j].dir, jobs[j].seed, c, learner);
+          learner_frames += s.learner_frames;
           frames += s.frames, actions += s.actions, rooms += s.rooms, visited += s.rooms_visited;
           char line[256];
-          std::snprintf(line, sizeof line, "%s: %d frames, %d actions, %d/%d rooms, %.1f m", jobs[j].dir.c_str(), s.frames,
-                        s.actions, s.rooms_visited, s.rooms, s.path_length);
+          std::snprintf(line, sizeof line, "%s: %d frames, %d actions, %d/%d rooms, %.1f m, %d frames driven by the learner",
+                        jobs[j].dir.c_str(), s.frames, s.actions, s.rooms_visited, s.rooms, s.path_length, s.learner_frames);
           {
             std::lock_guard<std::mutex> lock(log_mutex);
             log << line << "\n" << std::flush;
@@ -101,6 +139,15 @@ int run_collect(const std::vector<std::string>& argv) {
     std::printf("collect: %s, %ld frames, %ld actions, rooms visited %ld of %ld, %.1f frames/s (%s) -> %s\n",
                 counted(jobs.size() - std::size_t(failures.load()), "trajectory", "trajectories").c_str(), frames.load(), actions.load(), visited.load(), rooms.load(),
                 secs > 0 ? frames.load() / secs : 0.0, counted(std::size_t(workers), "thread").c_str(), root.c_str());
+    if (waynet) {
+      std::printf("collect: DAgger, %ld of %ld frames driven by %s (beta %.3f)\n", learner_frames.load(), frames.load(),
+                  dagger.c_str(), c.expert_share);
+      // The round's record, for train waynet's model record and the manifest.
+      const nlohmann::json record = {{"dagger", dagger}, {"beta", c.expert_share}, {"encoder", enc ? encoder : ""},
+                                     {"alpha", alpha}, {"seed", seed}, {"trajectories", trajectories},
+                                     {"split", split}};
+      std::ofstream(out + "/dagger.json") << record.dump(2) << "\n";
+    }
     return failures ? 1 : 0;
   });
 }

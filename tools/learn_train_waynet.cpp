@@ -19,6 +19,21 @@
 namespace fn::tools {
 namespace {
 
+/// A DAgger round's record (ROOT/dagger.json, written by collect --dagger) with its root, or null.
+nlohmann::json dagger_record(const std::string& root) {
+  const std::string file = root + "/dagger.json";
+  std::ifstream in(file);
+  if (!in) return nullptr;
+  try {
+    nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.is_object()) throw std::runtime_error("not a JSON object");
+    j["data"] = root;
+    return j;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file + ": " + e.what());
+  }
+}
+
 int run_train_waynet(const std::vector<std::string>& argv) {
   TrainRun run;
   run.argv = {"train", "waynet"};
@@ -27,14 +42,16 @@ int run_train_waynet(const std::vector<std::string>& argv) {
   spec.kind = "waynet", spec.variant = "rgbd_mpm", spec.width = 16, spec.input_width = 96, spec.input_height = 72;
   spec.bins_x = 16, spec.bins_y = 12;
   std::string head = "heatmap";
-  std::string data = "data/demos", val = "data/demos-val", encoder = "models/hlm-encoder.pt", figure_dir = "docs/learning";
+  std::vector<std::string> data = {"data/demos"};
+  std::string val = "data/demos-val", encoder = "models/hlm-encoder.pt", figure_dir = "docs/learning";
   double alpha = -1;
   int figure_frames = 8;
   run.options.steps = 3000, run.options.batch = 32, run.options.learning_rate = 1e-3;
   auto app = cli::make_app("train waynet", "Trains WayNet on the demonstrations' clicks for one input variant.");
   app->add_option("--variant", spec.variant, "rgb, rgbd, rgbd3, rgbd_mpm or rgbd_mpm3")
       ->capture_default_str()->check(CLI::IsMember(nets::variant_names()));
-  app->add_option("--data", data, "dataset root (LAVN layout)")->capture_default_str();
+  app->add_option("--data", data, "dataset root (LAVN layout); repeat it to train on the union (DAgger's rounds)")
+      ->capture_default_str();
   app->add_option("--val", val, "held-out dataset root to score on ('' = none)")->capture_default_str();
   app->add_option("--encoder", encoder, "the high-level manager's encoder (map variants)")->capture_default_str();
   cli::number(*app, "--alpha", alpha, "memory proxy map alpha (default: the encoder's calibrated alpha, ENCODER.json)");
@@ -64,7 +81,15 @@ int run_train_waynet(const std::vector<std::string>& argv) {
       if (alpha < 0) alpha = calibrated_alpha(encoder);
       if (alpha < 0) throw UsageError("no --alpha and " + encoder + ".json has none: run eval-encoders or give --alpha");
     }
-    const auto dirs = dataset_dirs(data);
+    std::vector<std::string> dirs;
+    std::string data_text;
+    nlohmann::json dagger_rounds = nlohmann::json::array();
+    for (const auto& root : data) {
+      const auto found = dataset_dirs(root);
+      dirs.insert(dirs.end(), found.begin(), found.end());
+      data_text += (data_text.empty() ? "" : " + ") + root;
+      if (const auto round = dagger_record(root); !round.is_null()) dagger_rounds.push_back(round);
+    }
     learning::FrameSet set = load_waynet_frames(dirs, spec.input_width, spec.input_height, spec.variant, enc.get(), alpha);
     std::ofstream log;
     auto bar = start_training(run, "waynet " + spec.variant, log);
@@ -76,7 +101,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
     const double seconds = bar->elapsed_seconds();
     nlohmann::json record = {{"kind", "waynet"},
                              {"variant", spec.variant},
-                             {"data", data},
+                             {"data", data_text},
                              {"trajectories", dirs.size()},
                              {"frames", set.size()},
                              {"final_loss", loss},
@@ -84,6 +109,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
                              {"spec", {{"width", spec.width}, {"input", {spec.input_width, spec.input_height}}, {"head", head},
                                        {"bins", {spec.bins_x, spec.bins_y}}}}};
     if (maps) record["encoder"] = encoder, record["alpha"] = alpha;
+    if (!dagger_rounds.empty()) record["dagger"] = dagger_rounds;
     std::printf("train waynet: %s -> %s, final loss %.5f, %.0f s\n", spec.variant.c_str(), run.out.c_str(), loss, seconds);
     if (!val.empty()) {
       const auto vdirs = dataset_dirs(val);

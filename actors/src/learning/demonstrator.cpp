@@ -50,7 +50,7 @@ bool same_cell(float x0, float y0, float x1, float y1, int w, int h) {
 }  // namespace
 
 DemonstrationSummary demonstrate(const std::string& scene_spec, const std::string& dir, std::uint64_t seed,
-                                 const DemonstratorConfig& c) {
+                                 const DemonstratorConfig& c, const LearnerClick& learner) {
   const HouseView house(scene_spec, c.width, c.height, c.hfov_deg);
   const auto& rooms = house.scene->rooms;
   if (rooms.empty()) throw std::runtime_error(scene_spec + ": the demonstrator needs a generated house (one with rooms)");
@@ -88,10 +88,12 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
   RoomGoal* target = nullptr;
   std::normal_distribution<float> jitter(0.0f, c.click_jitter_px);
   std::mt19937_64 noise_rng(seed ^ 0x9e3779b97f4a7c15ULL);  // its own stream: noise 0 leaves the routes as they were
+  std::mt19937_64 driver_rng(seed ^ 0xd1b54a32d192ed03ULL);  // who drives each frame (DAgger), likewise its own
   sim::RgbdFrame obs;
   int stuck = 0;
 
-  while (int(t.actions.size()) < c.max_actions) {
+  // A learner's click in the grid's no-action cell records a frame without an action: frames are capped too.
+  while (int(t.actions.size()) < c.max_actions && int(t.frames.size()) < 2 * c.max_actions) {
     const Eigen::Vector2f here(s.position.x(), s.position.z());
     std::vector<int> entered;
     for (auto& g : goals)
@@ -163,6 +165,14 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
     t.frames.push_back(f);
 
     std::vector<std::uint8_t> executed = agent::grid_actions(cx, cy, W, H);
+    if (learner) {
+      // The learner sees every frame (its map and stack grow with each); its click is executed unless the expert drives.
+      const auto [lx, ly] = learner(obs);
+      if (std::uniform_real_distribution<double>(0, 1)(driver_rng) >= c.expert_share) {
+        executed = agent::grid_actions(std::clamp(lx, 0.0f, W - 1.0f), std::clamp(ly, 0.0f, H - 1.0f), W, H);
+        ++sum.learner_frames;
+      }
+    }
     if (c.action_noise > 0 && std::uniform_real_distribution<double>(0, 1)(noise_rng) < c.action_noise) {
       const int clicked = agent::grid_choice(cx, cy, W, H);
       int other = std::uniform_int_distribution<int>(0, clicked >= 0 ? 3 : 4)(noise_rng);  // another cell

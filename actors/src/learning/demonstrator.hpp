@@ -15,6 +15,9 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+
+#include "feudalnav/sim/renderer.hpp"
 
 #include "learning/lavn.hpp"
 
@@ -38,20 +41,30 @@ struct DemonstratorConfig {
   /// the agent meets and the clean demonstrations never show. The recorded actions
   /// are those executed, so such data is for WayNet, not behaviour cloning.
   double action_noise = 0;
+  /// DAgger's beta: with a learner (demonstrate()'s `learner`), the probability that a
+  /// frame's executed actions are the demonstrator's; otherwise they are the learner's
+  /// click's. Every frame keeps the demonstrator's click as its label either way.
+  double expert_share = 1;
 };
+
+/// DAgger's learner: the click (pixels) of the network being trained on one
+/// observation, given every frame of a trajectory in order.
+using LearnerClick = std::function<std::pair<float, float>(const sim::RgbdFrame&)>;
 
 struct DemonstrationSummary {
   int frames = 0, actions = 0;
   int rooms = 0;          ///< rooms reachable from the start
   int rooms_visited = 0;
   float path_length = 0;  ///< metres walked
+  int learner_frames = 0; ///< frames whose actions were the learner's (DAgger)
 };
 
 /// Records one trajectory on `scene_spec` (a generated house, "gen:train/7")
 /// into `dir` (a traj_<SCENE> directory): images as it goes, then
 /// worker_graph.json last, so a directory without it is an interrupted
-/// trajectory. `seed` fixes the start, the route choices and the jitter.
+/// trajectory. `seed` fixes the start, the route choices and the jitter, and
+/// with a `learner` which frames it drives (config.expert_share).
 DemonstrationSummary demonstrate(const std::string& scene_spec, const std::string& dir, std::uint64_t seed,
-                                 const DemonstratorConfig& config = {});
+                                 const DemonstratorConfig& config = {}, const LearnerClick& learner = {});
 
 }  // namespace fn::learning
