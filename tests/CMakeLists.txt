@@ -4,7 +4,7 @@ include(GoogleTest)
 file(GLOB FRAMEWORK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/framework/*.cpp)
 if(FRAMEWORK_TEST_SOURCES)
   add_executable(framework_tests ${FRAMEWORK_TEST_SOURCES})
-  target_link_libraries(framework_tests PRIVATE feudalnav_framework feudalnav_example_actors GTest::gtest)
+  target_link_libraries(framework_tests PRIVATE feudalnav_framework feudalnav_example_actors GTest::gtest ${FEUDALNAV_ZSTD_LIBRARY})
   # An actor plugin, loaded by a graph's `plugins:` list in the tests. It
   # resolves the framework's symbols from the test binary that loads it.
   add_library(feudalnav_test_plugin MODULE ${CMAKE_CURRENT_SOURCE_DIR}/framework/plugin/plugin_actor.cpp)

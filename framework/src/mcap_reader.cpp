@@ -17,6 +17,10 @@ namespace fn {
 namespace {
 constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;  // read into memory whole
 constexpr std::uint64_t kMaxChunkBytes = std::uint64_t(256) << 20;  // our writer makes ~4 MB
+// Chunks may decode to at most 64 times the file's size in all (at least 256
+// MiB): a recording's images compress a few times, a decompression bomb
+// thousands of times, and what is decoded is held in memory by replay.
+constexpr std::uint64_t kMaxExpansion = 64, kMinDecodedBudget = std::uint64_t(256) << 20;
 
 struct Schema {
   std::string name, encoding;
@@ -69,7 +73,8 @@ class Cursor {
 
 class Reader {
  public:
-  Reader(const std::string& path, const std::function<void(const McapMessageView&)>& cb) : path_(path), cb_(cb) {}
+  Reader(const std::string& path, const std::function<void(const McapMessageView&)>& cb, std::uint64_t file_bytes)
+      : path_(path), cb_(cb), decoded_budget_(std::max(kMinDecodedBudget, kMaxExpansion * file_bytes)) {}
 
   /// Reads the records in [p, p + n); `base` is p's offset (in the file, or in the chunk).
   /// Returns the length read (n, or less where a record is cut short and `partial_ok`).
@@ -148,6 +153,10 @@ class Reader {
     const auto stored = c.u<std::uint64_t>();
     const std::uint8_t* bytes = c.take(stored);
     if (size > kMaxChunkBytes) c.fail("chunk of " + std::to_string(size) + " bytes (more than 256 MiB)");
+    decoded_ += size;
+    if (decoded_ > decoded_budget_)
+      c.fail("chunks that decode to more than " + std::to_string(decoded_budget_ >> 20) + " MiB in all (" +
+             std::to_string(kMaxExpansion) + " times the file's size, at least 256 MiB): a decompression bomb?");
     std::vector<std::uint8_t> plain;
     const std::uint8_t* records_p = bytes;
     if (compression == "zstd") {
@@ -172,6 +181,8 @@ class Reader {
   std::map<std::uint16_t, Schema> schemas_;
   std::map<std::uint16_t, Channel> channels_;
   bool footer_ = false;
+  std::uint64_t decoded_ = 0;
+  const std::uint64_t decoded_budget_;
 };
 
 std::vector<std::uint8_t> read_whole(const std::string& path) {
@@ -192,6 +203,8 @@ std::vector<std::uint8_t> read_whole(const std::string& path) {
 }  // namespace
 
 bool is_mcap_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;  // a FIFO or device would block the read
   std::ifstream in(path, std::ios::binary);
   char m[8] = {};
   return in.read(m, 8) && std::equal(m, m + 8, reinterpret_cast<const char*>(mcap::kMagic));
@@ -202,7 +215,7 @@ McapReadSummary read_mcap(const std::string& path, const std::function<void(cons
   const std::vector<std::uint8_t> data = read_whole(path);
   if (data.size() < 8 || !std::equal(data.begin(), data.begin() + 8, mcap::kMagic))
     throw std::runtime_error(path + ": not an MCAP file (bad magic)");
-  Reader reader(path, on_message);
+  Reader reader(path, on_message, data.size());
   McapReadSummary summary;
   const std::size_t end = 8 + reader.records(data.data() + 8, data.size() - 8, 8, false, allow_truncated);
   summary.messages = reader.messages;

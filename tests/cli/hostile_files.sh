@@ -139,6 +139,19 @@ expect_error "a click outside the image" "node2's click (-5000.000000, 60.000000
   --input-height 24 --out "$T/m.pt"
 variant jpeg 'jpg = t + "/" + j["node2"]["img_path"]; d = open(jpg, "rb").read(); open(jpg, "wb").write(d[:len(d) // 2])'
 expect_error "a JPEG cut in half" ".jpg: is a truncated JPEG" "$F" cluster "$T/jpeg" --threads 2
+variant bigpng 'import struct, zlib
+ihdr = struct.pack(">IIBBBBB", 20000, 20000, 16, 0, 0, 0, 0)
+png = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + ihdr + struct.pack(">I", zlib.crc32(b"IHDR" + ihdr))
+open(t + "/" + j["node2"]["depth_path"], "wb").write(png + b"\0" * 1000)'
+expect_error "a 20000 x 20000 depth PNG" "declares a 20000 x 20000 image, larger than a frame may be" \
+  "$F" cluster "$T/bigpng" --threads 1
+rm -rf "$T/graphdir"; cp -r "$T/demos" "$T/graphdir"; g="$T/graphdir/${traj#"$T/demos/"}/worker_graph.json"
+rm "$g"; mkdir "$g"
+expect_error "worker_graph.json as a directory" "worker_graph.json: is not a regular file" "$F" cluster "$T/graphdir" --threads 1
+rmdir "$g"; mkfifo "$g"
+expect_error "worker_graph.json as a FIFO" "worker_graph.json: is not a regular file" \
+  timeout 60 "$F" train waynet --variant rgb --data "$T/graphdir" --val '' --steps 1 --batch 2 --width 4 --input-width 32 \
+  --input-height 24 --out "$T/m.pt"
 variant trailing 'jpg = t + "/" + j["node2"]["img_path"]; open(jpg, "ab").write(b"\xff\xda\x00\x00 appended after the end")'
 "$F" cluster "$T/trailing" --threads 1 > /dev/null 2> "$T/err" || fail "a JPEG with bytes after its end marker was refused"
 "$F" cluster "$T/demos" --threads 1 > /dev/null 2>&1 || fail "cluster failed on intact demonstrations"

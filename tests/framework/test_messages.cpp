@@ -3,7 +3,9 @@
 
 #include <cstdio>
 #include <cstring>
+#include <sys/stat.h>
 #include <unistd.h>
+#include <zstd.h>
 #include <fstream>
 #include <iterator>
 #include <thread>
@@ -219,6 +221,51 @@ TEST(Recording, ADeviceIsNotARecording) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos) << e.what();
   }
+}
+
+// `run --replay FIFO` hung: the format check read the FIFO before the regular-file check.
+TEST(Recording, AFifoIsNotARecording) {
+  const std::string path = ::testing::TempDir() + "/fifo_" + std::to_string(::getpid()) + ".mcap";
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  try {
+    fn::read_recording(path);
+    FAIL() << "a FIFO was read as a recording";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+// A few kB of zstd chunks that decode to 378 MiB (each chunk within the 256 MiB
+// chunk limit) are refused before replay holds them all.
+TEST(Recording, ADecompressionBombIsRefused) {
+  auto u32 = [](std::string& o, std::uint32_t v) { for (int i = 0; i < 4; ++i) o += char(v >> (8 * i)); };
+  auto u64 = [](std::string& o, std::uint64_t v) { for (int i = 0; i < 8; ++i) o += char(v >> (8 * i)); };
+  const std::vector<char> zeros(std::size_t(9 * 14) << 20, 0);  // 126 MiB of 9-byte records (opcode 0, length 0): skipped
+  std::string frame(ZSTD_compressBound(zeros.size()), '\0');
+  frame.resize(ZSTD_compress(frame.data(), frame.size(), zeros.data(), zeros.size(), 1));
+  const std::string magic("\x89MCAP0\r\n", 8);
+  std::string file = magic;
+  file += char(0x01), u64(file, 8), u32(file, 0), u32(file, 0);  // header: empty profile and library
+  for (int k = 0; k < 3; ++k) {
+    std::string chunk;
+    u64(chunk, 0), u64(chunk, 0), u64(chunk, zeros.size()), u32(chunk, 0);
+    u32(chunk, 4), chunk += "zstd";
+    u64(chunk, frame.size()), chunk += frame;
+    file += char(0x06), u64(file, chunk.size()), file += chunk;
+  }
+  file += char(0x02), u64(file, 20), u64(file, 0), u64(file, 0), u32(file, 0);
+  file += magic;
+  const std::string path = ::testing::TempDir() + "/bomb_" + std::to_string(::getpid()) + ".mcap";
+  std::ofstream(path, std::ios::binary) << file;
+  ASSERT_LT(file.size(), 100000u);
+  try {
+    fn::read_recording(path);
+    FAIL() << "a decompression bomb was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("decode to more than 256 MiB in all"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+// A 500-action trajectory's worker graph is about 150 kB; the published set's largest under 1 MB.
+constexpr std::uintmax_t kMaxWorkerGraphBytes = std::uintmax_t(64) << 20;
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) {
   throw std::runtime_error(file + ": " + what);
@@ -78,11 +80,48 @@ bool jpeg_is_complete(const std::vector<unsigned char>& b) {
   return false;
 }
 
+/// The width and height a PNG's IHDR or a JPEG's frame header declares, read
+/// before decoding (so a huge declared image is refused unallocated); false
+/// when neither is found.
+bool declared_size(const std::vector<unsigned char>& b, std::size_t& w, std::size_t& h) {
+  auto be16 = [&](std::size_t i) { return (std::size_t(b[i]) << 8) | b[i + 1]; };
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() >= 24 && std::equal(kPng, kPng + 8, b.begin()) && std::equal(b.begin() + 12, b.begin() + 16, "IHDR")) {
+    w = (be16(16) << 16) | be16(18), h = (be16(20) << 16) | be16(22);
+    return true;
+  }
+  if (b.size() < 4 || b[0] != 0xFF || b[1] != 0xD8) return false;
+  for (std::size_t i = 2; i + 9 < b.size();) {
+    if (b[i] != 0xFF) return false;
+    const unsigned char m = b[i + 1];
+    if (m == 0xFF) { ++i; continue; }
+    const bool sof = m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC;
+    if (sof) {
+      h = be16(i + 5), w = be16(i + 7);
+      return true;
+    }
+    if (m == 0xD8 || m == 0x01 || (m >= 0xD0 && m <= 0xD7)) { i += 2; continue; }
+    if (m == 0xDA || m == 0xD9) return false;  // coded data before a frame header
+    i += 2 + be16(i + 2);
+  }
+  return false;
+}
+
+// A frame may be as large as 4096 x 4096 (the published set's are 640 x 480) and its file 64 MiB.
+constexpr std::size_t kMaxImageSide = 4096;
+constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t(64) << 20;
+
 cv::Mat read_image(const std::string& file, int flags) {
   if (!fs::is_regular_file(file)) fail(file, "is missing or not a file");
+  std::error_code ec;
+  if (fs::file_size(file, ec) > kMaxImageFileBytes) fail(file, "is over 64 MiB, more than a frame's image may be");
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(file, "cannot be opened");
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t w = 0, h = 0;
+  if (declared_size(bytes, w, h) && (w > kMaxImageSide || h > kMaxImageSide))
+    fail(file, "declares a " + std::to_string(w) + " x " + std::to_string(h) + " image, larger than a frame may be (" +
+                   std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide) + ")");
   const bool jpeg = bytes.size() >= 2 && bytes[0] == 0xFF && bytes[1] == 0xD8;
   if (jpeg && !jpeg_is_complete(bytes)) fail(file, "is a truncated JPEG (no end-of-image marker after its data)");
   const cv::Mat image = bytes.empty() ? cv::Mat() : cv::imdecode(bytes, flags);
@@ -120,6 +159,12 @@ std::string trajectory_dir_name(const std::string& scene) {
 
 LavnTrajectory read_trajectory(const std::string& dir) {
   const std::string file = (fs::path(dir) / "worker_graph.json").string();
+  std::error_code ec;
+  const auto status = fs::status(file, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    fail(file, "is not a regular file (a directory, pipe or device; a trajectory's worker_graph.json is a JSON file)");
+  if (fs::exists(status) && fs::file_size(file, ec) > kMaxWorkerGraphBytes)
+    fail(file, "is over " + std::to_string(kMaxWorkerGraphBytes >> 20) + " MiB, more than a trajectory's worker graph may be");
   std::ifstream in(file);
   if (!in) fail(file, "cannot open (no worker_graph.json in " + dir + ")");
   json j;
