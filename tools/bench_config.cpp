@@ -1,5 +1,7 @@
 #include "bench_config.hpp"
 
+#include "feudalnav/framework/graph.hpp"  // printable()
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -137,8 +139,12 @@ void load_graph_entry(Checker& c, const YAML::Node& n, BenchConfig& cfg) {
     c.error(n, "a graph entry must be a file name or a map with 'file'");
     return;
   }
-  if (g.file.empty()) return;
-  if (!std::filesystem::is_regular_file(g.file)) {
+  if (g.file.empty()) {
+    c.error(n, "graph entry names an empty file", "give the graph's YAML file: graphs/feudalnav.yaml");
+    return;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(g.file, ec)) {
     c.error(n, "graph file '" + g.file + "' does not exist", "paths are relative to the directory bench runs in");
     return;
   }
@@ -147,7 +153,10 @@ void load_graph_entry(Checker& c, const YAML::Node& n, BenchConfig& cfg) {
     if (other.name == g.name)
       c.error(n, "two graphs are named '" + g.name + "'", "give one a distinct name: {file: ..., name: ...}");
   if (g.name.find_first_of("/\\\n\t\"") != std::string::npos)
-    c.error(n, "graph name '" + g.name + "' may not hold '/', quotes or control characters");
+    c.error(n, "graph name '" + printable(g.name) + "' may not hold '/', quotes or control characters");
+  else if (g.name.size() > 64)  // it names the graph's output files
+    c.error(n, "graph name '" + printable(g.name, 40) + "' is " + std::to_string(g.name.size()) +
+                   " characters long, more than 64", "give it a shorter name: {file: ..., name: ...}");
   cfg.graphs.push_back(std::move(g));
 }
 

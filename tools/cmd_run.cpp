@@ -166,6 +166,9 @@ int run_run(const std::vector<std::string>& argv) {
         throw UsageError("--group " + o.group + ": " + o.graph + " has no such deploy group (it has: " + list + ")");
       }
     }
+    if (g.mode != "free_running" && app->count("--duration"))
+      throw UsageError("--duration is for free-running graphs: " + o.graph +
+                       " is lockstep, its episodes end by their own rules or max_ticks (use --episodes, --set)");
     if (g.mode == "free_running") {
       // What run_free takes is the graph, the seed and --duration; every other option would be ignored.
       for (const char* lockstep_only :

@@ -105,7 +105,8 @@ int run_tap(const std::vector<std::string>& argv) {
                     double(recent.size()), size, type.summary(s.message.get()).c_str());
         std::fflush(stdout);
         if (!save.empty()) save_png(type, s.message.get(), save, st, topic_safe(channel));
-        if (max_count > 0 && ++count >= max_count) return 0;
+        ++count;  // counted with or without --count: --duration's verdict needs it too
+        if (max_count > 0 && count >= max_count) return 0;
       }
       if (max_secs > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > max_secs)
         return count > 0 ? 0 : (std::cerr << "no messages on " << channel << " (is the run started with --tap?)\n", 1);

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -40,6 +42,20 @@ std::string param_text(const ParamValue& v) {
   std::string s = "[";
   for (const auto& e : v.list) s += e + ",";
   return s + "]";
+}
+
+/// The digest of a file's bytes when `path` names a regular file (a model's
+/// weights, a plugin, an episode list), else "": two hosts with different
+/// files under one name must not agree.
+std::string content_digest(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || path.size() > 4096 || !std::filesystem::is_regular_file(path, ec)) return "";
+  std::ifstream in(path, std::ios::binary);
+  Fnv h;
+  std::string block(1 << 16, '\0');
+  while (in.read(block.data(), std::streamsize(block.size())) || in.gcount() > 0)
+    h.add(block.substr(0, std::size_t(in.gcount())));
+  return h.hex();
 }
 
 std::string settings_text(const RunSettings& settings) {
@@ -86,12 +102,15 @@ std::string graph_digest(const GraphSpec& g) {
   Fnv h;
   h.add(g.mode);
   h.add(g.transport);
+  h.add("max_ticks=" + std::to_string(g.max_ticks));
+  for (const auto& p : g.plugins) h.add("plugin " + p + " " + content_digest(p));
   for (const ActorSpec& a : g.actors) {
     h.add(a.name);
     h.add(a.type);
     for (const auto& [k, v] : a.params) {
       h.add(k);
       h.add(param_text(v));
+      if (!v.is_list) h.add(content_digest(v.scalar));  // a file a parameter names, by content
     }
     h.add(std::to_string(a.clock.every) + "/" + std::to_string(a.clock.offset) + "/" + a.clock.on + "/" +
           std::to_string(a.clock.hz));

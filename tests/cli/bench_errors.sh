@@ -33,6 +33,10 @@ expect_config_error values "values.yaml:2:10: error: 'threads' is -3, outside [0
 expect_config_error values "values.yaml:4:5: error: graph file 'missing.yaml' does not exist"
 expect_config_error values "values.yaml:5:5: error: graph entry has no 'file'"
 expect_config_error values "values.yaml:6:48: error: 'set' key 'width' is not ACTOR.PARAM"
+long=$(printf 'n%.0s' $(seq 300))
+printf 'graphs:\n  - ""\n  - {file: graphs/baselines/oracle.yaml, name: %s}\n' "$long" > "$T/names.yaml"
+expect_config_error names "names.yaml:2:5: error: graph entry names an empty file"
+expect_config_error names "names.yaml:3:5: error: graph name 'nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn...' is 300 characters long, more than 64"
 printf 'name: x\n? [a]\n: 1\ngraphs:\n  - {file: graphs/baselines/oracle.yaml, set: {? {a: 1} : 2}}\n' > "$T/keys.yaml"
 expect_config_error keys "keys.yaml:2:3: error: a key in the benchmark config is not a name"
 expect_config_error keys "keys.yaml:5:50: error: a 'set' key is not ACTOR.PARAM"

@@ -23,4 +23,10 @@ strip() { sed 's/"wall_seconds":[0-9.]*//; s/"pipeline":[0-9]*//' "$1" | sort; }
 diff <(strip "$T/tapped.jsonl") <(strip "$T/plain.jsonl")
 "$F" run "$T/cam.yaml" --episodes 3 --seed 77 --digest --out "$T/replayed.jsonl" --quiet --replay "$T/rec.fnrec" --replace camera 2> /dev/null
 diff <(strip "$T/plain.jsonl" | sed 's/"seed":[0-9]*//') <(strip "$T/replayed.jsonl" | sed 's/"seed":[0-9]*//; s/"end_reason":"recording ended"/"end_reason":"end_at"/')
+# --duration alone: the messages seen during it make the exit code 0 (it said "no messages" and exited 1).
+"$F" run "$T/cam.yaml" --episodes 1000 --tap --run-id "${RUN}_d" --out "$T/long.jsonl" --quiet 2> /dev/null & long=$!
+"$F" tap "$T/cam.yaml" camera.frame --run-id "${RUN}_d" --duration 10 > "$T/dur.txt" 2> "$T/dur.err" || {
+  kill $long; echo "tap --duration exited non-zero after messages:"; tail -3 "$T/dur.txt"; cat "$T/dur.err"; exit 1; }
+kill $long; wait $long 2> /dev/null || true
+grep -q "64x48x3 u8" "$T/dur.txt" && ! grep -q "no messages" "$T/dur.err"
 echo "cli tap/record/replay: ok"

@@ -36,6 +36,7 @@ expect "feudalnav tap: --domain: expects an integer in [0, 230], got 231" tap g.
 EX=$(cd "$(dirname "$0")/../../graphs/examples" && pwd)
 expect "--episodes is for lockstep graphs" run "$EX/free_camera.yaml" --episodes 3
 expect "--tap is for lockstep graphs" run "$EX/free_camera.yaml" --tap
+expect "--duration is for free-running graphs" run "$EX/counter_chain.yaml" --duration 3
 "$F" run "$EX/counter_chain.yaml" --episodes 1 --seed 10451216379200822465 --out "$T/big_seed.jsonl" --quiet 2> /dev/null \
   || { echo "a full 64-bit seed was refused"; exit 1; }
 expect "has no such deploy group (it has: camera, consumer)" run "$EX/camera_split.yaml" --group nosuch

@@ -618,3 +618,27 @@ TEST(MultiProcess, SecureRunKeepsOutParticipantsWithoutACertificate) {
   EXPECT_NE(probe("right").find("reader created"), std::string::npos) << probe("right");
   std::filesystem::remove_all(dir);
 }
+
+#include "feudalnav/framework/run_agreement.hpp"
+
+namespace {
+
+// Processes agree on a graph's digest before a deployed run: every setting
+// that changes results must change it (max_ticks was missed), and so must the
+// contents of a file a parameter names (other weights under the same name).
+TEST(RunAgreement, TheGraphDigestCoversMaxTicksAndTheFilesParametersName) {
+  const std::string weights = ::testing::TempDir() + "/digest_weights_" + std::to_string(::getpid()) + ".bin";
+  std::ofstream(weights) << "weights one";
+  const std::string text = "name: d\nmax_ticks: 10\nactors:\n  a: {type: Counter, params: {label: " + weights +
+                           "}}\n  b: {type: Accumulator}\nconnect:\n  - a.count -> b.value\n";
+  const std::string base = fn::graph_digest(fn::parse_graph(text, "d.yaml"));
+  EXPECT_EQ(base, fn::graph_digest(fn::parse_graph(text, "other-name.yaml"))) << "the file name is not a setting";
+  std::string ticks = text;
+  ticks.replace(ticks.find("max_ticks: 10"), 13, "max_ticks: 11");
+  EXPECT_NE(base, fn::graph_digest(fn::parse_graph(ticks, "d.yaml"))) << "max_ticks is not in the digest";
+  std::ofstream(weights) << "weights two";
+  EXPECT_NE(base, fn::graph_digest(fn::parse_graph(text, "d.yaml"))) << "a named file's contents are not in the digest";
+  std::remove(weights.c_str());
+}
+
+}  // namespace

@@ -45,9 +45,11 @@ struct RunRefused : std::runtime_error {
 /// are compared: the first difference is the one reported.
 using RunSettings = std::vector<std::pair<std::string, std::string>>;
 
-/// Digest (16 hex digits) of what a graph computes: mode, actors with their
-/// types, parameters and clocks, connections with delay, queue and QoS, and
-/// the deploy groups. Not the file name or source positions.
+/// Digest (16 hex digits) of what a graph computes: mode, max_ticks,
+/// plugins, actors with their types, parameters (as given, `--set` applied;
+/// a parameter naming a file adds the file's contents, so different model
+/// weights under one name differ) and clocks, connections with delay, queue
+/// and QoS, and the deploy groups. Not the file name or source positions.
 std::string graph_digest(const GraphSpec& graph);
 
 /// Digest (16 hex digits) of an episode list: ids, seeds and specs in order.
