@@ -29,8 +29,7 @@ ReportSummary write_report(const BenchManifest& manifest, const std::vector<Benc
     s.failed += row.cells.back().failed;
   }
   s.chart_problem = write_chart(table, out_dir + "/chart.gp", out_dir + "/chart.png");
-  std::ifstream md(out_dir + "/table.md");
-  std::cout << md.rdbuf();
+  std::cout << terminal_summary(table) << "every category, with intervals: " << out_dir << "/table.md\n";
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 namespace fn::tools {
@@ -135,6 +136,47 @@ void write_table_markdown(const BenchTable& table, const std::string& path) {
     any_failed = any_failed || all.failed > 0;
   }
   if (any_failed) out << "\n**Some episodes failed** and are not scored; see the `error` of their lines in results.jsonl.\n";
+}
+
+std::string terminal_summary(const BenchTable& table) {
+  auto column = [](const std::string& key) {
+    for (std::size_t i = 0; i < table_columns().size(); ++i)
+      if (table_columns()[i].key == key) return i;
+    throw std::logic_error("no table column " + key);
+  };
+  const std::size_t straight = column("straight"), curved = column("curved"), all = column("all");
+  std::size_t name_width = 5;
+  for (const auto& row : table.rows) name_width = std::max(name_width, std::min<std::size_t>(row.graph.size(), 24));
+  auto success = [](const TableCell& c) {
+    if (c.episodes == 0) return std::string("–");
+    char b[48];
+    std::snprintf(b, sizeof b, "%5.1f [%2.0f, %2.0f]", c.success.value, c.success.lo, c.success.hi);
+    return std::string(b);
+  };
+  auto pad = [](std::string text, std::size_t width) {
+    std::size_t shown = 0;  // characters, not bytes ("–" is three bytes)
+    for (unsigned char ch : text) shown += (ch & 0xC0) != 0x80;
+    return text + std::string(width > shown ? width - shown : 0, ' ');
+  };
+  std::ostringstream out;
+  out << table.name << ": " << table.per_category << " episodes per category, seed " << table.seed
+      << (table.scope.empty() ? "" : " (" + table.scope + ")") << "; success in % [95 % interval], SPL in %\n"
+      << pad("graph", name_width) << "  " << pad("straight", 17) << "  " << pad("curved", 17) << "  "
+      << pad("all", 17) << "  SPL str / cur / all\n";
+  bool any_failed = false;
+  for (const auto& row : table.rows) {
+    std::string name = row.graph.size() > 24 ? row.graph.substr(0, 23) + "~" : row.graph;
+    char spl[64];
+    const auto& c = row.cells;
+    std::snprintf(spl, sizeof spl, "%5.1f %5.1f %5.1f", c[straight].spl.value, c[curved].spl.value, c[all].spl.value);
+    out << pad(name, name_width) << "  " << pad(success(c[straight]), 17) << "  " << pad(success(c[curved]), 17) << "  "
+        << pad(success(c[all]), 17) << "  " << (c[all].episodes ? spl : "–");
+    if (c[all].failed) out << "  (" << c[all].failed << " failed)";
+    out << "\n";
+    any_failed = any_failed || c[all].failed > 0;
+  }
+  if (any_failed) out << "some episodes failed and are not scored: see the `error` of their lines in results.jsonl\n";
+  return out.str();
 }
 
 void write_table_csv(const BenchTable& table, const std::string& path) {

@@ -60,6 +60,11 @@ Interval bootstrap_interval(const std::vector<double>& values, int resamples, st
 void fill_table(BenchTable& table, const std::vector<std::pair<std::string, std::string>>& graphs,
                 const std::vector<BenchRecord>& records);
 
+/// A compact table for the terminal (under 100 columns): per graph, success
+/// on straight, curved and all episodes with its interval, and SPL.
+/// table.md keeps every column.
+std::string terminal_summary(const BenchTable& table);
+
 void write_table_markdown(const BenchTable& table, const std::string& path);
 void write_table_csv(const BenchTable& table, const std::string& path);
 void write_table_json(const BenchTable& table, const std::string& path);

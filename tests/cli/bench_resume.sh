@@ -8,7 +8,12 @@ source "$(dirname "$0")/bench_common.sh"
 make_bench_set "$T" 3
 TOTAL=36  # 2 graphs x 6 categories x 3
 
-"$F" bench "$T/bench.yaml" --out "$T/full" --quiet > /dev/null
+"$F" bench "$T/bench.yaml" --out "$T/full" --quiet > "$T/full.out"
+# The terminal gets a compact table (a row per graph, fits 100 columns); table.md has every column.
+grep -qE '^oracle +100\.0 \[[0-9]+, 100\] +100\.0' "$T/full.out" && grep -qE '^explorer ' "$T/full.out" ||
+  { echo "no compact table row per graph:"; cat "$T/full.out"; exit 1; }
+awk 'length($0) > 100 { bad = 1 } END { exit bad }' "$T/full.out" || { echo "a line of bench's table is over 100 columns"; cat "$T/full.out"; exit 1; }
+grep -q "Straight easy Succ" "$T/full/table.md"
 [ "$(wc -l < "$T/full/results.jsonl")" -eq $TOTAL ] || { echo "uninterrupted run: expected $TOTAL lines"; exit 1; }
 
 "$F" bench "$T/bench.yaml" --out "$T/part" --threads 1 --pipelines 1 > "$T/part.log" 2>&1 & PID=$!
