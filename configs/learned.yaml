@@ -31,5 +31,13 @@ graphs:
   - {file: graphs/ablations/waynet_rgbd.yaml, name: waynet_rgbd}
   - {file: graphs/ablations/waynet_rgbd3.yaml, name: waynet_rgbd3}
   - {file: graphs/ablations/waynet_rgb.yaml, name: waynet_rgb}
+# The table's claims, each tested on the same episodes (exact McNemar, Holm
+# over all of them, and a bootstrap over houses): the learned agents against
+# their learning-free twin, and with the map against without.
+compare:
+  - [feudalnav, feudal_depth_twin]
+  - [stacked_feudalnav, feudal_depth_twin]
+  - [feudalnav, waynet_rgbd]
+  - [stacked_feudalnav, waynet_rgbd3]
 maps: {episodes: 4, videos: 0}
 intervals: {bootstrap: 2000, seed: 1}

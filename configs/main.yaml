@@ -17,5 +17,7 @@ graphs:
   - {file: graphs/baselines/feudal_depth_twin.yaml, name: feudal_depth_twin}
   - {file: graphs/baselines/random.yaml, name: random}
   - {file: graphs/baselines/oracle.yaml, name: oracle}
+compare:  # the learned agent against its learning-free twin, on the same episodes
+  - [feudalnav, feudal_depth_twin]
 maps: {episodes: 4, videos: 1}
 intervals: {bootstrap: 2000, seed: 1}

@@ -1,5 +1,6 @@
 #include "bench_config.hpp"
 
+#include "cli.hpp"  // UsageError
 #include "feudalnav/framework/graph.hpp"  // printable()
 
 #include <yaml-cpp/yaml.h>
@@ -176,7 +177,8 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
   BenchConfig cfg;
   cfg.file = path;
   cfg.name = std::filesystem::path(path).stem().string();
-  c.keys(root, "the benchmark config", {"name", "episodes", "seed", "threads", "pipelines", "out", "graphs", "maps", "intervals"});
+  c.keys(root, "the benchmark config",
+         {"name", "episodes", "seed", "threads", "pipelines", "out", "graphs", "maps", "intervals", "compare"});
   if (root["name"]) c.scalar(root["name"], "name", cfg.name);
   if (const YAML::Node e = root["episodes"]) {
     if (e.IsScalar()) {
@@ -225,6 +227,26 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
       if (iv["seed"]) c.number(iv["seed"], "intervals.seed", cfg.bootstrap_seed, 0, (1ll << 62));
     }
   }
+  if (const YAML::Node cmp = root["compare"]) {
+    if (!cmp.IsSequence()) {
+      c.error(cmp, "'compare' must be a list of [A, B] graph-name pairs", "compare: [[feudalnav, feudal_depth_twin]]");
+    } else {
+      for (const auto& pair : cmp) {
+        if (!pair.IsSequence() || pair.size() != 2 || !pair[0].IsScalar() || !pair[1].IsScalar()) {
+          c.error(pair, "a 'compare' entry must be a pair of graph names [A, B]", "e.g. [feudalnav, feudal_depth_twin]");
+          continue;
+        }
+        const std::string a = pair[0].as<std::string>(), b = pair[1].as<std::string>();
+        bool known_a = false, known_b = false;
+        for (const auto& g : cfg.graphs) known_a |= g.name == a, known_b |= g.name == b;
+        if (!known_a || !known_b)
+          c.error(pair, "'compare' names graph '" + printable(known_a ? b : a) + "', which 'graphs' does not have",
+                  "use the graphs' names (a graph's name is its file's stem unless given)");
+        else if (a == b) c.error(pair, "'compare' pairs graph '" + printable(a) + "' with itself");
+        else cfg.compare.emplace_back(a, b);
+      }
+    }
+  }
   if (!c.problems.empty()) throw GraphError(c.problems);
   if (per_category > 0) cfg.per_category = per_category;
   const std::string n = std::to_string(cfg.per_category);
@@ -232,6 +254,27 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
   cfg.episodes_make = substitute(substitute(cfg.episodes_make, "{n}", n), "{dir}", cfg.episodes_dir);
   cfg.out = substitute(cfg.out, "{n}", n);
   return cfg;
+}
+
+std::vector<std::pair<std::string, std::string>> parse_compare(const std::vector<std::string>& values,
+                                                               const std::vector<BenchGraph>& graphs) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::string names;
+  for (const auto& g : graphs) names += (names.empty() ? "" : ", ") + g.name;
+  for (const auto& v : values) {
+    const auto comma = v.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == v.size() || v.find(',', comma + 1) != std::string::npos)
+      throw UsageError("--compare " + printable(v) + ": give two graph names as A,B");
+    const std::string a = v.substr(0, comma), b = v.substr(comma + 1);
+    for (const auto& name : {a, b}) {
+      bool known = false;
+      for (const auto& g : graphs) known |= g.name == name;
+      if (!known) throw UsageError("--compare " + printable(v) + ": no graph named '" + printable(name) + "' (the graphs: " + names + ")");
+    }
+    if (a == b) throw UsageError("--compare " + printable(v) + ": a graph compared with itself");
+    out.emplace_back(a, b);
+  }
+  return out;
 }
 
 }  // namespace fn::tools

@@ -51,10 +51,18 @@ struct BenchConfig {
   int video_width = 320, video_height = 240;
   int bootstrap_resamples = 2000;
   std::uint64_t bootstrap_seed = 1;
+  /// Pairs of graph names [A, B] whose paired comparison the table reports
+  /// (the claims "A beats B"); not part of the results' identity.
+  std::vector<std::pair<std::string, std::string>> compare;
 };
 
 /// Loads and checks a config; throws GraphError naming every problem found.
 /// `per_category` > 0 replaces the file's value before {n} is substituted.
 BenchConfig load_bench_config(const std::string& path, int per_category = 0);
+
+/// `--compare A,B` values as pairs of graph names; throws UsageError naming a
+/// malformed value or a name `graphs` does not have.
+std::vector<std::pair<std::string, std::string>> parse_compare(const std::vector<std::string>& values,
+                                                               const std::vector<BenchGraph>& graphs);
 
 }  // namespace fn::tools

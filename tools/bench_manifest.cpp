@@ -70,6 +70,7 @@ BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSp
       }
   id["files"] = nlohmann::ordered_json::object();
   for (const auto& [path, hash] : files) id["files"][path] = hash;
+  m.compare = config.compare;
   return m;
 }
 
@@ -83,6 +84,9 @@ bool read_manifest(const std::string& dir, BenchManifest& out) {
     out.shard.index = j.at("shard").at("index");
     out.shard.count = j.at("shard").at("count");
     out.shard.source = path;
+    out.compare.clear();
+    if (j.contains("report") && j["report"].contains("compare"))
+      for (const auto& pair : j["report"]["compare"]) out.compare.emplace_back(pair.at(0), pair.at(1));
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a bench manifest (" + e.what() + ")");
   }
@@ -93,6 +97,8 @@ void write_manifest(const std::string& dir, const BenchManifest& m) {
   nlohmann::ordered_json j;
   j["identity"] = m.identity;
   j["shard"] = {{"index", m.shard.index}, {"count", m.shard.count}};
+  j["report"]["compare"] = nlohmann::ordered_json::array();
+  for (const auto& [a, b] : m.compare) j["report"]["compare"].push_back({a, b});
   const std::string path = dir + "/bench.json", tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);

@@ -17,6 +17,9 @@ namespace fn::tools {
 struct BenchManifest {
   nlohmann::ordered_json identity;  ///< everything the results depend on
   Shard shard;
+  /// What the table reports that the results do not depend on: the pairs of
+  /// graphs it compares ([A, B] names), from the config's `compare`.
+  std::vector<std::pair<std::string, std::string>> compare;
 
   std::string name() const { return identity.at("name"); }
   int per_category() const { return identity.at("per_category"); }

@@ -1,11 +1,13 @@
 #include "bench_merge.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <stdexcept>
 
 #include "cli.hpp"
+#include "bench_episodes.hpp"
 #include "bench_manifest.hpp"
 #include "bench_report.hpp"
 #include "bench_results.hpp"
@@ -13,7 +15,28 @@
 namespace fn::tools {
 namespace fs = std::filesystem;
 
-int merge_shards(const std::vector<std::string>& dirs, const std::string& out_arg) {
+namespace {
+/// Each episode's house, when the benchmark's episode set is on disk and is the
+/// one the shards ran (same digest); else empty (no bootstrap over houses).
+std::vector<std::string> episode_houses(const BenchManifest& m) {
+  const std::string dir = m.identity.value("episodes", std::string());
+  if (dir.empty() || !has_episode_files(dir)) {
+    std::cerr << "bench: the episode set " << dir << " is not here: the table has no bootstrap over houses\n";
+    return {};
+  }
+  Resources resources;
+  const auto episodes = load_episode_set(resources, dir, m.per_category());
+  if (episode_set_digest(*episodes, m.per_category()) != m.identity.value("episodes_digest", std::string())) {
+    std::cerr << "bench: " << dir << " is another episode set than the shards ran: no bootstrap over houses\n";
+    return {};
+  }
+  std::vector<std::string> out;
+  for (const auto& e : *episodes) out.push_back(e.scene_id);
+  return out;
+}
+}  // namespace
+
+int merge_shards(const std::vector<std::string>& dirs, const std::string& out_arg, const std::vector<std::string>& compare) {
   std::vector<BenchManifest> manifests(dirs.size());
   for (std::size_t i = 0; i < dirs.size(); ++i)
     if (!read_manifest(dirs[i], manifests[i]))
@@ -81,13 +104,17 @@ int merge_shards(const std::vector<std::string>& dirs, const std::string& out_ar
   }
   BenchManifest merged = first;
   merged.shard = Shard{0, 1, "merge"};
+  std::vector<BenchGraph> named;
+  for (const auto& [name, file] : first.graphs()) named.push_back(BenchGraph{}), named.back().name = name;
+  for (const auto& pair : parse_compare(compare, named))
+    if (std::find(merged.compare.begin(), merged.compare.end(), pair) == merged.compare.end()) merged.compare.push_back(pair);
   write_manifest(out, merged);
   for (const auto& d : dirs)
     for (const char* sub : {"maps", "videos", "trajectories"})
       if (fs::is_directory(fs::path(d) / sub))
         fs::copy(fs::path(d) / sub, fs::path(out) / sub,
                  fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-  const ReportSummary s = write_report(merged, all, out);
+  const ReportSummary s = write_report(merged, all, episode_houses(first), out);
   std::cerr << "bench: merged " << counted(std::size_t(count), "shard") << ": " << counted(std::size_t(s.scored), "episode") << " scored, " << s.failed
             << " failed; table in " << out << "/table.{md,csv,json}\n";
   if (!s.chart_problem.empty()) std::cerr << "bench: no chart: " << s.chart_problem << "\n";

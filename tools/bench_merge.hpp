@@ -11,6 +11,6 @@ namespace fn::tools {
 /// then writes OUT (default: the shards' common parent directory):
 /// results.jsonl, bench.json, the table and chart, and the shards' maps and
 /// videos. Returns the exit code (1 when episodes failed).
-int merge_shards(const std::vector<std::string>& dirs, const std::string& out);
+int merge_shards(const std::vector<std::string>& dirs, const std::string& out, const std::vector<std::string>& compare = {});
 
 }  // namespace fn::tools

@@ -9,7 +9,8 @@
 
 namespace fn::tools {
 
-ReportSummary write_report(const BenchManifest& manifest, const std::vector<BenchRecord>& records, const std::string& out_dir) {
+ReportSummary write_report(const BenchManifest& manifest, const std::vector<BenchRecord>& records,
+                           const std::vector<std::string>& house_of, const std::string& out_dir) {
   BenchTable table;
   table.name = manifest.name();
   table.per_category = manifest.per_category();
@@ -20,6 +21,10 @@ ReportSummary write_report(const BenchManifest& manifest, const std::vector<Benc
   table.bootstrap_resamples = manifest.bootstrap_resamples();
   table.bootstrap_seed = manifest.bootstrap_seed();
   fill_table(table, manifest.graphs(), records);
+  std::vector<std::string> names;
+  for (const auto& [name, file] : manifest.graphs()) names.push_back(name);
+  table.statistics = table_statistics(names, records, house_of, manifest.compare, table.bootstrap_resamples,
+                                      table.bootstrap_seed);
   write_table_markdown(table, out_dir + "/table.md");
   write_table_csv(table, out_dir + "/table.csv");
   write_table_json(table, out_dir + "/table.json");

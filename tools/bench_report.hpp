@@ -17,6 +17,9 @@ struct ReportSummary {
 };
 
 /// `records`: the latest record of each (graph, episode) to score.
-ReportSummary write_report(const BenchManifest& manifest, const std::vector<BenchRecord>& records, const std::string& out_dir);
+/// `house_of[e]`: episode e's house (scene), for the bootstrap over houses;
+/// empty when the episode set is not at hand.
+ReportSummary write_report(const BenchManifest& manifest, const std::vector<BenchRecord>& records,
+                           const std::vector<std::string>& house_of, const std::string& out_dir);
 
 }  // namespace fn::tools

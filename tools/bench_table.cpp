@@ -114,6 +114,7 @@ void fill_table(BenchTable& table, const std::vector<std::pair<std::string, std:
   }
 }
 
+
 void write_table_markdown(const BenchTable& table, const std::string& path) {
   auto out = open_out(path);
   out << "# " << table.name << ": " << table.per_category << " episodes per category, seed " << table.seed
@@ -136,6 +137,47 @@ void write_table_markdown(const BenchTable& table, const std::string& path) {
     any_failed = any_failed || all.failed > 0;
   }
   if (any_failed) out << "\n**Some episodes failed** and are not scored; see the `error` of their lines in results.jsonl.\n";
+  out << statistics_markdown(table);
+}
+
+std::string comparison_verdict(const PairedComparison& c, bool houses) {
+  const bool significant = c.p_holm < 0.05;
+  const bool house_excludes_zero = houses && (c.difference.lo > 0 || c.difference.hi < 0);
+  if (!significant && !house_excludes_zero) return "no difference shown";
+  const std::string better = c.difference.value > 0 ? c.a + " better" : c.b + " better";
+  if (significant && (house_excludes_zero || !houses)) return better;
+  return better + (significant ? " by McNemar (Holm), not by the house bootstrap" : " by the house bootstrap only");
+}
+
+std::string statistics_markdown(const BenchTable& table) {
+  const TableStatistics& st = table.statistics;
+  std::ostringstream out;
+  auto iv = [](const Interval& i) { return fmt(i.value) + " (" + fmt(i.lo) + "–" + fmt(i.hi) + ")"; };
+  if (st.houses > 0) {
+    out << "\n## Success with a bootstrap over houses\n\nEpisodes cluster in " << st.houses
+        << " houses: the intervals below draw houses with replacement, each with all its episodes (cluster bootstrap, "
+        << table.bootstrap_resamples << " resamples, seed " << table.bootstrap_seed << ").\n\n"
+        << "| Graph | Straight Succ | Curved Succ | All Succ |\n|---|---|---|---|\n";
+    for (const auto& h : st.by_house) out << "| " << h.graph << " | " << iv(h.straight) << " | " << iv(h.curved) << " | " << iv(h.all) << " |\n";
+  } else {
+    out << "\nThe episodes' houses are not known here (the episode set is not on disk), so there is no bootstrap over houses.\n";
+  }
+  if (st.comparisons.empty()) return out.str();
+  out << "\n## Paired comparisons\n\nOn the episodes both graphs scored: the difference in success (points), the "
+         "episodes only one solved, the exact McNemar p (two-sided) and that p with Holm's correction over all "
+      << st.comparisons.size() << " comparisons of this table"
+      << (st.houses ? ", and the difference's 95 % interval by the bootstrap over houses" : "") << ".\n\n"
+      << "| A vs B | Episodes | Difference" << (st.houses ? " (house bootstrap)" : "")
+      << " | Only A / only B | McNemar p | Holm p | Verdict |\n|---|---|---|---|---|---|---|\n";
+  char p[64], d[64];
+  for (const auto& c : st.comparisons) {
+    std::snprintf(p, sizeof p, "%.3g | %.3g", c.p, c.p_holm);
+    if (st.houses) std::snprintf(d, sizeof d, "%+.1f [%+.1f, %+.1f]", c.difference.value, c.difference.lo, c.difference.hi);
+    else std::snprintf(d, sizeof d, "%+.1f", c.difference.value);
+    out << "| " << c.a << " vs " << c.b << ", " << c.scope << " | " << c.episodes << " | " << d << " | " << c.a_only << " / " << c.b_only << " | " << p
+        << " | " << comparison_verdict(c, st.houses > 0) << " |\n";
+  }
+  return out.str();
 }
 
 std::string terminal_summary(const BenchTable& table) {
@@ -176,6 +218,20 @@ std::string terminal_summary(const BenchTable& table) {
     any_failed = any_failed || c[all].failed > 0;
   }
   if (any_failed) out << "some episodes failed and are not scored: see the `error` of their lines in results.jsonl\n";
+  const TableStatistics& st = table.statistics;
+  if (!st.comparisons.empty())
+    out << "paired (exact McNemar, Holm over " << st.comparisons.size() << (st.houses ? "; house bootstrap" : "") << "):\n";
+  for (const auto& c : st.comparisons) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %s vs %s, %s: %+.1f", c.a.c_str(), c.b.c_str(), c.scope.c_str(), c.difference.value);
+    out << line;
+    if (st.houses) {
+      std::snprintf(line, sizeof line, " [%+.1f, %+.1f]", c.difference.lo, c.difference.hi);
+      out << line;
+    }
+    std::snprintf(line, sizeof line, ", Holm p %.3g: ", c.p_holm);
+    out << line << comparison_verdict(c, st.houses > 0) << "\n";
+  }
   return out.str();
 }
 
@@ -218,6 +274,21 @@ void write_table_json(const BenchTable& table, const std::string& path) {
     }
     j["graphs"].push_back(g);
   }
+  const TableStatistics& st = table.statistics;
+  j["houses"] = st.houses;
+  j["house_bootstrap"] = nlohmann::ordered_json::array();
+  for (const auto& h : st.by_house)
+    j["house_bootstrap"].push_back({{"graph", h.graph},
+                                    {"straight", {h.straight.value, h.straight.lo, h.straight.hi}},
+                                    {"curved", {h.curved.value, h.curved.lo, h.curved.hi}},
+                                    {"all", {h.all.value, h.all.lo, h.all.hi}}});
+  j["comparisons"] = nlohmann::ordered_json::array();
+  for (const auto& c : st.comparisons)
+    j["comparisons"].push_back({{"a", c.a}, {"b", c.b}, {"scope", c.scope}, {"episodes", c.episodes},
+                                {"a_only", c.a_only}, {"b_only", c.b_only}, {"difference", c.difference.value},
+                                {"difference_house_ci", st.houses ? nlohmann::ordered_json{c.difference.lo, c.difference.hi}
+                                                                  : nlohmann::ordered_json()},
+                                {"mcnemar_p", c.p}, {"holm_p", c.p_holm}});
   open_out(path) << j.dump(2) << "\n";
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_results.hpp"
+#include "bench_stats.hpp"
 
 namespace fn::tools {
 
@@ -21,10 +22,6 @@ struct TableColumn {
 };
 /// The nine columns in order.
 const std::array<TableColumn, 9>& table_columns();
-
-struct Interval {
-  double value = 0, lo = 0, hi = 0;  ///< in %
-};
 
 struct TableCell {
   int episodes = 0;  ///< scored (status ok)
@@ -47,6 +44,8 @@ struct BenchTable {
   int bootstrap_resamples = 2000;
   std::uint64_t bootstrap_seed = 1;
   std::vector<TableRow> rows;
+  /// The house bootstrap and the paired comparisons (bench_stats.hpp).
+  TableStatistics statistics;
 };
 
 /// Wilson score interval (95 %) of `successes` out of `n`, in %.
@@ -64,6 +63,13 @@ void fill_table(BenchTable& table, const std::vector<std::pair<std::string, std:
 /// on straight, curved and all episodes with its interval, and SPL.
 /// table.md keeps every column.
 std::string terminal_summary(const BenchTable& table);
+
+/// What a comparison shows: "A better" when the Holm-adjusted McNemar p is
+/// below 0.05 and (with houses) the house bootstrap's interval excludes 0,
+/// says which test alone holds otherwise, or "no difference shown".
+std::string comparison_verdict(const PairedComparison& c, bool houses);
+/// table.md's sections on the house bootstrap and the paired comparisons.
+std::string statistics_markdown(const BenchTable& table);
 
 void write_table_markdown(const BenchTable& table, const std::string& path);
 void write_table_csv(const BenchTable& table, const std::string& path);

@@ -36,6 +36,7 @@ const char* const kTrajectoryActor = "bench_trajectory";
 struct BenchOptions {
   std::string config, out, shard;
   std::vector<std::string> merge;
+  std::vector<std::string> compare;  ///< "A,B": pairs the table compares (added to the config's)
   int shard_count = 0, threads = -1, pipelines = -1, per_category = 0, maps = -1, videos = -1;
   bool quiet = false;
   bool record = false;  ///< each graph's run to OUT/recordings/GRAPH[-N].mcap
@@ -174,6 +175,7 @@ int run_benchmark(const BenchOptions& o) {
 
   fs::create_directories(out);
   OutputLock lock(out);
+  for (const auto& pair : parse_compare(o.compare, cfg.graphs)) cfg.compare.push_back(pair);
   const BenchManifest manifest = make_manifest(cfg, graphs, shard, episode_set_digest(*episodes, cfg.per_category));
   BenchManifest before;
   if (read_manifest(out, before)) {
@@ -334,7 +336,9 @@ int run_benchmark(const BenchOptions& o) {
   std::vector<BenchRecord> mine;
   for (const auto& [key, r] : latest)
     if (shard.owns(key.second) && key.second < std::uint64_t(total)) mine.push_back(r);
-  const ReportSummary s = write_report(manifest, mine, out);
+  std::vector<std::string> house_of;
+  for (const auto& ep : *episodes) house_of.push_back(ep.scene_id);
+  const ReportSummary s = write_report(manifest, mine, house_of, out);
   std::cerr << "bench: " << counted(std::size_t(s.scored), "episode") << " scored, " << s.failed << " failed; table in " << out
             << "/table.{md,csv,json}" << (s.chart_problem.empty() ? ", chart " + out + "/chart.png" : std::string())
             << "\n";
@@ -373,11 +377,15 @@ int run_bench(const std::vector<std::string>& argv) {
   app->add_flag("--record", o.record,
                 "record every channel of each graph's run as MCAP, to OUT/recordings/GRAPH.mcap (GRAPH-2.mcap ... "
                 "when resumed)");
+  app->add_option("--compare", o.compare,
+                  "A,B: also report graph A against graph B on the same episodes (exact McNemar, Holm, house "
+                  "bootstrap); repeatable; added to the config's compare")
+      ->type_name("A,B");
   cli::quiet(*app, o.quiet, "no progress bar or per-episode lines (failures are still reported)");
   return cli::run("bench", *app, argv, [&] {
     if (!o.merge.empty()) {
       if (!o.config.empty()) throw UsageError("--merge takes output directories, not a CONFIG");
-      return merge_shards(o.merge, o.out);
+      return merge_shards(o.merge, o.out, o.compare);
     }
     if (o.config.empty()) throw UsageError("missing CONFIG (see --help)");
     return run_benchmark(o);

@@ -33,6 +33,9 @@ expect_config_error values "values.yaml:2:10: error: 'threads' is -3, outside [0
 expect_config_error values "values.yaml:4:5: error: graph file 'missing.yaml' does not exist"
 expect_config_error values "values.yaml:5:5: error: graph entry has no 'file'"
 expect_config_error values "values.yaml:6:48: error: 'set' key 'width' is not ACTOR.PARAM"
+printf 'graphs: [graphs/baselines/oracle.yaml]\ncompare: [[oracle, twin], [oracle]]\n' > "$T/compare.yaml"
+expect_config_error compare "compare.yaml:2:11: error: 'compare' names graph 'twin', which 'graphs' does not have"
+expect_config_error compare "compare.yaml:2:27: error: a 'compare' entry must be a pair of graph names [A, B]"
 long=$(printf 'n%.0s' $(seq 300))
 printf 'graphs:\n  - ""\n  - {file: graphs/baselines/oracle.yaml, name: %s}\n' "$long" > "$T/names.yaml"
 expect_config_error names "names.yaml:2:5: error: graph entry names an empty file"

@@ -11,6 +11,7 @@
 
 #include "bench_results.hpp"
 #include "bench_shard.hpp"
+#include "bench_stats.hpp"
 #include "bench_table.hpp"
 #include "cli.hpp"
 
@@ -133,6 +134,91 @@ TEST_F(ResultsFile, ABrokenMiddleLineIsAnErrorNamingIt) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path_ + ":1: not a bench result"), std::string::npos) << e.what();
   }
+}
+
+// Exact McNemar: two-sided binomial tail on the discordant pairs.
+TEST(BenchStats, McNemarExactMatchesTheBinomialTail) {
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(0, 5), 2.0 / 32);        // 2 * P(X <= 0), X ~ B(5, 1/2)
+  EXPECT_NEAR(mcnemar_exact_p(9, 1), 2.0 * 11 / 1024, 1e-12);  // 2 * P(X <= 1), X ~ B(10, 1/2)
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(3, 3), 1.0);
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(0, 0), 1.0);
+  EXPECT_LT(mcnemar_exact_p(115, 60), 0.001);  // the learned table's Stacked FeudalNav vs the twin
+}
+
+TEST(BenchStats, HolmMultipliesByTheHypothesesLeftAndStaysMonotone) {
+  const std::vector<double> adjusted = holm_adjusted({0.01, 0.04, 0.03});
+  ASSERT_EQ(adjusted.size(), 3u);
+  EXPECT_DOUBLE_EQ(adjusted[0], 0.03);  // smallest x 3
+  EXPECT_DOUBLE_EQ(adjusted[2], 0.06);  // next x 2
+  EXPECT_DOUBLE_EQ(adjusted[1], 0.06);  // 0.04 x 1, raised to stay monotone
+  EXPECT_DOUBLE_EQ(holm_adjusted({0.5, 0.9})[1], 1.0);
+}
+
+// Episodes that cluster (each house all-or-nothing) give a much wider interval
+// than the same successes spread evenly over the houses; the same seed gives the same interval.
+TEST(BenchStats, TheHouseBootstrapWidensWithClustering) {
+  std::vector<double> clustered, even;
+  std::vector<int> house;
+  for (int h = 0; h < 14; ++h)
+    for (int e = 0; e < 40; ++e) {
+      house.push_back(h);
+      clustered.push_back(h % 2 ? 1.0 : 0.0);
+      even.push_back(e % 2 ? 1.0 : 0.0);
+    }
+  const Interval c = cluster_bootstrap(clustered, house, 2000, 1), v = cluster_bootstrap(even, house, 2000, 1);
+  EXPECT_DOUBLE_EQ(c.value, 50.0);
+  EXPECT_DOUBLE_EQ(v.value, 50.0);
+  EXPECT_DOUBLE_EQ(v.lo, 50.0);  // every house at 50 %: nothing to resample
+  EXPECT_DOUBLE_EQ(v.hi, 50.0);
+  EXPECT_LT(c.lo, 30.0);
+  EXPECT_GT(c.hi, 70.0);
+  const Interval again = cluster_bootstrap(clustered, house, 2000, 1);
+  EXPECT_EQ(again.lo, c.lo);
+  EXPECT_EQ(again.hi, c.hi);
+  const Interval d = cluster_bootstrap_difference(clustered, even, house, 2000, 1);
+  EXPECT_DOUBLE_EQ(d.value, 0.0);
+  EXPECT_LT(d.lo, -20.0);
+  EXPECT_GT(d.hi, 20.0);
+}
+
+// A table's comparisons: paired on the episodes both graphs scored (a failed
+// episode leaves the pair), with the discordant counts and Holm over all of them.
+TEST(BenchStats, ComparisonsPairEpisodesAndCorrectForEveryTest) {
+  std::vector<BenchRecord> records;
+  std::vector<std::string> houses;
+  for (std::uint64_t e = 0; e < 60; ++e) {
+    houses.push_back("house" + std::to_string(e % 6));
+    const std::string category = e % 2 ? "curved_easy" : "straight_easy";
+    for (const char* g : {"a", "b"}) {
+      BenchRecord r;
+      r.graph = g, r.episode = e, r.category = category;
+      const bool a = std::string(g) == "a";
+      r.numbers["success"] = a ? (e % 3 != 0) : (e % 3 == 2);  // a solves 40, b 20, b's all within a's
+      r.numbers["spl"] = 0;
+      if (!a && e == 59) r.status = "failed";
+      records.push_back(r);
+    }
+  }
+  const TableStatistics st = table_statistics({"a", "b"}, records, houses, {{"a", "b"}}, 500, 1);
+  EXPECT_EQ(st.houses, 6);
+  ASSERT_EQ(st.comparisons.size(), 3u);
+  const PairedComparison& all = st.comparisons[2];
+  EXPECT_EQ(all.scope, "all");
+  EXPECT_EQ(all.episodes, 59);
+  EXPECT_EQ(all.b_only, 0);
+  EXPECT_EQ(all.a_only, 20);
+  EXPECT_DOUBLE_EQ(all.p, mcnemar_exact_p(20, 0));
+  EXPECT_LE(all.p, all.p_holm);
+  // a's 20 extra successes all lie in 2 of the 6 houses: McNemar holds, the house bootstrap does not.
+  EXPECT_EQ(comparison_verdict(all, true), "a better by McNemar (Holm), not by the house bootstrap");
+  EXPECT_EQ(comparison_verdict(all, false), "a better");
+  EXPECT_EQ(st.comparisons[0].scope, "straight");
+  EXPECT_EQ(st.comparisons[0].episodes + st.comparisons[1].episodes, 59);
+  // Without the houses: no house bootstrap, the same tests.
+  const TableStatistics none = table_statistics({"a", "b"}, records, {}, {{"a", "b"}}, 500, 1);
+  EXPECT_EQ(none.houses, 0);
+  EXPECT_TRUE(none.by_house.empty());
+  EXPECT_DOUBLE_EQ(none.comparisons[2].p_holm, all.p_holm);
 }
 
 TEST(BenchShard, FromFlagSlurmAndKubernetes) {
