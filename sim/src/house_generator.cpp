@@ -8,6 +8,7 @@
 
 #include "feudalnav/sim/mesh_builder.hpp"
 #include "house_builder.hpp"
+#include "house_style.hpp"
 
 namespace fn::sim {
 
@@ -180,13 +181,18 @@ struct SplitDef {
   const char* name;
   int size;
   std::uint64_t base;
+  bool plain;  ///< the plain appearance (house_style.hpp)
 };
-const SplitDef kSplits[] = {{"train", 200, 1000000}, {"val", 20, 2000000}, {"test", 14, 3000000}};
+// test-plain: the test houses (same seeds, same geometry, same episodes) in the plain appearance.
+const SplitDef kSplits[] = {{"train", 200, 1000000, false},
+                            {"val", 20, 2000000, false},
+                            {"test", 14, 3000000, false},
+                            {"test-plain", 14, 3000000, true}};
 
 const SplitDef& split_def(const std::string& name) {
   for (const auto& s : kSplits)
     if (name == s.name) return s;
-  throw std::invalid_argument("unknown split '" + name + "' (expected train, val or test)");
+  throw std::invalid_argument("unknown split '" + name + "' (expected train, val, test or test-plain)");
 }
 
 }  // namespace
@@ -205,15 +211,18 @@ Scene generate_house(std::uint64_t seed, const HouseConfig& cfg) {
   }
   for (std::size_t r = 0; r < L.rooms.size(); ++r)
     if (cfg.furniture || cfg.decorations) detail::furnish_room(b, rng, L, static_cast<int>(r), cfg, seed);
+  if (cfg.plain) detail::make_plain(b.scene, seed);
   return std::move(b.scene);
 }
 
 const std::vector<std::string>& split_names() {
-  static const std::vector<std::string> names = {"train", "val", "test"};
+  static const std::vector<std::string> names = {"train", "val", "test", "test-plain"};
   return names;
 }
 
 int split_size(const std::string& split) { return split_def(split).size; }
+
+bool split_is_plain(const std::string& split) { return split_def(split).plain; }
 
 std::uint64_t split_seed(const std::string& split, int index) {
   const SplitDef& s = split_def(split);

@@ -47,7 +47,9 @@ std::shared_ptr<const Scene> generated(const std::string& spec) {
   } catch (const std::exception& e) {
     throw std::runtime_error("scene spec '" + spec + "': " + e.what());
   }
-  auto scene = std::make_shared<Scene>(generate_house(seed));
+  HouseConfig config;
+  config.plain = split != "seed" && split_is_plain(split);
+  auto scene = std::make_shared<Scene>(generate_house(seed, config));
   scene->name = split == "seed" ? "seed_" + num : split + "_" + num;
   std::lock_guard<std::mutex> lock(mu);
   return cache.emplace(spec, std::move(scene)).first->second;

@@ -5,6 +5,7 @@
 
 #include "feudalnav/sim/house_generator.hpp"
 #include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_query.hpp"
 
 using namespace fn::sim;
@@ -76,7 +77,7 @@ TEST(HouseGenerator, SplitsAreDisjointAndSized) {
   std::set<std::uint64_t> seeds;
   std::size_t total = 0;
   for (const auto& name : split_names())
-    for (int i = 0; i < split_size(name); ++i) {
+    for (int i = 0; i < split_size(name) && !split_is_plain(name); ++i) {  // test-plain is the test houses restyled
       seeds.insert(split_seed(name, i));
       ++total;
     }
@@ -85,6 +86,46 @@ TEST(HouseGenerator, SplitsAreDisjointAndSized) {
   EXPECT_THROW(split_size("bogus"), std::invalid_argument);
   EXPECT_EQ(split_scene_specs("test").size(), 14u);
   EXPECT_EQ(split_scene_specs("test")[3], "gen:test/3");
+}
+
+// The plain appearance keeps every triangle (the same grid, the same episodes)
+// and takes every texture and pattern away: the rendered view loses most of
+// its edges, which is what a keypoint matcher feeds on.
+TEST(HouseGenerator, ThePlainAppearanceKeepsTheGeometryAndLosesTheTexture) {
+  EXPECT_EQ(split_size("test-plain"), split_size("test"));
+  EXPECT_EQ(split_seed("test-plain", 5), split_seed("test", 5));
+  EXPECT_TRUE(split_is_plain("test-plain"));
+  EXPECT_FALSE(split_is_plain("test"));
+  HouseConfig plain;
+  plain.plain = true;
+  const Scene a = generate_house(split_seed("test", 3)), b = generate_house(split_seed("test", 3), plain);
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  for (std::size_t i = 0; i < a.meshes.size(); ++i) EXPECT_EQ(a.meshes[i].positions, b.meshes[i].positions);
+  EXPECT_FALSE(a.textures.empty());
+  EXPECT_TRUE(b.textures.empty());
+  for (const Material& m : b.materials) {
+    EXPECT_EQ(m.pattern, Material::Pattern::Solid) << m.name;
+    EXPECT_EQ(m.texture, -1) << m.name;
+  }
+  auto edges = [](const Scene& s) {  // mean |horizontal step| of the rendered grey image
+    Renderer r(std::make_shared<RayScene>(std::make_shared<Scene>(s)));
+    Eigen::Vector3f lo, hi;
+    s.bounds(lo, hi);
+    const Eigen::Vector2f mid = 0.5f * (s.rooms[0].min_xz + s.rooms[0].max_xz);
+    double sum = 0;
+    long n = 0;
+    for (float yaw : {0.0f, 1.6f, 3.2f, 4.8f}) {
+      const RgbdFrame f = r.render(Pose{{mid.x(), 1.25f, mid.y()}, yaw});
+      for (int y = 0; y < f.height; ++y)
+        for (int x = 1; x < f.width; ++x) {
+          const std::size_t i = (std::size_t(y) * std::size_t(f.width) + std::size_t(x)) * 3;
+          for (int c = 0; c < 3; ++c) sum += std::abs(int(f.rgb[i + std::size_t(c)]) - int(f.rgb[i - 3 + std::size_t(c)]));
+          ++n;
+        }
+    }
+    return sum / double(n);
+  };
+  EXPECT_LT(edges(b), 0.5 * edges(a));
 }
 
 TEST(HouseGenerator, FurnitureBlocksRaysAndHouseHasFreeSpots) {
