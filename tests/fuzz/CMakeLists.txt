@@ -22,6 +22,12 @@ target_link_libraries(fuzz_map PRIVATE feudalnav_sim)
 feudalnav_fuzz_target(fuzz_mesh)
 target_link_libraries(fuzz_mesh PRIVATE feudalnav_sim)
 
+# The weight-file layout alone (no libtorch): what every model file passes first.
+find_package(nlohmann_json REQUIRED)
+feudalnav_fuzz_target(fuzz_weights ${PROJECT_SOURCE_DIR}/actors/nets/src/weight_format.cpp)
+target_include_directories(fuzz_weights PRIVATE ${PROJECT_SOURCE_DIR}/actors/nets/src)
+target_link_libraries(fuzz_weights PRIVATE nlohmann_json::nlohmann_json)
+
 # The navigation message types (actors/idl/nav.idl) without the actors and libtorch.
 get_target_property(FUZZ_NAV_IDL_SOURCES feudalnav_nav_idl INTERFACE_SOURCES)
 feudalnav_embed_text(FUZZ_NAV_IDL_TEXT feudalnav_nav_idl_text ${PROJECT_SOURCE_DIR}/actors/idl/nav.idl)

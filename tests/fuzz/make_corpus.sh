@@ -6,13 +6,18 @@
 #   mesh      the test meshes, a generated house's GLB, small OBJ/MTL files
 #   sample    one CDR sample per message type and size, from recorded runs
 #   replay    those recordings
+#   weights   small model files made by init-model, and one cut short
 # Usage: tests/fuzz/make_corpus.sh FEUDALNAV FUZZ_BUILD_DIR OUT_DIR  (from the repository root)
 set -euo pipefail
 FN=$1; FB=$2; OUT=$3
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-rm -rf "$OUT"; mkdir -p "$OUT"/{graph,episodes,map,mesh,sample,replay}
+rm -rf "$OUT"; mkdir -p "$OUT"/{graph,episodes,map,mesh,sample,replay,weights}
 
 cp graphs/*.yaml graphs/*/*.yaml "$OUT/graph/"
+
+"$FN" init-model --variant rgb --width 1 --input-width 16 --input-height 16 --out "$OUT/weights/rgb.pt" > /dev/null
+"$FN" init-model --kind encoder --variant rgb --width 1 --input-width 16 --input-height 16 --outputs 4 --out "$OUT/weights/enc.pt" > /dev/null
+head -c 2000 "$OUT/weights/rgb.pt" > "$OUT/weights/short.pt"
 
 "$FN" gen-episodes --scene gen:test/0 --per-category 1 --out "$T/eps" > /dev/null
 for f in "$T"/eps/*.json.gz; do

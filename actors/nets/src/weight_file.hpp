@@ -1,16 +1,6 @@
-// FeudalNav's weight files: named tensors and a JSON header, in a layout this
-// project reads itself. A model file carries no code: nothing in it is
-// parsed by libtorch (whose TorchScript parser a 10 kB file can crash), and
-// every size is checked against the file before anything is allocated.
-//
-// Layout (little-endian):
-//   bytes 0-7    magic "FNWEIGHT"
-//   bytes 8-11   format version (1)
-//   bytes 12-15  header length H (at most kMaxHeaderBytes)
-//   H bytes      JSON: {"meta": {...}, "tensors": [{"name", "dtype": "f32"|"i64",
-//                "shape": [...], "offset", "bytes"}, ...]}
-//   the rest     tensor data; each tensor's offset counts from here
-//
+// FeudalNav's weight files as libtorch tensors: named tensors and a JSON
+// header (the layout and its checks: weight_format.hpp), for models and
+// training checkpoints.
 // Private to nets/src: libtorch headers stay out of the rest of the project.
 #pragma once
 
@@ -23,12 +13,9 @@
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
-namespace fn::nets {
+#include "weight_format.hpp"
 
-/// The largest weight file read (the paper's full ResNet-18 WayNet is about 45 MB).
-constexpr std::size_t kMaxWeightFileBytes = std::size_t(512) << 20;
-/// The largest JSON header (a ResNet-18 names about 120 tensors in 20 kB).
-constexpr std::size_t kMaxHeaderBytes = std::size_t(1) << 20;
+namespace fn::nets {
 
 /// A weight file's contents: its header's "meta" object and its tensors by name.
 struct WeightFile {
@@ -48,9 +35,6 @@ void write_weight_file(const std::string& path, const nlohmann::json& meta, cons
 /// that is not the JSON above, a tensor whose bytes do not match its shape
 /// or reach past the end of the file, a name given twice.
 WeightFile read_weight_file(const std::string& path);
-
-/// True when `bytes` begin with the weight file's magic.
-bool is_weight_file(const std::string& bytes);
 
 /// A module's parameters and buffers, each name prefixed with `prefix`.
 NamedTensors module_state(const torch::nn::Module& module, const std::string& prefix = "");
