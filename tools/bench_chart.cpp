@@ -31,7 +31,7 @@ void panel(std::ofstream& out, const std::string& block, const std::string& ylab
   for (std::size_t g = 0; g < table.rows.size(); ++g) {
     const std::size_t col = 2 + 3 * g;
     out << (g ? ", \\\n     " : "") << "$" << block << " using " << col << ":" << col + 1 << ":" << col + 2
-        << " title " << gnuplot_quoted(table.rows[g].graph);
+        << " title " << gnuplot_quoted(table.rows[g].graph + (table.rows[g].reads_ground_truth ? " (ground truth)" : ""));
   }
   out << "\n";
 }

@@ -71,6 +71,8 @@ BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSp
   id["files"] = nlohmann::ordered_json::object();
   for (const auto& [path, hash] : files) id["files"][path] = hash;
   m.compare = config.compare;
+  for (std::size_t i = 0; i < graphs.size() && i < config.graphs.size(); ++i)
+    if (!ground_truth_readers(graphs[i]).empty()) m.ground_truth_graphs.push_back(config.graphs[i].name);
   return m;
 }
 
@@ -85,8 +87,12 @@ bool read_manifest(const std::string& dir, BenchManifest& out) {
     out.shard.count = j.at("shard").at("count");
     out.shard.source = path;
     out.compare.clear();
-    if (j.contains("report") && j["report"].contains("compare"))
+    out.ground_truth_graphs.clear();
+    out.has_report = j.contains("report");
+    if (out.has_report && j["report"].contains("compare"))
       for (const auto& pair : j["report"]["compare"]) out.compare.emplace_back(pair.at(0), pair.at(1));
+    if (out.has_report && j["report"].contains("ground_truth"))
+      for (const auto& g : j["report"]["ground_truth"]) out.ground_truth_graphs.push_back(g);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a bench manifest (" + e.what() + ")");
   }
@@ -99,6 +105,7 @@ void write_manifest(const std::string& dir, const BenchManifest& m) {
   j["shard"] = {{"index", m.shard.index}, {"count", m.shard.count}};
   j["report"]["compare"] = nlohmann::ordered_json::array();
   for (const auto& [a, b] : m.compare) j["report"]["compare"].push_back({a, b});
+  j["report"]["ground_truth"] = m.ground_truth_graphs;
   const std::string path = dir + "/bench.json", tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);

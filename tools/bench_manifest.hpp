@@ -20,6 +20,11 @@ struct BenchManifest {
   /// What the table reports that the results do not depend on: the pairs of
   /// graphs it compares ([A, B] names), from the config's `compare`.
   std::vector<std::pair<std::string, std::string>> compare;
+  /// The graphs whose actors read ground truth (the oracle's): marked in the
+  /// tables and the chart. `has_report` is false for a bench.json written
+  /// before these were recorded.
+  std::vector<std::string> ground_truth_graphs;
+  bool has_report = true;
 
   std::string name() const { return identity.at("name"); }
   int per_category() const { return identity.at("per_category"); }

@@ -104,6 +104,14 @@ int merge_shards(const std::vector<std::string>& dirs, const std::string& out_ar
   }
   BenchManifest merged = first;
   merged.shard = Shard{0, 1, "merge"};
+  if (!first.has_report)  // written before the ground-truth marks: read them off the graph files
+    for (const auto& [name, file] : first.graphs()) {
+      try {
+        if (!ground_truth_readers(load_graph_file(file)).empty()) merged.ground_truth_graphs.push_back(name);
+      } catch (const std::exception& e) {
+        std::cerr << "bench: cannot tell whether graph " << name << " reads ground truth (" << e.what() << ")\n";
+      }
+    }
   std::vector<BenchGraph> named;
   for (const auto& [name, file] : first.graphs()) named.push_back(BenchGraph{}), named.back().name = name;
   for (const auto& pair : parse_compare(compare, named))

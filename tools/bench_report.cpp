@@ -1,5 +1,6 @@
 #include "bench_report.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -21,6 +22,9 @@ ReportSummary write_report(const BenchManifest& manifest, const std::vector<Benc
   table.bootstrap_resamples = manifest.bootstrap_resamples();
   table.bootstrap_seed = manifest.bootstrap_seed();
   fill_table(table, manifest.graphs(), records);
+  for (auto& row : table.rows)
+    row.reads_ground_truth = std::find(manifest.ground_truth_graphs.begin(), manifest.ground_truth_graphs.end(),
+                                       row.graph) != manifest.ground_truth_graphs.end();
   std::vector<std::string> names;
   for (const auto& [name, file] : manifest.graphs()) names.push_back(name);
   table.statistics = table_statistics(names, records, house_of, manifest.compare, table.bootstrap_resamples,

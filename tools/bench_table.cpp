@@ -125,9 +125,10 @@ void write_table_markdown(const BenchTable& table, const std::string& path) {
   out << " Episodes | Failed |\n|---|";
   for (std::size_t i = 0; i < table_columns().size(); ++i) out << "---|---|";
   out << "---|---|\n";
-  bool any_failed = false;
+  bool any_failed = false, any_truth = false;
   for (const auto& row : table.rows) {
-    out << "| " << row.graph << " |";
+    out << "| " << row.graph << (row.reads_ground_truth ? " †" : "") << " |";
+    any_truth = any_truth || row.reads_ground_truth;
     for (const auto& cell : row.cells) {
       if (cell.episodes == 0) out << " – | – |";
       else out << " " << fmt_interval(cell.success) << " | " << fmt_interval(cell.spl) << " |";
@@ -137,6 +138,7 @@ void write_table_markdown(const BenchTable& table, const std::string& path) {
     any_failed = any_failed || all.failed > 0;
   }
   if (any_failed) out << "\n**Some episodes failed** and are not scored; see the `error` of their lines in results.jsonl.\n";
+  if (any_truth) out << "\n† reads ground truth (an upper bound, not an agent).\n";
   out << statistics_markdown(table);
 }
 
@@ -188,7 +190,7 @@ std::string terminal_summary(const BenchTable& table) {
   };
   const std::size_t straight = column("straight"), curved = column("curved"), all = column("all");
   std::size_t name_width = 5;
-  for (const auto& row : table.rows) name_width = std::max(name_width, std::min<std::size_t>(row.graph.size(), 24));
+  for (const auto& row : table.rows) name_width = std::max(name_width, std::min<std::size_t>(row.graph.size(), 22) + 2);
   auto success = [](const TableCell& c) {
     if (c.episodes == 0) return std::string("–");
     char b[48];
@@ -207,7 +209,7 @@ std::string terminal_summary(const BenchTable& table) {
       << pad("all", 17) << "  SPL str / cur / all\n";
   bool any_failed = false;
   for (const auto& row : table.rows) {
-    std::string name = row.graph.size() > 24 ? row.graph.substr(0, 23) + "~" : row.graph;
+    std::string name = (row.graph.size() > 22 ? row.graph.substr(0, 21) + "~" : row.graph) + (row.reads_ground_truth ? " †" : "");
     char spl[64];
     const auto& c = row.cells;
     std::snprintf(spl, sizeof spl, "%5.1f %5.1f %5.1f", c[straight].spl.value, c[curved].spl.value, c[all].spl.value);
@@ -218,6 +220,11 @@ std::string terminal_summary(const BenchTable& table) {
     any_failed = any_failed || c[all].failed > 0;
   }
   if (any_failed) out << "some episodes failed and are not scored: see the `error` of their lines in results.jsonl\n";
+  for (const auto& row : table.rows)
+    if (row.reads_ground_truth) {
+      out << "† reads ground truth (an upper bound, not an agent)\n";
+      break;
+    }
   const TableStatistics& st = table.statistics;
   if (!st.comparisons.empty())
     out << "paired (exact McNemar, Holm over " << st.comparisons.size() << (st.houses ? "; house bootstrap" : "") << "):\n";
@@ -263,6 +270,7 @@ void write_table_json(const BenchTable& table, const std::string& path) {
     nlohmann::ordered_json g;
     g["name"] = row.graph;
     g["file"] = row.file;
+    g["reads_ground_truth"] = row.reads_ground_truth;
     for (std::size_t c = 0; c < row.cells.size(); ++c) {
       const TableCell& cell = row.cells[c];
       g["columns"][table_columns()[c].key] = {{"episodes", cell.episodes},

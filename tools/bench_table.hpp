@@ -31,6 +31,7 @@ struct TableCell {
 
 struct TableRow {
   std::string graph, file;
+  bool reads_ground_truth = false;  ///< an upper bound (the oracle), not an agent: marked with a dagger
   std::array<TableCell, 9> cells;
 };
 

@@ -43,7 +43,56 @@ std::vector<std::string> names_of(const std::vector<P*>& ports) {
   return out;
 }
 
+/// How an actor comes to read ground truth: the channel it reads, the
+/// privileged channel that is computed from, and the actor in between.
+struct Taint {
+  bool direct = false;       ///< it reads a privileged channel itself
+  std::string channel;       ///< the channel it reads ("acc.sum")
+  std::string source;        ///< the privileged channel at the start ("sim.ground_truth")
+  std::string through;       ///< the actor whose output it reads
+  SourceLocation where;      ///< the connection
+};
+
+/// Every actor that reads ground truth, directly or through other actors
+/// (a fixed point over the connections, delays included). A privileged sink
+/// (a judge) reads it and passes none on.
+std::map<std::string, Taint> ground_truth_taint(const GraphSpec& g,
+                                                const std::map<std::string, std::unique_ptr<Actor>>& instances) {
+  std::map<std::string, Taint> taint;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& c : g.connections) {
+      const auto from = instances.find(c.from.actor), to = instances.find(c.to.actor);
+      if (from == instances.end() || to == instances.end() || taint.count(c.to.actor)) continue;
+      const OutputBase* out = from->second->find_output(c.from.port);
+      if (!out) continue;
+      Taint t;
+      t.channel = c.from.str(), t.through = c.from.actor, t.where = c.where;
+      if (out->privileged()) {
+        t.direct = true, t.source = c.from.str();
+      } else if (const auto up = taint.find(c.from.actor); up != taint.end() && !from->second->is_privileged_sink()) {
+        t.source = up->second.source;
+      } else {
+        continue;
+      }
+      taint[c.to.actor] = t;
+      changed = true;
+    }
+  }
+  return taint;
+}
+
 }  // namespace
+
+std::vector<std::string> ground_truth_readers(const GraphSpec& g) {
+  std::map<std::string, std::unique_ptr<Actor>> instances;
+  for (const auto& a : g.actors)
+    if (const ActorClass* cls = ActorRegistry::instance().find(a.type)) instances[a.name] = cls->make();
+  std::vector<std::string> out;
+  for (const auto& [actor, t] : ground_truth_taint(g, instances))
+    if (!instances.at(actor)->is_privileged_sink()) out.push_back(actor);
+  return out;
+}
 
 void validate_graph(const GraphSpec& g) {
   std::vector<Diagnostic> diags;
@@ -133,7 +182,7 @@ void validate_graph(const GraphSpec& g) {
       diags.push_back({c.where, "input " + c.to.str() + " is already fed by " + it->second->from.str() + " (line " +
                                     std::to_string(it->second->where.line) + ")",
                        "an input has one producer; add another input port"});
-    const bool agent = to->agent.value_or(consumer.is_agent());
+    const bool agent = consumer.is_agent() || to->agent.value_or(false);
     if (out->privileged() && agent)
       diags.push_back({c.where, "agent actor '" + to->name + "' reads privileged channel " + c.from.str(),
                        "ground truth may go only to non-agent actors such as a judge"});
@@ -146,6 +195,20 @@ void validate_graph(const GraphSpec& g) {
                        "use qos: {reliability: reliable}, or mode: free_running"});
     if (g.mode == "free_running" && c.delay > 0)
       diags.push_back({c.where, "delay has no meaning in free-running mode", "remove `delay:`"});
+  }
+  // `agent: false` cannot switch off the audit of an actor whose type is part of the agent.
+  for (const auto& a : g.actors)
+    if (const auto it = instances.find(a.name); it != instances.end() && a.agent == false && it->second->is_agent())
+      diags.push_back({a.where, "actor '" + a.name + "' is a " + a.type + ", part of the agent: `agent: false` cannot switch "
+                                "off its ground-truth audit", "remove `agent: false`"});
+  // Privilege follows the data: what an actor computes from a privileged
+  // channel is privileged too, unless it is a privileged sink (a judge).
+  for (const auto& [actor, origin] : ground_truth_taint(g, instances)) {
+    const ActorSpec* spec = g.find_actor(actor);
+    if (!spec || !(instances.at(actor)->is_agent() || spec->agent.value_or(false)) || origin.direct) continue;
+    diags.push_back({origin.where, "agent actor '" + actor + "' reads " + origin.channel + ", computed from privileged channel " +
+                                       origin.source + " (through " + origin.through + ")",
+                     "ground truth may go only to a judge; what is computed from it is ground truth too"});
   }
   // An input some connection names counts as connected even when that
   // connection's producer had its own error: report the cause, not its echo.

@@ -14,7 +14,7 @@ grep -q "## Paired comparisons" "$T/full/table.md" && grep -q "## Success with a
   { echo "table.md has no comparison or house bootstrap"; cat "$T/full/table.md"; exit 1; }
 grep -qE "^  oracle vs explorer, all: \+[0-9.]+ \[" "$T/full.out" || { echo "no comparison line"; cat "$T/full.out"; exit 1; }
 # The terminal gets a compact table (a row per graph, fits 100 columns); table.md has every column.
-grep -qE '^oracle +100\.0 \[[0-9]+, 100\] +100\.0' "$T/full.out" && grep -qE '^explorer ' "$T/full.out" ||
+grep -qE '^oracle † +100\.0 \[[0-9]+, 100\] +100\.0' "$T/full.out" && grep -qF '| oracle † |' "$T/full/table.md" && grep -qE '^explorer ' "$T/full.out" ||
   { echo "no compact table row per graph:"; cat "$T/full.out"; exit 1; }
 awk 'length($0) > 100 { bad = 1 } END { exit bad }' "$T/full.out" || { echo "a line of bench's table is over 100 columns"; cat "$T/full.out"; exit 1; }
 grep -q "Straight easy Succ" "$T/full/table.md"

@@ -28,7 +28,7 @@ grep -q "shard(s) 1 of 3 are missing" "$T/err" || { cat "$T/err"; exit 1; }
 "$F" bench --merge "$T"/out/shard-*-of-3 > /dev/null 2> "$T/merge.log" || { cat "$T/merge.log"; exit 1; }
 same_tables "$T/one" "$T/out"
 # The oracle succeeds always: Wilson intervals of 2/2 per category and 12/12 overall.
-grep -q "^| oracle | 100.0 (34.2–100.0) | " "$T/out/table.md" && grep -q "| 100.0 (75.8–100.0) | [0-9.]* ([0-9.]*–[0-9.]*) | 12 | 0 |$" "$T/out/table.md" \
+grep -q "^| oracle † | 100.0 (34.2–100.0) | " "$T/out/table.md" && ! grep -q "^| explorer †" "$T/out/table.md" && grep -q "| 100.0 (75.8–100.0) | [0-9.]* ([0-9.]*–[0-9.]*) | 12 | 0 |$" "$T/out/table.md" \
   || { echo "oracle row is not 100 % with its Wilson intervals"; cat "$T/out/table.md"; exit 1; }
 diff <(results_digest "$T/one/results.jsonl") <(results_digest "$T/out/results.jsonl") || { echo "merged results differ"; exit 1; }
 for g in oracle explorer; do

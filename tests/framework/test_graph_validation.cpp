@@ -76,6 +76,13 @@ const BadGraph kBad[] = {
     {"privileged_to_marked_agent",
      "actors:\n  o: {type: Oracle}\n  b: {type: Accumulator, agent: true}\nconnect:\n  - o.truth -> b.value\n",
      "reads privileged channel", 5},
+    // Ground truth laundered through a non-agent actor is still ground truth.
+    {"privileged_through_a_non_agent",
+     "actors:\n  o: {type: Oracle}\n  acc: {type: Accumulator}\n  p: {type: AgentProbe}\nconnect:\n  - o.truth -> acc.value\n"
+     "  - acc.sum -> p.value\n",
+     "agent actor 'p' reads acc.sum, computed from privileged channel o.truth (through acc)", 7},
+    {"agent_false_on_an_agent_type", "actors:\n  p: {type: AgentProbe, agent: false}\n",
+     "`agent: false` cannot switch off its ground-truth audit", 2},
     {"bad_transport", "actors:\n  a: {type: Counter}\ntransport: carrier_pigeon\n", "unknown transport", 3},
     {"block_in_lockstep",
      "actors:\n  a: {type: Counter}\n  b: {type: Accumulator}\nconnect:\n  - {from: a.count, to: b.value, policy: block}\n",

@@ -15,6 +15,8 @@ namespace {
 class ImageGoalJudge : public Actor {
  public:
   Input<fn_GroundTruth> ground_truth{this, "ground_truth"};
+
+  bool is_privileged_sink() const override { return true; }  // it scores; nothing it writes steers the agent
   Param<double> success_distance{this, "success_distance", 1.0, "metres, Euclidean", Range{0.01, 100}};
   void fire(FireContext& ctx) override {
     const auto gt = ground_truth.latest();

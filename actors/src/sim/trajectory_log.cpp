@@ -15,6 +15,8 @@ namespace {
 class TrajectoryLog : public Actor {
  public:
   Input<fn_GroundTruth> ground_truth{this, "ground_truth"};
+
+  bool is_privileged_sink() const override { return true; }  // it draws maps; nothing it writes steers the agent
   Param<int> episodes_below{this, "episodes_below", 0,
                             "record only episodes whose id is below this (0 = every episode)", Range{0, 2e9}};
 

@@ -82,8 +82,15 @@ class Actor {
   /// Called once at shutdown.
   virtual void close() {}
 
-  /// True if this actor is part of the agent: it may not read privileged channels.
+  /// True if this actor is part of the agent: it may not read privileged
+  /// channels, nor anything computed from one (a graph's `agent: true` marks
+  /// any actor so; `agent: false` cannot unmark an agent type).
   virtual bool is_agent() const { return false; }
+  /// True for a privileged sink: an actor that may read ground truth and
+  /// whose outputs carry none of it (a judge scores episodes; nothing it writes
+  /// steers the agent). Any other actor's outputs computed from a privileged
+  /// input are privileged too.
+  virtual bool is_privileged_sink() const { return false; }
 
   const std::vector<InputBase*>& inputs() const { return inputs_; }
   const std::vector<OutputBase*>& outputs() const { return outputs_; }

@@ -114,6 +114,12 @@ std::string printable(const std::string& text, std::size_t limit = 80);
 /// listing every problem. Loads the graph's plugins first.
 void validate_graph(const GraphSpec& graph);
 
+/// The actors of `graph` that read ground truth, directly or through what
+/// other actors compute from it, privileged sinks (judges) left out: empty
+/// for an agent that sees only what its camera sees. Unknown actor types are
+/// skipped (validate_graph reports them).
+std::vector<std::string> ground_truth_readers(const GraphSpec& graph);
+
 /// Actor indices in firing order within a tick: a topological order of the
 /// delay-0 connections, ties broken by declaration order. Throws GraphError on
 /// a cycle with no delay.
