@@ -125,6 +125,10 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
   cli::integer(*app, "--max-paths", max_paths, "start/goal paths tried per house at most");
   cli::number(*app, "--cell", cell, "navigation grid cell size, metres")->check(cli::number_in(0, 1, true));
   app->add_option("--floor", floor_arg, "storeys that get episodes: floors, all, lowest, or a height in metres");
+  int spread_from = 0;
+  cli::integer(*app, "--spread-from", spread_from,
+               "a set of fewer than N per category is made as the N-per-category set and thinned evenly, so that a "
+               "small set samples every house and is a subset of the large one (0 = off)");
   bool drop_repeats = false;
   app->add_flag("--drop-repeats", drop_repeats,
                 "drop a path's second episode when it starts where the first does (its first 10 follower actions "
@@ -153,6 +157,9 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
     if (houses < 0) throw fn::tools::UsageError("--houses must be positive");
     if (houses > 0 && static_cast<std::size_t>(houses) < specs.size()) specs.resize(static_cast<std::size_t>(houses));
     if (per_category <= 0) throw fn::tools::UsageError("--per-category must be positive");
+    if (spread_from < 0) throw fn::tools::UsageError("--spread-from must be 0 (off) or a per-category count");
+    const int wanted = per_category;  // what is written; the generation may make more to thin from
+    if (spread_from > per_category) per_category = spread_from;
     fn::sim::NavGridConfig grid_cfg;
     grid_cfg.cell_size = static_cast<float>(cell);
     const std::filesystem::path out = !out_arg.empty() ? std::filesystem::path(out_arg)
@@ -206,6 +213,21 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
                      st.paths_tried, st.paths_followed, st.paths_dropped_long, protocol.max_follower_actions,
                      seconds_since(th), seconds_since(t0));
       }
+    }
+    if (wanted < per_category) {
+      // Evenly thinned, each category offset by its index: the 6 x wanted picks lie at distinct places of
+      // the per-house ordered lists, so together they reach every house; their order is the large set's.
+      for (int c = 0; c < 6; ++c) {
+        auto& v = by_cat[static_cast<std::size_t>(c)];
+        std::vector<fn::sim::Episode> kept;
+        for (int k = 0; k < wanted && !v.empty(); ++k) {
+          const std::size_t at = std::size_t((6LL * k + c) * static_cast<long long>(v.size()) / (6LL * wanted));
+          kept.push_back(v[std::min(at, v.size() - 1)]);
+        }
+        v = std::move(kept);
+      }
+      std::fprintf(stderr, "thinned the %d-per-category set to %d per category, spread over its houses\n", per_category,
+                   wanted);
     }
     std::cout << "category        episodes  file\n";
     std::size_t total = 0;

@@ -56,4 +56,21 @@ printf 'image: block.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupi
 "$F" render block.yaml --width 64 --height 48 --out view > render.txt 2> err || { cat err; exit 1; }
 [ -s view_rgb.png ] || { echo "no view rendered"; exit 1; }
 grep -q "^pose " render.txt
+# --spread-from: a small set thinned from a large one reaches every house and is a subset of it.
+"$F" gen-episodes --split test --houses 4 --per-category 12 --out "$T/large" > /dev/null 2>&1
+"$F" gen-episodes --split test --houses 4 --per-category 2 --spread-from 12 --out "$T/small" > /dev/null 2>&1
+python3 - "$T" <<'PY'
+import glob, gzip, json, sys
+t = sys.argv[1]
+def load(d):
+    return {f.split("/")[-1]: json.load(gzip.open(f))["episodes"] for f in glob.glob(d + "/*.json.gz")}
+small, large = load(t + "/small"), load(t + "/large")
+key = lambda e: (e["scene_id"], tuple(e["start_position"]), tuple(e["goals"][0]["position"]))
+houses = {e["scene_id"] for eps in small.values() for e in eps}
+assert sum(map(len, small.values())) == 12, "not 2 per category"
+assert len(houses) == 4, f"a thinned set of 12 covers {len(houses)} of the 4 houses"
+for name, eps in small.items():
+    pos = [[key(x) for x in large[name]].index(key(e)) for e in eps]  # ValueError: not in the large set
+    assert pos == sorted(pos), f"{name}: not in the large set's order"
+PY
 echo "episode sets: $n_a + $n_b episodes over 2 scenes, run from another directory, oracle $total/$total; $(head -1 render.txt)"
