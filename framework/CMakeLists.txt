@@ -66,3 +66,6 @@ target_link_libraries(feudalnav_example_actors PUBLIC feudalnav_framework)
 # how other tools find and read a run's topics (docs/FRAMEWORK.md, "Topics").
 add_executable(feudalnav_outside_reader ${CMAKE_CURRENT_SOURCE_DIR}/examples/outside_reader.c)
 target_link_libraries(feudalnav_outside_reader PRIVATE feudalnav_framework_idl CycloneDDS::ddsc)
+# An outside program that copies a group's claim to take the group over (tests/cli/claim_takeover.sh).
+add_executable(feudalnav_claim_copier ${CMAKE_CURRENT_SOURCE_DIR}/examples/claim_copier.c)
+target_link_libraries(feudalnav_claim_copier PRIVATE feudalnav_framework_idl CycloneDDS::ddsc)

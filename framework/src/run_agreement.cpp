@@ -89,6 +89,19 @@ std::array<unsigned char, 16> guid_bytes(const dds_guid_t& g) {
   return out;
 }
 
+std::string guid_text(const std::array<unsigned char, 16>& g) {
+  char b[33];
+  for (int i = 0; i < 16; ++i) std::snprintf(b + 2 * i, 3, "%02x", g[std::size_t(i)]);
+  return b;
+}
+
+/// The participant a claim is bound to (its `participant` field).
+std::array<unsigned char, 16> bound_of(const fn_RunAnnounce& c) {
+  std::array<unsigned char, 16> out{};
+  std::memcpy(out.data(), c.participant, out.size());
+  return out;
+}
+
 std::uint64_t fresh_nonce() {
   std::random_device rd;
   std::uint64_t n = 0;
@@ -164,14 +177,67 @@ RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string grou
   dds_delete_qos(q);
   if (writer_ < 0 || reader_ < 0) throw std::runtime_error("cannot create the run announcement writer/reader for run '" + run_id_ + "'");
   fn_RunAnnounce claim{};
+  dds_guid_t self{};
+  if (dds_get_guid(dds_.participant(), &self) != DDS_RETCODE_OK)
+    throw std::runtime_error("cannot read this process's DDS participant GUID");
+  self_ = guid_bytes(self);
+  std::memcpy(claim.participant, self_.data(), self_.size());
   claim.nonce = nonce_;
   claim.run_id = const_cast<char*>(run_id_.c_str());
   claim.group = const_cast<char*>(group_.c_str());
   claim.settings = const_cast<char*>(settings_text_.c_str());
   const dds_return_t rc = dds_write(writer_, &claim);
   if (rc != DDS_RETCODE_OK) throw std::runtime_error(std::string("cannot announce this process: ") + dds_strretcode(rc));
-  dds_guid_t self{};
-  if (dds_get_guid(dds_.participant(), &self) == DDS_RETCODE_OK) owner_[group_] = guid_bytes(self);
+  owner_[group_] = self_;
+}
+
+std::optional<std::array<unsigned char, 16>> RunAgreement::writer_participant(std::uint64_t publication) {
+  if (const auto it = participant_of_.find(publication); it != participant_of_.end()) return it->second;
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader_, publication);
+  if (!ep) return std::nullopt;  // not matched (yet, or any more)
+  const auto guid = guid_bytes(ep->participant_key);
+  dds_builtintopic_free_endpoint(ep);
+  return participant_of_.emplace(publication, guid).first->second;
+}
+
+std::string RunAgreement::claim_conflict(const std::string& group, const std::array<unsigned char, 16>& bound,
+                                         std::uint64_t publication) {
+  const auto writer = writer_participant(publication);
+  if (!writer) return "";
+  if (*writer != bound)
+    return "participant " + guid_text(*writer) + " repeats the claim of deploy group '" + group + "' of run '" + run_id_ +
+           "' that participant " + guid_text(bound) +
+           " made: an outside participant copies this run's claims (deploy with DDS Security to keep it out)";
+  const auto owner = owner_.find(group);
+  if (owner != owner_.end() && owner->second != bound)
+    return "participants " + guid_text(owner->second) + " and " + guid_text(bound) + " both claim deploy group '" + group +
+           "' of run '" + run_id_ + "'" +
+           (group == group_ ? " (the first is this process)" : "") +
+           ": each group has one process; another run under the same --run-id, or an outsider (deploy with DDS "
+           "Security to keep it out)";
+  return "";
+}
+
+// During the run only copies are refused: the owners are fixed, so a second
+// genuine claim (another run under the same id) is refused by its own
+// processes and cannot take an agreed group over.
+void RunAgreement::watch_claims() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_watch_ < std::chrono::milliseconds(200)) return;
+  last_watch_ = now;
+  void* samples[kMaxClaims] = {nullptr};
+  dds_sample_info_t infos[kMaxClaims];
+  const dds_return_t n = dds_read(reader_, samples, infos, kMaxClaims, kMaxClaims);
+  std::string refusal;
+  for (int i = 0; i < n && refusal.empty(); ++i) {
+    const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
+    if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE && c->run_id && run_id_ == c->run_id)
+      if (const auto writer = writer_participant(infos[i].publication_handle); writer && *writer != bound_of(*c))
+        refusal = claim_conflict(c->group ? c->group : "", bound_of(*c), infos[i].publication_handle);
+  }
+  if (n > 0) dds_return_loan(reader_, samples, n);
+  if (!refusal.empty()) throw PeerLost("the run stops: " + refusal);
 }
 
 RunAgreement::~RunAgreement() {
@@ -188,14 +254,22 @@ void RunAgreement::read_claims() {
   const dds_return_t n = dds_read(reader_, samples, infos, kMaxClaims, kMaxClaims);
   if (n < 0) throw std::runtime_error(std::string("reading run announcements: ") + dds_strretcode(n));
   std::string refusal;
-  // First another process for this process's own group, the plainest reason,
-  // whatever order the claims come in.
+  // First a claim copied by another participant, then another process for this
+  // process's own group: the plainest reasons, whatever order the claims come in.
+  for (int i = 0; i < n && refusal.empty(); ++i) {
+    const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
+    if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE || !c->run_id || run_id_ != c->run_id) continue;
+    const auto writer = writer_participant(infos[i].publication_handle);
+    if (c->group && writer && *writer != bound_of(*c)) refusal = claim_conflict(c->group, bound_of(*c), infos[i].publication_handle);
+  }
   for (int i = 0; i < n && refusal.empty(); ++i) {
     const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
     if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE && c->nonce != nonce_ && c->run_id &&
-        c->group && run_id_ == c->run_id && group_ == c->group)
-      refusal = "another process already runs deploy group '" + group_ + "' of run '" + run_id_ +
-                "': two runs with the same --run-id are never mixed; give this run its own --run-id";
+        c->group && run_id_ == c->run_id && group_ == c->group) {
+      refusal = "another process already runs deploy group '" + group_ + "' of run '" + run_id_ + "' (participant " +
+                guid_text(bound_of(*c)) + "; this process is participant " + guid_text(self_) +
+                "): two runs with the same --run-id are never mixed; give this run its own --run-id";
+    }
   }
   for (int i = 0; i < n && refusal.empty(); ++i) {
     if (!infos[i].valid_data) continue;
@@ -211,12 +285,9 @@ void RunAgreement::read_claims() {
                 "', which this graph does not have (another graph under the same --run-id?)";
       break;
     }
-    if (auto w = claim_writer_.find(group); alive && w != claim_writer_.end() && heard_.at(group) == c->nonce &&
-                                             w->second != infos[i].publication_handle) {
-      refusal = "the claim of deploy group '" + group + "' of run '" + run_id_ +
-                "' comes from two DDS participants: an outside participant repeats this run's claims "
-                "(deploy with DDS Security to keep it out)";
-      break;
+    if (alive) {
+      refusal = claim_conflict(group, bound_of(*c), infos[i].publication_handle);
+      if (!refusal.empty()) break;
     }
     if (auto it = heard_.find(group); alive && it != heard_.end() && it->second != c->nonce) {
       refusal = "two processes run deploy group '" + group + "' of run '" + run_id_ +
@@ -236,12 +307,11 @@ void RunAgreement::read_claims() {
     if (refusal.empty() && theirs.size() != settings_.size())
       refusal = who + " of run '" + run_id_ + "' compares other settings than this process (another version of feudalnav?)";
     if (refusal.empty() && alive && !heard_.count(group)) {
-      // Who the group is: the participant of the writer that published this claim.
-      if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader_, infos[i].publication_handle)) {
+      // Who the group is: the participant that made this claim, which is its writer's (claim_conflict).
+      if (writer_participant(infos[i].publication_handle)) {
         heard_[group] = c->nonce;
-        owner_[group] = guid_bytes(ep->participant_key);
+        std::memcpy(owner_[group].data(), c->participant, 16);
         claim_writer_[group] = infos[i].publication_handle;
-        dds_builtintopic_free_endpoint(ep);
       }
     }
   }
@@ -257,6 +327,7 @@ void RunAgreement::on_liveliness_changed(dds_entity_t, const dds_liveliness_chan
 }
 
 void RunAgreement::check_peers() {
+  watch_claims();  // a claim copied or made for an agreed group later stops the run too
   std::map<std::string, bool> alive;
   {
     std::lock_guard<std::mutex> lock(liveliness_mutex_);

@@ -8,6 +8,9 @@ endforeach()
 add_test(NAME cli.outside_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outside_reader.sh $<TARGET_FILE:feudalnav>
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:feudalnav_outside_reader>)
 set_tests_properties(cli.outside_reader PROPERTIES LABELS cli TIMEOUT 120)
+add_test(NAME cli.claim_takeover COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claim_takeover.sh $<TARGET_FILE:feudalnav>
+         ${CMAKE_SOURCE_DIR} $<TARGET_FILE:feudalnav_claim_copier>)
+set_tests_properties(cli.claim_takeover PROPERTIES LABELS cli TIMEOUT 120)
 
 # The scripts behind docs/RESULTS.md's figures, on a results file with known numbers.
 add_test(NAME cli.results_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_scripts.sh ${CMAKE_SOURCE_DIR})

@@ -227,9 +227,10 @@ TEST(MultiProcess, ADeadPeerIsReportedWithinFiveSeconds) {
 }
 
 // A group's claim repeated by an outsider (same nonce, group and settings, as
-// forged heartbeats used to be) does not hide that group's death: liveliness
-// is the claim's own writer's, kept by DDS.
-TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimDoesNotHideItsDeath) {
+// forged heartbeats used to be) once the run is under way stops the run,
+// naming the participant that repeats it: a claim counts only from the
+// participant it is bound to.
+TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimStopsTheRun) {
   std::string yaml = kGraph;
   yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 100000");
   yaml.replace(yaml.find("end_at: 20"), 10, "end_at: -1");
@@ -287,7 +288,8 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimDoesNotHideItsDeath) {
   stop = true;
   repeater.join();
   EXPECT_NE(status, 0);
-  EXPECT_NE(out.find("peer group 'left'"), std::string::npos) << out.substr(out.size() > 2000 ? out.size() - 2000 : 0);
+  EXPECT_NE(out.find("repeats the claim of deploy group 'left'"), std::string::npos)
+      << out.substr(out.size() > 2000 ? out.size() - 2000 : 0);
   EXPECT_LT(seconds, 5.0);
 }
 

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -75,7 +76,8 @@ class RunAgreement {
   /// After agree(): throws PeerLost (dds_transport.hpp) when the process of an
   /// agreed group has gone: its claim is no longer alive (its liveliness
   /// lapsed, or it deleted its writer on exit) for longer than a short grace,
-  /// which lets samples it wrote before exiting arrive. Thread-safe.
+  /// which lets samples it wrote before exiting arrive; or when a claim is
+  /// copied by another participant, naming both participants. Thread-safe.
   void check_peers();
 
   /// After agree(): whether the writer `publication` (a sample's
@@ -89,6 +91,16 @@ class RunAgreement {
  private:
   /// Reads every claim so far into heard_; throws RunRefused on a conflict.
   void read_claims();
+  /// Why a claim may not stand, naming the participants, or "": it is written
+  /// by another participant than the one it is bound to (a copy), or it binds
+  /// an agreed group to another participant than its owner.
+  std::string claim_conflict(const std::string& group, const std::array<unsigned char, 16>& bound,
+                             std::uint64_t publication);
+  /// The participant of a writer on the announce topic, as discovery reports it.
+  std::optional<std::array<unsigned char, 16>> writer_participant(std::uint64_t publication);
+  /// After agree(), at most every 200 ms: throws PeerLost when a claim is
+  /// written by another participant than the one it is bound to (a copy).
+  void watch_claims();
 
   DdsContext& dds_;
   std::string run_id_, group_;
@@ -97,6 +109,9 @@ class RunAgreement {
   std::string settings_text_;
   std::uint64_t nonce_;
   std::int32_t writer_ = 0, reader_ = 0;  // dds_entity_t
+  std::array<unsigned char, 16> self_{};  ///< this process's participant GUID
+  std::map<std::uint64_t, std::array<unsigned char, 16>> participant_of_;  ///< claim writer -> its participant
+  std::chrono::steady_clock::time_point last_watch_{};
   std::map<std::string, std::uint64_t> heard_;  ///< group -> nonce of its process
   std::map<std::string, std::array<unsigned char, 16>> owner_;  ///< group -> GUID of its participant
   std::map<std::string, std::uint64_t> claim_writer_;  ///< group -> its claim's writer, as reader_ knows it
