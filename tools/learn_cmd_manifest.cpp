@@ -72,6 +72,21 @@ int run_manifest(const std::vector<std::string>& argv) {
       const double bytes = std::filesystem::exists(p.parent_path() / model) ? double(std::filesystem::file_size(p.parent_path() / model)) : 0;
       total_bytes += bytes;
       all[model] = r;
+      // Each field the row reads, by name, before reading it.
+      const std::pair<const char*, const char*> fields[] = {
+          {"kind", "string"}, {"method", "string"}, {"variant", "string"}, {"command", "string"}, {"data", "string"},
+          {"trajectories", "integer"}, {"frames", "integer"}, {"seed", "integer"}, {"training_seconds", "number"}};
+      for (const auto& [key, type] : fields) {
+        if (!r.contains(key)) continue;
+        const auto& v = r[key];
+        const bool ok = std::string(type) == "string" ? v.is_string() : std::string(type) == "integer"
+                                                                             ? v.is_number_integer() && !(std::string(key) == "seed" && v.get<long long>() < 0)
+                                                                             : v.is_number();
+        if (!ok)
+          throw std::runtime_error(p.string() + ": field '" + key + "' is " + v.type_name() + ", not a" +
+                                   (std::string(type) == "integer" ? "n" : "") + " " + type +
+                                   (std::string(key) == "seed" ? " (0 or more)" : ""));
+      }
       char row[2048];
       try {
         const double secs = r.value("training_seconds", 0.0);

@@ -15,6 +15,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <stdexcept>
 
@@ -295,6 +296,16 @@ dds_qos_t* security_qos(const std::string& dir, const std::string& identity) {
     if (!fs::is_regular_file(path))
       throw std::runtime_error("DDS Security: " + path.string() + " is missing (for '" + identity +
                                "'; make the directory with `feudalnav security init`)");
+  }
+  // A private key others can read is a key others may have copied: say so (it still works).
+  std::error_code ec;
+  const fs::path key = d / (identity + ".key");
+  const fs::perms p = fs::status(key, ec).permissions();
+  if (!ec && (p & (fs::perms::group_all | fs::perms::others_all)) != fs::perms::none) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%03o", unsigned(p) & 0777u);
+    std::cerr << "warning: DDS Security: private key " << key.string() << " has mode " << mode
+              << ": other users can read it; `chmod 600` it (security init writes keys so)\n";
   }
   dds_qos_t* qos = dds_create_qos();
   const std::pair<const char*, const char*> plugins[] = {{"auth", "dds_security_auth"},

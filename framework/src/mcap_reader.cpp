@@ -214,7 +214,8 @@ McapReadSummary read_mcap(const std::string& path, const std::function<void(cons
                           bool allow_truncated) {
   const std::vector<std::uint8_t> data = read_whole(path);
   if (data.size() < 8 || !std::equal(data.begin(), data.begin() + 8, mcap::kMagic))
-    throw std::runtime_error(path + ": not an MCAP file (bad magic)");
+    throw std::runtime_error(data.empty() ? path + ": is empty (a recording that was never written, or cut to nothing)"
+                                          : path + ": not an MCAP file (bad magic)");
   Reader reader(path, on_message, data.size());
   McapReadSummary summary;
   const std::size_t end = 8 + reader.records(data.data() + 8, data.size() - 8, 8, false, allow_truncated);

@@ -106,7 +106,8 @@ std::vector<RecordedMessage> read_recording(const std::string& path) {
   const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t magic_len = sizeof kMagic - 1;
   if (data.size() < magic_len || std::memcmp(data.data(), kMagic, magic_len) != 0)
-    throw std::runtime_error(path + ": not a FeudalNav recording (bad magic)");
+    throw std::runtime_error(data.empty() ? path + ": is empty (a recording that was never written, or cut to nothing)"
+                                          : path + ": not a FeudalNav recording (bad magic)");
   std::size_t pos = magic_len;
   auto fail = [&](const std::string& why) {
     throw std::runtime_error(path + ": " + why + " at byte " + std::to_string(pos));

@@ -168,4 +168,9 @@ mkdir "$T/models"
 echo '{"kind": "waynet", "val": {"click_error_mean_px": 10}}' > "$T/models/a.pt.json"
 expect_error "a record without its median" "$T/models/a.pt.json: a field has the wrong type or is missing" \
   "$F" manifest "$T/models"
+echo '{"kind": "waynet", "frames": "many", "val": {"click_error_mean_px": 10, "click_error_median_px": 5, "same_cell": 0.5}}' > "$T/models/a.pt.json"
+expect_error "a field of the wrong type" "$T/models/a.pt.json: field 'frames' is string, not an integer" "$F" manifest "$T/models"
+: > "$T/empty.mcap"
+expect_error "an empty recording" "$T/empty.mcap: is empty" "$F" run "$T/g.yaml" --episodes 1 --replay "$T/empty.mcap" --replace mlm \
+  --set sim.episodes="$T/eps" --set mlm.model="$T/w.pt" --quiet
 echo "hostile files: ok"

@@ -103,6 +103,10 @@ fails 2 "days must be from 1 to 36500" "$F" security init sec-d --graph "$G" --d
 # A trailing slash names the same directory.
 "$F" security init slash/ --graph "$G" > /dev/null
 [ -s slash/camera.pem ] && [ -z "$(ls -A | grep partial || true)" ] || { echo "security init DIR/ failed"; ls -A . slash; exit 1; }
+chmod 644 sec/camera.key  # a key others can read is used, with a warning naming it
+"$F" run "$G" --group camera --run-id "perm$$" --episodes 1 --security sec --peer-timeout 2 --out p.jsonl --quiet > /dev/null 2> perm.err || true
+grep -q "warning: DDS Security: private key .*sec/camera.key has mode 644: other users can read it" perm.err || { cat perm.err; exit 1; }
+chmod 600 sec/camera.key
 rm sec/consumer.key
 fails 1 "sec/consumer.key is missing" "$F" run "$G" --group consumer --run-id "x$$" --security sec --out g.jsonl --quiet
 echo "security: init, a secure run equal to one process, security: in the graph, outsiders kept out, an observer taps, bad input refused"
