@@ -13,26 +13,14 @@
 #include "feudalnav/sim/agent.hpp"
 #include "feudalnav/sim/follower.hpp"
 #include "feudalnav/sim/geodesic.hpp"
+#include "feudalnav/framework/graph.hpp"  // fn::printable
 #include "sim/sim_assets.hpp"
 
 namespace fn::actors {
 namespace {
 
-/// A spec as it can be shown in one terminal line: control and non-ASCII bytes as \xNN, at most 40 bytes.
-std::string printable(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size() && i < 40; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out += char(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  return s.size() > 40 ? out + "..." : out;
-}
+/// A spec as it can be shown in one terminal line: control and non-ASCII bytes as \xNN, about 40 characters.
+std::string printable(const std::string& s) { return fn::printable(s, 40); }
 
 class ImageGoalSim : public Actor {
  public:
