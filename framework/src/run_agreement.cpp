@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -368,10 +369,33 @@ bool RunAgreement::writes_for(const std::string& group, std::int32_t reader, std
   return it->second == group;
 }
 
+void RunAgreement::linger_for_peers() {
+  // A refused process must not withdraw its claim before the processes it
+  // saw have read it: they would wait for its group until their timeout
+  // instead of refusing too. Wait (at most 3 s) until the readers of every
+  // participant seen on the announce topic match this claim's writer, then
+  // for their acknowledgements.
+  std::set<std::array<unsigned char, 16>> seen;
+  for (const auto& [publication, participant] : participant_of_)
+    if (participant != self_) seen.insert(participant);
+  const std::size_t others = seen.size();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  dds_publication_matched_status_t st{};
+  while (std::chrono::steady_clock::now() < until &&
+         dds_get_publication_matched_status(writer_, &st) == DDS_RETCODE_OK && st.current_count < others + 1)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  dds_wait_for_acks(writer_, DDS_SECS(2));
+}
+
 void RunAgreement::agree(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    read_claims();
+    try {
+      read_claims();
+    } catch (const RunRefused&) {
+      linger_for_peers();
+      throw;
+    }
     check_peers();  // a process that announced and then went is not waited for
     std::string missing;
     for (const auto& g : groups_)

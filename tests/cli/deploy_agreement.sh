@@ -40,8 +40,9 @@ refused_both() {  # NAME, then the two processes' extra options
   "$F" run "$G" --group consumer --run-id "$id$name" --episodes 4 $two --out k.jsonl --quiet > /dev/null 2> k.err; local rk=$?
   wait $p; local rc=$?
   set -e
-  [ "$rc" -ne 0 ] && [ "$rk" -ne 0 ] || { echo "$name: not refused"; cat c.err k.err; exit 1; }
-  [ $((SECONDS - start)) -lt 20 ] || { echo "$name: refused only after the peer timeout"; cat c.err k.err; exit 1; }
+  # (to stderr: the caller captures stdout)
+  [ "$rc" -ne 0 ] && [ "$rk" -ne 0 ] || { echo "$name: not refused" >&2; cat c.err k.err >&2; exit 1; }
+  [ $((SECONDS - start)) -lt 20 ] || { echo "$name: refused only after the peer timeout" >&2; cat c.err k.err >&2; exit 1; }
   cat c.err k.err
 }
 out=$(refused_both seed "--seed 1" "--seed 2")

@@ -98,6 +98,8 @@ class RunAgreement {
                              std::uint64_t publication);
   /// The participant of a writer on the announce topic, as discovery reports it.
   std::optional<std::array<unsigned char, 16>> writer_participant(std::uint64_t publication);
+  /// Before a refusal is thrown: lets the other processes read this claim first.
+  void linger_for_peers();
   /// After agree(), at most every 200 ms: throws PeerLost when a claim is
   /// written by another participant than the one it is bound to (a copy).
   void watch_claims();
