@@ -91,7 +91,7 @@ TEST(EpisodeGen, ClassifyBoundaries) {
 TEST(EpisodeGen, VariantsFollowNrnsGenerationCode) {
   // NRNS generate_test_instances.py: ShortestPathFollower(success_distance = 0.05), 500-move drop,
   // second source = the pose recorded before the 10th step (after 9), kept only when straight,
-  // goal = the pose recorded before the last move. The paper variant keeps REFERENCE.md's wording.
+  // goal = the pose recorded before the last move. The paper variant keeps the paper's wording.
   const auto paper = EpisodeProtocol::paper(), code = EpisodeProtocol::code();
   EXPECT_FLOAT_EQ(paper.follower.goal_radius, 0.05f);
   EXPECT_FLOAT_EQ(code.follower.goal_radius, 0.05f);

@@ -1,5 +1,5 @@
 // GoalMatcher: keypoint matching of every observation against the episode's
-// goal image (REFERENCE.md: the paper uses SuperGlue; we use OpenCV features
+// goal image (the paper uses SuperGlue; we use OpenCV features
 // with RANSAC verification). Publishes a confidence in [0, 1], whether the
 // goal is seen (confidence > beta), the verified matches' mean pixel and the
 // depth there, which the mid-level manager's goal override and the worker's

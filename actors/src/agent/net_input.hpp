@@ -9,7 +9,7 @@
 
 namespace fn::agent {
 
-/// Metres that depth 1.0 stands for (the simulator's range, REFERENCE.md).
+/// Metres that depth 1.0 stands for (the simulator's range).
 constexpr float kDepthScale = 10.0f;
 
 /// Appends `frame_channels` planes (3: rgb; 4: + depth; 7: + map) of

@@ -1,4 +1,4 @@
-// The paper's worker grid (REFERENCE.md, "Worker grid"): vertical lines at
+// The paper's worker grid (the paper, "Methods"): vertical lines at
 // 0.4 W and 0.6 W, a horizontal line at 0.8 H. A waypoint's cell gives the
 // simulator actions to take:
 //

@@ -1,4 +1,4 @@
-// Calibration of the goal matcher's confidence (REFERENCE.md: the paper's
+// Calibration of the goal matcher's confidence (the paper's
 // SuperGlue confidence and beta = 0.7 do not carry over to our matcher). On
 // episodes of the train houses, every pose of the shortest path from start to
 // goal is matched against the goal image; a pose is a positive when the goal

@@ -25,7 +25,7 @@ namespace fn::learning {
 
 struct DemonstratorConfig {
   int max_actions = 500;            ///< the paper's budget per trajectory
-  int width = 640, height = 480;    ///< the agent's camera (REFERENCE.md)
+  int width = 640, height = 480;    ///< the agent's camera (the paper's 640 x 480, 120 deg)
   double hfov_deg = 120;
   float lookahead = 3.0f;           ///< metres along the way on that a click may reach
   float min_click_distance = 1.25f; ///< a person clicks at least this far ahead on the floor

@@ -1,4 +1,4 @@
-// Demonstration trajectories in the public LAVN layout (REFERENCE.md, "LAVN /
+// Demonstration trajectories in the public LAVN layout (the LAVN dataset card, "LAVN /
 // human navigation dataset format"):
 //
 //   <root>/Virtual/{Gibson,Matterport}/traj_<SCENE>/

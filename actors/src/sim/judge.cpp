@@ -1,5 +1,5 @@
 // ImageGoalJudge: scores an episode from the privileged ground truth with the
-// NRNS rules (REFERENCE.md), through sim::score_episode: success = the agent
+// NRNS rules (docs/sim-navigation.md), through sim::score_episode: success = the agent
 // stopped within success_distance (Euclidean) of the goal before the action
 // limit; SPL = success * l / max(l, p).
 #include <limits>

@@ -1,7 +1,7 @@
 // Where the goal camera stands, seen from the agent: the goal image's
 // verified keypoint matches, lifted to 3-D with the observation's depth, give
 // the goal camera's pose by PnP (the goal image is a view from the goal
-// position, REFERENCE.md). An agent-side estimate: RGB-D and the goal image
+// position). An agent-side estimate: RGB-D and the goal image
 // only, no ground truth, no odometry.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Image-goal test episodes following the NRNS protocol (REFERENCE.md), and the
+// Image-goal test episodes following the NRNS protocol (docs/sim-navigation.md), and the
 // NRNS / Habitat episode file format `{path_type}_{difficulty}.json.gz`.
 //
 // Protocol, per path: a start on an island of radius >= 1.5 m with a random
@@ -11,7 +11,7 @@
 //   straight if geodesic / euclidean < 1.2 and the start-goal heading
 //   difference is within the heading threshold, else curved;
 //   difficulty easy / medium / hard by distance.
-// The paper's text and the NRNS code differ (REFERENCE.md); both are here as
+// The paper's text and the NRNS code differ (docs/sim-navigation.md); both are here as
 // ProtocolVariant, and the default is the paper:
 //   Paper: heading difference < 45 deg; difficulty by euclidean distance,
 //          [1.5, 3), [3, 5), [5, 10) m (episodes outside are dropped).
@@ -63,7 +63,7 @@ struct EpisodeProtocol {
   float min_geodesic = 1.5f, max_geodesic = 10.0f;
   int max_follower_actions = 500;     ///< paths whose follower needs this many moves (stop not counted) or more are dropped
   int second_episode_offset = 10;     ///< the second episode starts after this many follower actions (code: 9)
-  /// Keep the second episode only when it is straight (NRNS code: yes; REFERENCE.md / paper: no).
+  /// Keep the second episode only when it is straight (NRNS code: yes; the paper: no).
   bool second_episode_straight_only = false;
   /// Drop a second episode that starts where the first does (the follower's first
   /// `second_episode_offset` actions were all turns): it repeats the first's start and
