@@ -87,6 +87,16 @@ int run_manifest(const std::vector<std::string>& argv) {
                                    (std::string(type) == "integer" ? "n" : "") + " " + type +
                                    (std::string(key) == "seed" ? " (0 or more)" : ""));
       }
+      // DAgger rounds the data holds (train waynet's record): each round's beta and learner.
+      std::string data = r.value("data", std::string("?"));
+      if (r.contains("dagger") && r["dagger"].is_array()) {
+        std::string rounds;
+        for (const auto& d : r["dagger"])
+          if (d.is_object() && d.contains("beta") && d["beta"].is_number())
+            rounds += (rounds.empty() ? "" : "; ") + std::string("beta ") + std::to_string(d["beta"].get<double>()).substr(0, 5) +
+                      (d.contains("dagger") && d["dagger"].is_string() ? ", learner " + d["dagger"].get<std::string>() : "");
+        if (!rounds.empty()) data += "; DAgger rounds: " + rounds;
+      }
       char row[2048];
       try {
         const double secs = r.value("training_seconds", 0.0);
@@ -94,7 +104,7 @@ int run_manifest(const std::vector<std::string>& argv) {
                       model.c_str(), r.value("kind", std::string("?")).c_str(),
                       r.contains("method") ? (" " + r["method"].get<std::string>()).c_str()
                       : r.contains("variant") ? (" " + r["variant"].get<std::string>()).c_str() : "",
-                      r.value("command", std::string("?")).c_str(), r.value("data", std::string("?")).c_str(), r.value("trajectories", 0),
+                      r.value("command", std::string("?")).c_str(), data.c_str(), r.value("trajectories", 0),
                       r.value("frames", 0), (unsigned long long)r.value("seed", 0ULL), score_of(r).c_str(), int(secs) / 60,
                       int(secs) % 60, bytes / 1e6);
       } catch (const nlohmann::json::exception& e) {
