@@ -141,7 +141,7 @@ std::vector<EpisodeResult> Executor::run(const std::vector<EpisodeInfo>& episode
       std::vector<std::uint64_t> plan;
       for (std::size_t e = p->index(); e < episodes.size(); e += pipelines_.size()) plan.push_back(episodes[e].id);
       p->set_episode_plan(std::move(plan));
-      p->set_run_agreement(shared_->agreement.get());
+      p->join_run(shared_->agreement.get());
     }
     for (auto& p : pipelines_) {
       Pipeline* pipe = p.get();

@@ -126,6 +126,7 @@ struct Pipeline::Impl {
     int producer, output_index;
     std::string producer_group;  ///< the deploy group whose process writes this channel
     const MessageType* type;
+    dds_entity_t topic = 0;  ///< its reader is made by open_readers()
     dds_entity_t reader = 0, readcond = 0;
     std::shared_ptr<InputMailbox> mailbox;
     std::map<TickKey, std::shared_ptr<const void>> received;
@@ -139,6 +140,8 @@ struct Pipeline::Impl {
     dds_entity_t writer;
     int expected_readers;
     std::string name;
+    /// The deploy groups whose processes read it (none: this process's own reader).
+    std::vector<std::string> reader_groups;
   };
   std::vector<DdsOut> dds_outputs;
 
@@ -153,6 +156,7 @@ struct Pipeline::Impl {
 
   // Lockstep control.
   dds_entity_t control_writer = 0, control_reader = 0, control_cond = 0, waitset = 0;
+  bool readers_open = false;
   std::map<int, std::map<std::uint32_t, DoneRecord>> done;  // node -> tick -> record (current episode)
   std::map<std::uint64_t, std::vector<std::shared_ptr<void>>> future_control;  // by episode
   std::uint64_t current_episode = 0;
@@ -252,7 +256,9 @@ struct Pipeline::Impl {
       const dds_entity_t topic = dds->topic(*type, topic_name);
       if (prod.local) {
         dds_entity_t w = dds->writer(topic, c.qos);
-        dds_outputs.push_back({w, 1, topic_name});
+        std::vector<std::string> readers;
+        if (!cons.local) readers.push_back(graph.group_of(c.to.actor));
+        dds_outputs.push_back({w, 1, topic_name, readers});
         prod.actor->find_output(c.from.port)->add_sink(
             [this, w, topic_name](const std::shared_ptr<const void>& m) { write(w, m.get(), topic_name); });
       }
@@ -263,8 +269,7 @@ struct Pipeline::Impl {
         in.producer_group = graph.group_of(c.from.actor);
         in.type = type;
         in.mailbox = box;
-        in.reader = dds->reader(topic, c.qos);
-        in.readcond = dds_create_readcondition(in.reader, DDS_ANY_STATE);
+        in.topic = topic;
         // The producer's output index: from its class when it is remote.
         in.output_index = -1;
         if (prod.local) {
@@ -277,24 +282,17 @@ struct Pipeline::Impl {
         dds_inputs.push_back(std::move(in));
       }
     }
-    if (dds && (distributed || !dds_inputs.empty())) {
-      waitset = dds_create_waitset(dds->participant());
-      for (auto& in : dds_inputs) dds_waitset_attach(waitset, in.readcond, 0);
-    }
     if (distributed) {
-      QosSpec q;  // reliable, keep-all
       const dds_entity_t t = dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control");
-      control_writer = dds->writer(t, q);
-      // Not its own records: a reader of this process on a topic it writes can
-      // fill, and a write that then times out has already gone to the other
-      // processes, so that writing it again would duplicate it there.
-      q.ignore_local = true;
-      control_reader = dds->reader(t, q);
-      control_cond = dds_create_readcondition(control_reader, DDS_ANY_STATE);
-      dds_waitset_attach(waitset, control_cond, 0);
+      control_writer = dds->writer(t, QosSpec{});  // reliable, keep-all
       // Matched by every other group's reader (not by this process's own).
-      dds_outputs.push_back({control_writer, int(graph.groups().size()) - 1, topic_prefix() + "_control"});
+      std::vector<std::string> others;
+      for (const auto& g : graph.groups())
+        if (g != options.group) others.push_back(g);
+      dds_outputs.push_back({control_writer, int(others.size()), topic_prefix() + "_control", others});
     }
+    // A deployed pipeline reads only once its run is agreed (Pipeline::join_run).
+    if (options.group.empty()) open_readers();
     // Observers of every local output: digests, counts, taps, recording.
     for (auto& n : nodes) {
       if (!n.local) continue;
@@ -329,6 +327,29 @@ struct Pipeline::Impl {
     }
     for (auto& n : nodes)
       if (n.local) n.actor->configure(resources);
+  }
+
+  /// Makes the DDS readers of the pipeline's inputs and lockstep records.
+  void open_readers() {
+    if (readers_open) return;
+    readers_open = true;
+    if (!dds || (!distributed && dds_inputs.empty())) return;
+    waitset = dds_create_waitset(dds->participant());
+    for (auto& in : dds_inputs) {
+      in.reader = dds->reader(in.topic, in.spec->qos);
+      in.readcond = dds_create_readcondition(in.reader, DDS_ANY_STATE);
+      dds_waitset_attach(waitset, in.readcond, 0);
+    }
+    if (distributed) {
+      QosSpec q;  // reliable, keep-all
+      // Not its own records: a reader of this process on a topic it writes can
+      // fill, and a write that then times out has already gone to the other
+      // processes, so that writing it again would duplicate it there.
+      q.ignore_local = true;
+      control_reader = dds->reader(dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control"), q);
+      control_cond = dds_create_readcondition(control_reader, DDS_ANY_STATE);
+      dds_waitset_attach(waitset, control_cond, 0);
+    }
   }
 
   // --- DDS polling -------------------------------------------------------
@@ -684,7 +705,8 @@ Pipeline::~Pipeline() {
       }
     }
   if (impl_->waitset) dds_delete(impl_->waitset);
-  for (auto& in : impl_->dds_inputs) dds_delete(in.reader);
+  for (auto& in : impl_->dds_inputs)
+    if (in.reader) dds_delete(in.reader);
   for (auto& out : impl_->dds_outputs) dds_delete(out.writer);
   if (impl_->control_reader) dds_delete(impl_->control_reader);
 }
@@ -699,10 +721,18 @@ void Pipeline::wait_for_readers(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (const auto& out : impl_->dds_outputs) {
     for (;;) {
-      dds_publication_matched_status_t st;
-      if (dds_get_publication_matched_status(out.writer, &st) == DDS_RETCODE_OK &&
-          int(st.current_count) >= out.expected_readers)
-        break;
+      // In a deployed run, the readers of the agreed processes themselves: an
+      // outsider's reader must not stand in for a peer's, whose first samples
+      // would then be lost.
+      bool ready = true;
+      if (impl_->agreement && !out.reader_groups.empty()) {
+        for (const auto& g : out.reader_groups) ready = ready && impl_->agreement->matched_by(g, out.writer);
+      } else {
+        dds_publication_matched_status_t st;
+        ready = dds_get_publication_matched_status(out.writer, &st) == DDS_RETCODE_OK &&
+                int(st.current_count) >= out.expected_readers;
+      }
+      if (ready) break;
       if (std::chrono::steady_clock::now() > deadline)
         throw PeerLost("no reader appeared for DDS topic " + out.name + " within " +
                        std::to_string(timeout.count() / 1000) + " s: is every deploy group running?");
@@ -717,7 +747,10 @@ void Pipeline::set_episode_plan(std::vector<std::uint64_t> episode_ids) {
   impl_->plan_next = 0;
 }
 
-void Pipeline::set_run_agreement(RunAgreement* agreement) { impl_->agreement = agreement; }
+void Pipeline::join_run(RunAgreement* agreement) {
+  impl_->agreement = agreement;
+  impl_->open_readers();
+}
 
 std::map<std::string, std::uint64_t> Pipeline::foreign() const { return impl_->foreign; }
 

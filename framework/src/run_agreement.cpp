@@ -177,19 +177,29 @@ RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string grou
   writer_ = dds_create_writer(dds_.participant(), topic, q, nullptr);
   dds_delete_qos(q);
   if (writer_ < 0 || reader_ < 0) throw std::runtime_error("cannot create the run announcement writer/reader for run '" + run_id_ + "'");
-  fn_RunAnnounce claim{};
   dds_guid_t self{};
   if (dds_get_guid(dds_.participant(), &self) != DDS_RETCODE_OK)
     throw std::runtime_error("cannot read this process's DDS participant GUID");
   self_ = guid_bytes(self);
+  owner_[group_] = self_;
+  publish_claim();
+}
+
+void RunAgreement::publish_claim() {
+  fn_RunAnnounce claim{};
   std::memcpy(claim.participant, self_.data(), self_.size());
   claim.nonce = nonce_;
   claim.run_id = const_cast<char*>(run_id_.c_str());
   claim.group = const_cast<char*>(group_.c_str());
   claim.settings = const_cast<char*>(settings_text_.c_str());
+  std::vector<std::uint64_t> heard;
+  for (const auto& [group, nonce] : heard_) heard.push_back(nonce);
+  claim.heard._length = claim.heard._maximum = std::uint32_t(heard.size());
+  claim.heard._buffer = heard.data();
+  claim.heard._release = false;
   const dds_return_t rc = dds_write(writer_, &claim);
   if (rc != DDS_RETCODE_OK) throw std::runtime_error(std::string("cannot announce this process: ") + dds_strretcode(rc));
-  owner_[group_] = self_;
+  published_heard_ = heard_.size();
 }
 
 std::optional<std::array<unsigned char, 16>> RunAgreement::writer_participant(std::uint64_t publication) {
@@ -315,9 +325,14 @@ void RunAgreement::read_claims() {
         claim_writer_[group] = infos[i].publication_handle;
       }
     }
+    // The group's process has read this claim (any of its samples says so).
+    if (refusal.empty() && alive && heard_.count(group) && heard_[group] == c->nonce)
+      for (std::uint32_t k = 0; k < c->heard._length && k < 64; ++k)
+        if (c->heard._buffer[k] == nonce_) acked_.insert(group);
   }
   if (n > 0) dds_return_loan(reader_, samples, n);
   if (!refusal.empty()) throw RunRefused(refusal);
+  if (heard_.size() != published_heard_) publish_claim();  // tell the others whom this process has read
 }
 
 void RunAgreement::on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status, void* self) {
@@ -369,22 +384,46 @@ bool RunAgreement::writes_for(const std::string& group, std::int32_t reader, std
   return it->second == group;
 }
 
+namespace {
+/// The participants whose readers match `writer` now.
+std::set<std::array<unsigned char, 16>> reader_participants(dds_entity_t writer) {
+  std::set<std::array<unsigned char, 16>> out;
+  dds_instance_handle_t handles[64];
+  const dds_return_t n = dds_get_matched_subscriptions(writer, handles, 64);
+  for (int i = 0; i < std::min<int>(n, 64); ++i)
+    if (dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, handles[i])) {
+      out.insert(guid_bytes(ep->participant_key));
+      dds_builtintopic_free_endpoint(ep);
+    }
+  return out;
+}
+}  // namespace
+
 void RunAgreement::linger_for_peers() {
   // A refused process must not withdraw its claim before the processes it
   // saw have read it: they would wait for its group until their timeout
-  // instead of refusing too. Wait (at most 3 s) until the readers of every
-  // participant seen on the announce topic match this claim's writer, then
-  // for their acknowledgements.
+  // instead of refusing too. Wait (at most 5 s) until a reader of every
+  // participant seen on the announce topic matches this claim's writer (by
+  // participant, not by count: discovery is per direction, and a reader of
+  // an outsider must not stand in for a peer's), then for their
+  // acknowledgements.
   std::set<std::array<unsigned char, 16>> seen;
   for (const auto& [publication, participant] : participant_of_)
     if (participant != self_) seen.insert(participant);
-  const std::size_t others = seen.size();
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-  dds_publication_matched_status_t st{};
-  while (std::chrono::steady_clock::now() < until &&
-         dds_get_publication_matched_status(writer_, &st) == DDS_RETCODE_OK && st.current_count < others + 1)
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  for (;;) {
+    const auto readers = reader_participants(writer_);
+    const bool all = std::includes(readers.begin(), readers.end(), seen.begin(), seen.end());
+    if (all || std::chrono::steady_clock::now() > until) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  dds_wait_for_acks(writer_, DDS_SECS(2));
+  }
+  dds_wait_for_acks(writer_, DDS_SECS(3));
+}
+
+bool RunAgreement::matched_by(const std::string& group, std::int32_t writer) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto owner = owner_.find(group);
+  return owner != owner_.end() && reader_participants(writer).count(owner->second) > 0;
 }
 
 void RunAgreement::agree(std::chrono::milliseconds timeout) {
@@ -397,11 +436,20 @@ void RunAgreement::agree(std::chrono::milliseconds timeout) {
       throw;
     }
     check_peers();  // a process that announced and then went is not waited for
-    std::string missing;
-    for (const auto& g : groups_)
-      if (g != group_ && !heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
-    if (missing.empty()) return;
-    if (std::chrono::steady_clock::now() > deadline) throw groups_not_seen(missing, run_id_, timeout);
+    std::string missing, unacknowledged;
+    for (const auto& g : groups_) {
+      if (g == group_) continue;
+      if (!heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
+      else if (!acked_.count(g)) unacknowledged += (unacknowledged.empty() ? "" : ", ") + g;
+    }
+    if (missing.empty() && unacknowledged.empty()) return;
+    if (std::chrono::steady_clock::now() > deadline) {
+      if (!missing.empty()) throw groups_not_seen(missing, run_id_, timeout);
+      throw PeerLost("the process of deploy group(s) " + unacknowledged + " of run '" + run_id_ +
+                     "' has not read this process's claim within " + std::to_string(timeout.count() / 1000) +
+                     " s: it runs already, with another process for group '" + group_ +
+                     "' (a second run under the same --run-id?)");
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }

@@ -643,4 +643,50 @@ TEST(RunAgreement, TheGraphDigestCoversMaxTicksAndTheFilesParametersName) {
   std::remove(weights.c_str());
 }
 
+// A process starts only once every other group's process has read its claim:
+// one that found a running run's consumer before the process already running
+// its own group must not join that run (the consumer, agreed long ago, never
+// lists the newcomer's nonce).
+TEST(RunAgreement, AProcessStartsOnlyOnceThePeerListsItsClaim) {
+  const std::string run_id = "ack" + std::to_string(::getpid());
+  const fn::RunSettings settings = {{"seed", "1"}};
+  fn::DdsContext mine, theirs;
+  fn::RunAgreement camera(mine, run_id, "camera", {"camera", "consumer"}, settings);
+
+  // The consumer's claim, written as its process would, but that never lists the camera.
+  const dds_entity_t topic = theirs.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  const dds_entity_t writer = dds_create_writer(theirs.participant(), topic, q, nullptr);
+  dds_delete_qos(q);
+  dds_guid_t guid{};
+  ASSERT_EQ(dds_get_guid(theirs.participant(), &guid), DDS_RETCODE_OK);
+  fn_RunAnnounce claim{};
+  claim.nonce = 12345;
+  std::string id = run_id, group = "consumer", text = "seed=1\n";
+  claim.run_id = id.data();
+  claim.group = group.data();
+  claim.settings = text.data();
+  std::memcpy(claim.participant, guid.v, 16);
+  ASSERT_EQ(dds_write(writer, &claim), DDS_RETCODE_OK);
+
+  try {
+    camera.agree(std::chrono::milliseconds(2000));
+    FAIL() << "the camera started although the consumer never read its claim";
+  } catch (const fn::PeerLost& e) {
+    EXPECT_NE(std::string(e.what()).find("deploy group(s) consumer of run '" + run_id + "' has not read this process's claim"),
+              std::string::npos)
+        << e.what();
+  }
+
+  // Once the consumer lists the camera's nonce, the camera starts.
+  std::uint64_t heard = camera.nonce();
+  claim.heard._buffer = &heard;
+  claim.heard._length = claim.heard._maximum = 1;
+  ASSERT_EQ(dds_write(writer, &claim), DDS_RETCODE_OK);
+  EXPECT_NO_THROW(camera.agree(std::chrono::milliseconds(10000)));
+}
+
 }  // namespace

@@ -87,11 +87,14 @@ class Pipeline {
   /// ticks ahead) and the next one of the plan; others are dropped on arrival
   /// and counted in ignored(), so that a flood leaves memory flat.
   void set_episode_plan(std::vector<std::uint64_t> episode_ids);
-  /// In a deployed run: the processes the run agreed on. A DDS sample or
-  /// lockstep record is then accepted only from the process of the deploy
-  /// group that writes it (others are dropped and counted in foreign()), and
-  /// waits notice a process that has gone. Not owned; outlives the episodes.
-  void set_run_agreement(RunAgreement* agreement);
+  /// In a deployed run, once its processes have agreed: opens the pipeline's
+  /// DDS readers (before, a process that is then refused would hold reliable
+  /// readers on the run's topics that take nothing, and block the run's
+  /// writers). A DDS sample or lockstep record is then accepted only from the
+  /// process of the deploy group that writes it (others are dropped and
+  /// counted in foreign()), and waits notice a process that has gone. Not
+  /// owned; outlives the episodes. Call before run_episode().
+  void join_run(RunAgreement* agreement);
   /// DDS samples dropped on arrival, per channel ("control" for lockstep
   /// records), over the pipeline's life. Not thread-safe with run_episode().
   std::map<std::string, std::uint64_t> ignored() const;

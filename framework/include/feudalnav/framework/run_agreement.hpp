@@ -2,7 +2,7 @@
 // Each process announces a fresh nonce, its deploy group and every setting
 // that changes results (the graph, the episode list, the seed, the pipeline
 // count, ...), and waits until every other group has announced the same
-// settings. A process whose settings differ is refused with the setting and
+// settings and has read its claim (the claim lists the nonces it has read). A process whose settings differ is refused with the setting and
 // both values; a second process for a group (a second run started with the
 // same --run-id) is refused too, so two runs are never mixed.
 //
@@ -25,6 +25,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -85,11 +86,18 @@ class RunAgreement {
   /// runs `group` in this run. Thread-safe; answers are cached per writer.
   bool writes_for(const std::string& group, std::int32_t reader, std::uint64_t publication);
 
+  /// After agree(): whether a reader of the process that runs `group` matches
+  /// `writer` (a dds_entity_t of this process). Thread-safe.
+  bool matched_by(const std::string& group, std::int32_t writer);
+
   /// How long a claim's writer may be silent before DDS declares it not alive.
   static constexpr std::chrono::milliseconds kLease{3000};
 
  private:
-  /// Reads every claim so far into heard_; throws RunRefused on a conflict.
+  /// Writes this process's claim, listing the nonces it has heard.
+  void publish_claim();
+  /// Reads every claim so far into heard_ and acked_, and writes this claim
+  /// again when heard_ grew; throws RunRefused on a conflict.
   void read_claims();
   /// Why a claim may not stand, naming the participants, or "": it is written
   /// by another participant than the one it is bound to (a copy), or it binds
@@ -115,6 +123,8 @@ class RunAgreement {
   std::map<std::uint64_t, std::array<unsigned char, 16>> participant_of_;  ///< claim writer -> its participant
   std::chrono::steady_clock::time_point last_watch_{};
   std::map<std::string, std::uint64_t> heard_;  ///< group -> nonce of its process
+  std::size_t published_heard_ = 0;  ///< heard_.size() when this claim was last written
+  std::set<std::string> acked_;  ///< groups whose process lists this process's nonce
   std::map<std::string, std::array<unsigned char, 16>> owner_;  ///< group -> GUID of its participant
   std::map<std::string, std::uint64_t> claim_writer_;  ///< group -> its claim's writer, as reader_ knows it
   std::mutex mutex_;  ///< guards writer_group_ and gone_since_, for the pipelines' threads
