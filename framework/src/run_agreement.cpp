@@ -75,10 +75,12 @@ RunSettings parse_settings(const std::string& text) {
   return out;
 }
 
-/// Claim samples read at once, and kept by the reader at most.
+/// Claims (nonces) the reader keeps at most.
 constexpr int kMaxClaims = 256;
 /// Samples the reader keeps per claim (instance).
 constexpr int kSamplesPerClaim = 4;
+/// Samples the reader can hold: every kept claim's.
+constexpr int kMaxSamples = kMaxClaims * kSamplesPerClaim;
 
 /// How long an agreed process's claim may be gone before check_peers reports it:
 /// what it wrote before exiting may still be on its way.
@@ -152,22 +154,44 @@ std::string episodes_digest(const std::vector<EpisodeInfo>& episodes) {
   return h.hex();
 }
 
+bool RunAgreement::admit(const void* sample, void* self) {
+  const auto* c = static_cast<const fn_RunAnnounce*>(sample);
+  auto* a = static_cast<RunAgreement*>(self);
+  std::lock_guard<std::mutex> lock(a->admitted_mutex_);
+  if (a->admitted_.count(c->nonce)) return true;
+  // A key-only sample (a claim withdrawn) counts only for a claim already kept.
+  if (!c->run_id || !c->group) return false;
+  if (a->admitted_.size() >= std::size_t(kMaxClaims)) {
+    ++a->flooded_;
+    return false;
+  }
+  a->admitted_.insert(c->nonce);
+  return true;
+}
+
 RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string group, std::vector<std::string> groups,
                            RunSettings settings)
     : dds_(dds), run_id_(std::move(run_id)), group_(std::move(group)), groups_(std::move(groups)),
       settings_(std::move(settings)), settings_text_(settings_text(settings_)), nonce_(fresh_nonce()) {
-  const dds_entity_t topic = dds_.topic(&fn_RunAnnounce_desc, "fn_" + topic_safe(run_id_) + "_announce");
+  const std::string topic_name = "fn_" + topic_safe(run_id_) + "_announce";
+  const dds_entity_t topic = dds_.topic(&fn_RunAnnounce_desc, topic_name);
+  // The reader's own topic entity, for its filter (Cyclone filters per topic entity).
+  reader_topic_ = dds_create_topic(dds_.participant(), &fn_RunAnnounce_desc, topic_name.c_str(), nullptr, nullptr);
+  if (reader_topic_ < 0) throw std::runtime_error("cannot create the run announcement topic for run '" + run_id_ + "'");
+  // Claims kept: at most kMaxClaims nonces, counted by the filter as they
+  // arrive (see admit). Not by resource limits: a reliable reader past its
+  // limits makes Cyclone's receive thread retry delivery forever, which stalls
+  // every reader of the process and then its exit.
+  dds_set_topic_filter_and_arg(reader_topic_, &RunAgreement::admit, this);
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   // The reader keeps a few samples per claim, so that a claim also written by
   // an outsider shows both writers (refused below) instead of only the latest.
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kSamplesPerClaim);
-  // Claims of others kept: bounded, so that a flood of claims cannot grow memory.
-  dds_qset_resource_limits(q, kMaxClaims, kMaxClaims, kSamplesPerClaim);
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_liveliness_changed(listener, &RunAgreement::on_liveliness_changed);
-  reader_ = dds_create_reader(dds_.participant(), topic, q, listener);
+  reader_ = dds_create_reader(dds_.participant(), reader_topic_, q, listener);
   dds_delete_listener(listener);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
   dds_qset_resource_limits(q, 1, 1, 1);
@@ -237,9 +261,9 @@ void RunAgreement::watch_claims() {
   const auto now = std::chrono::steady_clock::now();
   if (now - last_watch_ < std::chrono::milliseconds(200)) return;
   last_watch_ = now;
-  void* samples[kMaxClaims] = {nullptr};
-  dds_sample_info_t infos[kMaxClaims];
-  const dds_return_t n = dds_read(reader_, samples, infos, kMaxClaims, kMaxClaims);
+  std::vector<void*> samples(kMaxSamples, nullptr);
+  std::vector<dds_sample_info_t> infos(kMaxSamples);
+  const dds_return_t n = dds_read(reader_, samples.data(), infos.data(), kMaxSamples, kMaxSamples);
   std::string refusal;
   for (int i = 0; i < n && refusal.empty(); ++i) {
     const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
@@ -247,7 +271,7 @@ void RunAgreement::watch_claims() {
       if (const auto writer = writer_participant(infos[i].publication_handle); writer && *writer != bound_of(*c))
         refusal = claim_conflict(c->group ? c->group : "", bound_of(*c), infos[i].publication_handle);
   }
-  if (n > 0) dds_return_loan(reader_, samples, n);
+  if (n > 0) dds_return_loan(reader_, samples.data(), n);
   if (!refusal.empty()) throw PeerLost("the run stops: " + refusal);
 }
 
@@ -255,14 +279,15 @@ RunAgreement::~RunAgreement() {
   // The claim stays while the process lives (late processes of another run with
   // this id must see it); deleting the writer withdraws it.
   dds_delete(reader_);
+  dds_delete(reader_topic_);
   dds_delete(writer_);
 }
 
 void RunAgreement::read_claims() {
-  void* samples[kMaxClaims] = {nullptr};
-  dds_sample_info_t infos[kMaxClaims];
+  std::vector<void*> samples(kMaxSamples, nullptr);
+  std::vector<dds_sample_info_t> infos(kMaxSamples);
   // read, not take: the claims are state, kept for the whole agreement.
-  const dds_return_t n = dds_read(reader_, samples, infos, kMaxClaims, kMaxClaims);
+  const dds_return_t n = dds_read(reader_, samples.data(), infos.data(), kMaxSamples, kMaxSamples);
   if (n < 0) throw std::runtime_error(std::string("reading run announcements: ") + dds_strretcode(n));
   std::string refusal;
   // First a claim copied by another participant, then another process for this
@@ -330,8 +355,24 @@ void RunAgreement::read_claims() {
       for (std::uint32_t k = 0; k < c->heard._length && k < 64; ++k)
         if (c->heard._buffer[k] == nonce_) acked_.insert(group);
   }
-  if (n > 0) dds_return_loan(reader_, samples, n);
+  if (n > 0) dds_return_loan(reader_, samples.data(), n);
   if (!refusal.empty()) throw RunRefused(refusal);
+  // Claims past kMaxClaims are dropped on arrival: a process's claim may be
+  // among them, so the agreement cannot stand (nor blame a missing process).
+  std::uint64_t flooded = 0;
+  {
+    std::lock_guard<std::mutex> lock(admitted_mutex_);
+    flooded = flooded_;
+  }
+  if (flooded > 0) {
+    dds_instance_handle_t writers[1024];
+    const dds_return_t w = dds_get_matched_publications(reader_, writers, 1024);
+    throw RunRefused("the announcements of run '" + run_id_ + "' are flooded: more than " + std::to_string(kMaxClaims) +
+                     " claims, from " + std::to_string(std::max<int>(w, 0)) + " writers, so " +
+                     std::to_string(flooded) +
+                     " were dropped and a process's claim may be among them; an outsider writes claims under this "
+                     "--run-id (deploy with DDS Security to keep it out)");
+  }
   if (heard_.size() != published_heard_) publish_claim();  // tell the others whom this process has read
 }
 
@@ -442,8 +483,14 @@ void RunAgreement::agree(std::chrono::milliseconds timeout) {
       if (!heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
       else if (!acked_.count(g)) unacknowledged += (unacknowledged.empty() ? "" : ", ") + g;
     }
-    if (missing.empty() && unacknowledged.empty()) return;
-    if (std::chrono::steady_clock::now() > deadline) {
+    const auto now = std::chrono::steady_clock::now();
+    if (missing.empty() && unacknowledged.empty()) {
+      // Agreed. Read on for a moment before starting: two runs started at
+      // once under one --run-id could otherwise pair up across runs, each
+      // process having found the other run's peer before its own group's twin.
+      if (!settled_since_) settled_since_ = now;
+      if (now - *settled_since_ >= kSettle) return;
+    } else if (now > deadline) {
       if (!missing.empty()) throw groups_not_seen(missing, run_id_, timeout);
       throw PeerLost("the process of deploy group(s) " + unacknowledged + " of run '" + run_id_ +
                      "' has not read this process's claim within " + std::to_string(timeout.count() / 1000) +

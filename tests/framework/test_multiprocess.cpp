@@ -293,6 +293,43 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimStopsTheRun) {
   EXPECT_LT(seconds, 5.0);
 }
 
+// 300 claims an outsider wrote under the run's id (for other run ids inside,
+// so the run reads past them) fill the announce readers' limits, and DDS drops
+// claims past them: the processes say so, instead of reporting a group that
+// never appeared while both are running.
+TEST(MultiProcess, AFloodOfDecoyClaimsIsReportedAsAFlood) {
+  const std::string graph = write_graph("decoys", kGraph);
+  const std::string run_id = "mp_decoys_" + std::to_string(getpid());
+  fn::DdsContext dds;
+  const dds_entity_t topic = dds.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  const dds_entity_t writer = dds_create_writer(dds.participant(), topic, q, nullptr);
+  dds_delete_qos(q);
+  std::string other = "decoy", group = "left", settings = "seed=99\n";
+  for (int k = 0; k < 300; ++k) {
+    fn_RunAnnounce decoy{};
+    decoy.nonce = 1000 + k;
+    decoy.run_id = other.data();
+    decoy.group = group.data();
+    decoy.settings = settings.data();
+    ASSERT_EQ(dds_write(writer, &decoy), DDS_RETCODE_OK);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  FILE* left = start("", graph, "left", run_id, 4);
+  FILE* right = start("", graph, "right", run_id, 4);
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  EXPECT_NE(sl, 0) << out_l;
+  EXPECT_NE(sr, 0) << out_r;
+  for (const std::string* out : {&out_l, &out_r})
+    EXPECT_NE(out->find("the announcements of run '" + run_id + "' are flooded"), std::string::npos) << *out;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 15.0)
+      << "refused only at the start-up timeout (20 s)";
+}
+
 // A process that announced itself and died before the run began (here while
 // the run waits for a third group that never comes) is reported within 5 s,
 // not at the start-up timeout (20 s).

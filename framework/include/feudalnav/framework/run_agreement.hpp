@@ -125,6 +125,9 @@ class RunAgreement {
   std::map<std::string, std::uint64_t> heard_;  ///< group -> nonce of its process
   std::size_t published_heard_ = 0;  ///< heard_.size() when this claim was last written
   std::set<std::string> acked_;  ///< groups whose process lists this process's nonce
+  /// When every group was first heard and acknowledged; the agreement stands kSettle later.
+  std::optional<std::chrono::steady_clock::time_point> settled_since_;
+  static constexpr std::chrono::milliseconds kSettle{500};
   std::map<std::string, std::array<unsigned char, 16>> owner_;  ///< group -> GUID of its participant
   std::map<std::string, std::uint64_t> claim_writer_;  ///< group -> its claim's writer, as reader_ knows it
   std::mutex mutex_;  ///< guards writer_group_ and gone_since_, for the pipelines' threads
@@ -134,6 +137,13 @@ class RunAgreement {
   /// set from DDS's liveliness-changed listener; its own lock, never held over a DDS call.
   std::mutex liveliness_mutex_;
   std::map<std::uint64_t, bool> writer_alive_;
+  /// The reader's topic filter: keeps at most kMaxClaims nonces (counting in
+  /// flooded_ the claims dropped past them). Called by DDS, any thread.
+  static bool admit(const void* sample, void* self);
+  std::int32_t reader_topic_ = 0;  // dds_entity_t
+  std::mutex admitted_mutex_;  ///< guards admitted_ and flooded_
+  std::set<std::uint64_t> admitted_;
+  std::uint64_t flooded_ = 0;
   static void on_liveliness_changed(std::int32_t reader, const struct dds_liveliness_changed_status status, void* self);
 };
 
