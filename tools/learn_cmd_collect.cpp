@@ -50,6 +50,11 @@ int run_collect(const std::vector<std::string>& argv) {
   app->add_option("--beta", c.expert_share, "DAgger: probability that the demonstrator's actions are executed")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app->add_option("--takeover", c.takeover_after_spins,
+                  "DAgger: the demonstrator drives once the learner's frames have left the agent where it was\n"
+                  "(turned on the spot, or into a wall) this many times in a row, until it walks again (0: never)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app->add_option("--encoder", encoder, "DAgger, map variants: the high-level manager's encoder")->capture_default_str();
   cli::number(*app, "--alpha", alpha, "DAgger, map variants: memory proxy map alpha (default: ENCODER.json's)");
   cli::threads(*app, threads);
@@ -96,7 +101,7 @@ int run_collect(const std::vector<std::string>& argv) {
     if (kept) std::cerr << "collect: " << counted(std::size_t(kept), "trajectory", "trajectories") << " already recorded in " << root << ", kept\n";
     Progress progress("collect", long(jobs.size()) * c.max_actions, "actions");
     std::atomic<std::size_t> next{0};
-    std::atomic<long> frames{0}, actions{0}, rooms{0}, visited{0}, learner_frames{0};
+    std::atomic<long> frames{0}, actions{0}, rooms{0}, visited{0}, learner_frames{0}, takeovers{0};
     std::atomic<int> failures{0};
     std::mutex log_mutex;
     std::ofstream log(out + "/collect.log", std::ios::app);
@@ -114,10 +119,12 @@ int run_collect(const std::vector<std::string>& argv) {
           }
           const auto s = learning::demonstrate(jobs[j].spec, jobs[j].dir, jobs[j].seed, c, learner);
           learner_frames += s.learner_frames;
+          takeovers += s.takeovers;
           frames += s.frames, actions += s.actions, rooms += s.rooms, visited += s.rooms_visited;
           char line[256];
-          std::snprintf(line, sizeof line, "%s: %d frames, %d actions, %d/%d rooms, %.1f m, %d frames driven by the learner",
-                        jobs[j].dir.c_str(), s.frames, s.actions, s.rooms_visited, s.rooms, s.path_length, s.learner_frames);
+          std::snprintf(line, sizeof line, "%s: %d frames, %d actions, %d/%d rooms, %.1f m, %d frames driven by the learner, %d takeovers",
+                        jobs[j].dir.c_str(), s.frames, s.actions, s.rooms_visited, s.rooms, s.path_length, s.learner_frames,
+                        s.takeovers);
           {
             std::lock_guard<std::mutex> lock(log_mutex);
             log << line << "\n" << std::flush;
@@ -140,11 +147,12 @@ int run_collect(const std::vector<std::string>& argv) {
                 counted(jobs.size() - std::size_t(failures.load()), "trajectory", "trajectories").c_str(), frames.load(), actions.load(), visited.load(), rooms.load(),
                 secs > 0 ? frames.load() / secs : 0.0, counted(std::size_t(workers), "thread").c_str(), root.c_str());
     if (waynet) {
-      std::printf("collect: DAgger, %ld of %ld frames driven by %s (beta %.3f)\n", learner_frames.load(), frames.load(),
-                  dagger.c_str(), c.expert_share);
+      std::printf("collect: DAgger, %ld of %ld frames driven by %s (beta %.3f), %ld takeovers\n", learner_frames.load(),
+                  frames.load(), dagger.c_str(), c.expert_share, takeovers.load());
       // The round's record, for train waynet's model record and the manifest.
       const nlohmann::json record = {{"dagger", dagger}, {"beta", c.expert_share}, {"encoder", enc ? encoder : ""},
                                      {"alpha", alpha}, {"seed", seed}, {"trajectories", trajectories},
+                                     {"takeover", c.takeover_after_spins}, {"takeovers", takeovers.load()},
                                      {"split", split}};
       std::ofstream(out + "/dagger.json") << record.dump(2) << "\n";
     }

@@ -30,6 +30,15 @@ frames=$(sed -n 's/.*DAgger, \([0-9]*\) of \([0-9]*\) frames.*/\1 \2/p' "$T/beta
 [ "$(clicks "$T/plain" | cut -c1-30)" = "$(clicks "$T/beta0" | cut -c1-30)" ] || fail "the first frames' labels are not the demonstrator's"
 grep -q '"beta": 0.0' "$T/beta0/dagger.json" && grep -q "learner.pt" "$T/beta0/dagger.json" || fail "no round record"
 
+# A learner stuck in place (this one walks into walls) hands over to the demonstrator after 2 such
+# frames, until the agent walks again: it then walks farther, and the round records the takeovers.
+"$F" collect "${small[@]}" --threads 1 "${dagger[@]}" --beta 0 --takeover 2 --out "$T/takeover" > "$T/takeover.out" 2>&1
+grep -q "DAgger, [0-9]* of [0-9]* frames driven by .*, [1-9][0-9]* takeovers" "$T/takeover.out" || fail "no takeover: $(cat "$T/takeover.out")"
+metres() { sed -n 's/.* rooms, \([0-9.]*\) m,.*/\1/p' "$1/collect.log" | awk '{s += $1} END {print s}'; }
+awk -v a="$(metres "$T/takeover")" -v b="$(metres "$T/beta0")" 'BEGIN {exit !(a > b)}' ||
+  fail "with takeovers the agent walked $(metres "$T/takeover") m, without $(metres "$T/beta0") m"
+grep -q '"takeover": 2' "$T/takeover/dagger.json" || fail "the round's record lacks the takeover setting"
+
 # A seed fixes a round, with 1 thread or 2.
 "$F" collect "${small[@]}" --threads 2 "${dagger[@]}" --beta 0.5 --out "$T/half2" > "$T/half.out" 2>&1
 "$F" collect "${small[@]}" --threads 1 "${dagger[@]}" --beta 0.5 --out "$T/half1" > /dev/null 2>&1

@@ -91,6 +91,8 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
   std::mt19937_64 driver_rng(seed ^ 0xd1b54a32d192ed03ULL);  // who drives each frame (DAgger), likewise its own
   sim::RgbdFrame obs;
   int stuck = 0;
+  int learner_spins = 0;    // the learner's turns on the spot in a row (DAgger takeover)
+  bool taken_over = false;  // the demonstrator drives until the agent moves forward
 
   // A learner's click in the grid's no-action cell records a frame without an action: frames are capped too.
   while (int(t.actions.size()) < c.max_actions && int(t.frames.size()) < 2 * c.max_actions) {
@@ -165,12 +167,20 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
     t.frames.push_back(f);
 
     std::vector<std::uint8_t> executed = agent::grid_actions(cx, cy, W, H);
+    bool learner_drove = false;
     if (learner) {
       // The learner sees every frame (its map and stack grow with each); its click is executed unless the expert drives.
       const auto [lx, ly] = learner(obs);
-      if (std::uniform_real_distribution<double>(0, 1)(driver_rng) >= c.expert_share) {
+      // The draw is made every frame, so a takeover leaves later frames' drivers as they were.
+      const bool learner_drives = std::uniform_real_distribution<double>(0, 1)(driver_rng) >= c.expert_share;
+      if (c.takeover_after_spins > 0 && learner_spins >= c.takeover_after_spins) {
+        if (!taken_over) ++sum.takeovers;
+        taken_over = true;
+      }
+      if (learner_drives && !taken_over) {
         executed = agent::grid_actions(std::clamp(lx, 0.0f, W - 1.0f), std::clamp(ly, 0.0f, H - 1.0f), W, H);
         ++sum.learner_frames;
+        learner_drove = true;
       }
     }
     if (c.action_noise > 0 && std::uniform_real_distribution<double>(0, 1)(noise_rng) < c.action_noise) {
@@ -190,6 +200,10 @@ DemonstrationSummary demonstrate(const std::string& scene_spec, const std::strin
       t.actions.emplace_back(sim::action_name(a));
     }
     const bool wanted_forward = std::find(executed.begin(), executed.end(), agent::kForward) != executed.end();
+    // A learner's frame that left the agent where it was (turned on the spot, or
+    // walked into a wall) counts toward a takeover; walking again ends one.
+    if (learner_drove) learner_spins = moved ? 0 : learner_spins + 1;
+    if (moved) learner_spins = 0, taken_over = false;
     stuck = wanted_forward && !moved ? stuck + 1 : (stuck >= 2 ? stuck - 1 : 0);
   }
   write_worker_graph(t, dir);

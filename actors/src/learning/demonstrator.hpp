@@ -45,6 +45,12 @@ struct DemonstratorConfig {
   /// frame's executed actions are the demonstrator's; otherwise they are the learner's
   /// click's. Every frame keeps the demonstrator's click as its label either way.
   double expert_share = 1;
+  /// DAgger: once the learner's frames have left the agent where it was (turned on
+  /// the spot, or walked into a wall) this many times in a row, the demonstrator
+  /// drives until the agent moves forward again (0: never).
+  /// A learner that spins otherwise fills a round with frames of one place,
+  /// all labelled "turn", and the next WayNet learns to turn more.
+  int takeover_after_spins = 0;
 };
 
 /// DAgger's learner: the click (pixels) of the network being trained on one
@@ -57,6 +63,7 @@ struct DemonstrationSummary {
   int rooms_visited = 0;
   float path_length = 0;  ///< metres walked
   int learner_frames = 0; ///< frames whose actions were the learner's (DAgger)
+  int takeovers = 0;      ///< times the demonstrator took over from a spinning learner
 };
 
 /// Records one trajectory on `scene_spec` (a generated house, "gen:train/7")
