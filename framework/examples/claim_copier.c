@@ -39,8 +39,16 @@ int main(int argc, char** argv) {
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 16);
-  const dds_entity_t reader = dds_create_reader(participant, topic, qos, NULL);
-  const dds_entity_t writer = dds_create_writer(participant, topic, qos, NULL);
+  /* Claims are written in the partition of their group: read them all, and
+   * write the copy where the genuine claim is. */
+  dds_qos_t* partition = dds_create_qos();
+  const char* any[] = {"*"};
+  dds_qset_partition(partition, 1, any);
+  const dds_entity_t reader = dds_create_reader(dds_create_subscriber(participant, partition, NULL), topic, qos, NULL);
+  const char* its[] = {argv[2]};
+  dds_qset_partition(partition, 1, its);
+  const dds_entity_t writer = dds_create_writer(dds_create_publisher(participant, partition, NULL), topic, qos, NULL);
+  dds_delete_qos(partition);
   dds_delete_qos(qos);
 
   fn_RunAnnounce copy;

@@ -77,6 +77,13 @@ int main(int argc, char** argv) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 16);
+  /* Claims and lockstep records are written in the partition of their deploy
+   * group, frames in the default one: a subscriber in partition "*" reads all. */
+  dds_qos_t* any_partition = dds_create_qos();
+  const char* star[] = {"*"};
+  dds_qset_partition(any_partition, 1, star);
+  const dds_entity_t subscriber = dds_create_subscriber(participant, any_partition, NULL);
+  dds_delete_qos(any_partition);
   dds_qos_t* announce_qos = dds_create_qos();
   dds_copy_qos(announce_qos, qos);
   dds_qset_durability(announce_qos, DDS_DURABILITY_TRANSIENT_LOCAL); /* earlier claims too */
@@ -105,7 +112,7 @@ int main(int argc, char** argv) {
       if (w->desc) {
         const dds_entity_t t = dds_create_topic(participant, w->desc, w->name, NULL, NULL);
         const int announce = w->desc == &fn_RunAnnounce_desc;
-        w->reader = t < 0 ? t : dds_create_reader(participant, t, announce ? announce_qos : qos, NULL);
+        w->reader = t < 0 ? t : dds_create_reader(subscriber, t, announce ? announce_qos : qos, NULL);
         if (w->reader < 0) fprintf(stderr, "cannot read %s: %s\n", w->name, dds_strretcode(w->reader));
       }
     }

@@ -128,7 +128,12 @@ std::string permissions_xml(const std::string& identity, const TopicGrants& gran
   std::strftime(to, sizeof to, "%Y-%m-%dT%H:%M:%S", std::gmtime(&b));
   std::string rule = std::string("<allow_rule>") + kDomains;
   if (!grants.publish.empty()) rule += "<publish>" + topics_xml(grants.publish) + "</publish>";
+  if (!grants.publish_own.empty())
+    rule += "<publish>" + topics_xml(grants.publish_own) + "<partitions><partition>" + grants.partition +
+            "</partition></partitions></publish>";
   if (!grants.subscribe.empty()) rule += "<subscribe>" + topics_xml(grants.subscribe) + "</subscribe>";
+  if (!grants.subscribe_all.empty())
+    rule += "<subscribe>" + topics_xml(grants.subscribe_all) + "<partitions><partition>*</partition></partitions></subscribe>";
   rule += "</allow_rule>";
   return std::string(R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- What ')") + identity + R"(' may publish and subscribe (feudalnav security init). -->
@@ -169,7 +174,7 @@ DataProtection parse_data_protection(const std::string& text) {
 }
 
 TopicGrants topic_grants(const GraphSpec& graph, const std::string& group) {
-  std::set<std::string> pub{"fn_*_announce", "fn_*_p*_control"}, sub = pub;
+  std::set<std::string> pub, sub;
   for (const auto& c : graph.connections) {
     const std::string from = graph.group_of(c.from.actor), to = graph.group_of(c.to.actor);
     if (from == to && c.transport != "dds") continue;  // in-process only
@@ -180,7 +185,8 @@ TopicGrants topic_grants(const GraphSpec& graph, const std::string& group) {
   }
   for (const auto& a : graph.actors)
     if (graph.group_of(a.name) == group) pub.insert("fn_tap_*_" + topic_safe(a.name) + "_*");
-  return {{pub.begin(), pub.end()}, {sub.begin(), sub.end()}};
+  const std::vector<std::string> run_topics{"fn_*_announce", "fn_*_p*_control"};
+  return {{pub.begin(), pub.end()}, {sub.begin(), sub.end()}, group, run_topics, run_topics};
 }
 
 namespace {
@@ -239,7 +245,8 @@ void write_security_files(const fs::path& dir, const GraphSpec& graph, const Sec
     const bool observer = std::find(init.observers.begin(), init.observers.end(), id) != init.observers.end();
     // An observer joins the domain and may see that runs exist (their announcements)
     // and tap them (`feudalnav tap --as`), but reads no channel and writes nothing.
-    const TopicGrants grants = observer ? TopicGrants{{}, {"fn_*_announce", "fn_tap_*"}} : topic_grants(graph, id);
+    const TopicGrants grants =
+        observer ? TopicGrants{{}, {"fn_tap_*"}, "", {}, {"fn_*_announce"}} : topic_grants(graph, id);
     const fs::path xml = dir / (id + ".permissions.xml");
     write_text(xml, permissions_xml(id, grants, init.days));
     sign(xml, dir / (id + ".permissions.p7s"));

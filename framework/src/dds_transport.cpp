@@ -118,17 +118,47 @@ static dds_qos_t* make_qos(const QosSpec& q) {
   return qos;
 }
 
-dds_entity_t DdsContext::writer(dds_entity_t topic, const QosSpec& q) {
+dds_entity_t DdsContext::writer(dds_entity_t topic, const QosSpec& q, dds_entity_t parent) {
   dds_qos_t* qos = make_qos(q);
-  dds_entity_t w = dds_create_writer(participant_, topic, qos, nullptr);
+  dds_entity_t w = dds_create_writer(parent ? parent : participant_, topic, qos, nullptr);
   dds_delete_qos(qos);
   check(w, "cannot create writer");
   return w;
 }
 
-dds_entity_t DdsContext::reader(dds_entity_t topic, const QosSpec& q) {
+namespace {
+dds_entity_t partitioned(dds_entity_t participant, const std::string& partition, bool publisher) {
+  dds_qos_t* qos = dds_create_qos();
+  const char* names[] = {partition.c_str()};
+  dds_qset_partition(qos, 1, names);
+  const dds_entity_t e = publisher ? dds_create_publisher(participant, qos, nullptr)
+                                   : dds_create_subscriber(participant, qos, nullptr);
+  dds_delete_qos(qos);
+  return e;
+}
+}  // namespace
+
+dds_entity_t DdsContext::publisher(const std::string& partition) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = publishers_.find(partition);
+  if (it != publishers_.end()) return it->second;
+  const dds_entity_t p = partitioned(participant_, partition, true);
+  check(p, "cannot create a publisher in DDS partition " + partition);
+  return publishers_[partition] = p;
+}
+
+dds_entity_t DdsContext::subscriber(const std::string& partition) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = subscribers_.find(partition);
+  if (it != subscribers_.end()) return it->second;
+  const dds_entity_t s = partitioned(participant_, partition, false);
+  check(s, "cannot create a subscriber in DDS partition " + partition);
+  return subscribers_[partition] = s;
+}
+
+dds_entity_t DdsContext::reader(dds_entity_t topic, const QosSpec& q, dds_entity_t parent) {
   dds_qos_t* qos = make_qos(q);
-  dds_entity_t r = dds_create_reader(participant_, topic, qos, nullptr);
+  dds_entity_t r = dds_create_reader(parent ? parent : participant_, topic, qos, nullptr);
   dds_delete_qos(qos);
   check(r, "cannot create reader");
   return r;

@@ -284,7 +284,7 @@ struct Pipeline::Impl {
     }
     if (distributed) {
       const dds_entity_t t = dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control");
-      control_writer = dds->writer(t, QosSpec{});  // reliable, keep-all
+      control_writer = dds->writer(t, QosSpec{}, dds->publisher(options.group));  // reliable, keep-all
       // Matched by every other group's reader (not by this process's own).
       std::vector<std::string> others;
       for (const auto& g : graph.groups())
@@ -346,7 +346,8 @@ struct Pipeline::Impl {
       // fill, and a write that then times out has already gone to the other
       // processes, so that writing it again would duplicate it there.
       q.ignore_local = true;
-      control_reader = dds->reader(dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control"), q);
+      control_reader = dds->reader(dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control"), q,
+                                   dds->subscriber("*"));  // every group's records
       control_cond = dds_create_readcondition(control_reader, DDS_ANY_STATE);
       dds_waitset_attach(waitset, control_cond, 0);
     }

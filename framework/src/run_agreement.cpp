@@ -191,14 +191,15 @@ RunAgreement::RunAgreement(DdsContext& dds, std::string run_id, std::string grou
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, kSamplesPerClaim);
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_liveliness_changed(listener, &RunAgreement::on_liveliness_changed);
-  reader_ = dds_create_reader(dds_.participant(), reader_topic_, q, listener);
+  reader_ = dds_create_reader(dds_.subscriber("*"), reader_topic_, q, listener);  // every group's claims
   dds_delete_listener(listener);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
   dds_qset_resource_limits(q, 1, 1, 1);
   // The writer's liveliness is the process's: asserted by DDS itself (automatic),
   // lost when the process stops answering for the lease.
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(kLease.count()));
-  writer_ = dds_create_writer(dds_.participant(), topic, q, nullptr);
+  // In the partition of its group: DDS Security grants it to the group's certificate alone.
+  writer_ = dds_create_writer(dds_.publisher(group_), topic, q, nullptr);
   dds_delete_qos(q);
   if (writer_ < 0 || reader_ < 0) throw std::runtime_error("cannot create the run announcement writer/reader for run '" + run_id_ + "'");
   dds_guid_t self{};
@@ -231,8 +232,29 @@ std::optional<std::array<unsigned char, 16>> RunAgreement::writer_participant(st
   dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader_, publication);
   if (!ep) return std::nullopt;  // not matched (yet, or any more)
   const auto guid = guid_bytes(ep->participant_key);
+  std::string partitions;
+  uint32_t n = 0;
+  char** names = nullptr;
+  if (ep->qos && dds_qget_partition(ep->qos, &n, &names)) {
+    for (uint32_t k = 0; k < n; ++k) {
+      partitions += (k ? "," : "") + std::string(names[k]);
+      dds_free(names[k]);
+    }
+    dds_free(names);
+  }
+  partition_of_[publication] = partitions;
   dds_builtintopic_free_endpoint(ep);
   return participant_of_.emplace(publication, guid).first->second;
+}
+
+std::string RunAgreement::partition_conflict(const std::string& group, std::uint64_t publication) {
+  if (!writer_participant(publication)) return "";
+  const std::string& partition = partition_of_[publication];
+  if (partition == group) return "";
+  return "participant " + guid_text(*writer_participant(publication)) + " claims deploy group '" + group + "' of run '" +
+         run_id_ + "' from DDS partition '" + printable(partition) +
+         "': a group's claim is written in the partition of its name, which DDS Security grants to that group's "
+         "certificate alone (another group's process, or an outsider)";
 }
 
 std::string RunAgreement::claim_conflict(const std::string& group, const std::array<unsigned char, 16>& bound,
@@ -323,6 +345,7 @@ void RunAgreement::read_claims() {
     }
     if (alive) {
       refusal = claim_conflict(group, bound_of(*c), infos[i].publication_handle);
+      if (refusal.empty()) refusal = partition_conflict(group, infos[i].publication_handle);
       if (!refusal.empty()) break;
     }
     if (auto it = heard_.find(group); alive && it != heard_.end() && it->second != c->nonce) {

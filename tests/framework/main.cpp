@@ -2,7 +2,10 @@
 // the binary instead runs one deploy group of a graph and prints each result as
 // a JSON line: the multi-process tests start two of these. With
 // `--secure-reader DIR IDENTITY TOPIC` it joins DDS as IDENTITY of a security
-// directory and tries to read an image topic, printing what DDS allowed.
+// directory and tries to read an image topic, printing what DDS allowed. With
+// `--secure-claimer DIR IDENTITY RUN_ID GROUP SECONDS` it joins as IDENTITY and
+// claims GROUP of the run: first in GROUP's partition, then (DDS refusing that)
+// in IDENTITY's own, printing what DDS allowed, and keeps the claim SECONDS.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -56,6 +59,40 @@ int main(int argc, char** argv) {
       const dds_entity_t r = t < 0 ? t : dds_create_reader(dds.participant(), t, nullptr, nullptr);
       std::cout << (r < 0 ? std::string("reader refused: ") + dds_strretcode(r) : std::string("reader created"))
                 << std::endl;
+      return 0;
+    } catch (const std::exception& e) {
+      std::cout << "error: " << e.what() << std::endl;
+      return 1;
+    }
+  }
+  if (argc == 7 && std::strcmp(argv[1], "--secure-claimer") == 0) {
+    try {
+      const std::string identity = argv[3], run_id = argv[4], group = argv[5];
+      dds_qos_t* qos = fn::security_qos(argv[2], identity);
+      fn::DdsContext dds(0, qos);
+      dds_delete_qos(qos);
+      const dds_entity_t t = dds.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
+      dds_qos_t* q = dds_create_qos();
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_entity_t w = dds_create_writer(dds.publisher(group), t, q, nullptr);
+      std::cout << (w < 0 ? "claim in partition " + group + " refused: " + dds_strretcode(w)
+                          : "claim in partition " + group + " allowed")
+                << std::endl;
+      if (w < 0) w = dds_create_writer(dds.publisher(identity), t, q, nullptr);
+      dds_delete_qos(q);
+      if (w < 0) throw std::runtime_error(std::string("no claim writer: ") + dds_strretcode(w));
+      dds_guid_t guid{};
+      dds_get_guid(dds.participant(), &guid);
+      std::string id = run_id, g = group, settings = "seed=99\n";
+      fn_RunAnnounce claim{};
+      claim.nonce = 4242;
+      claim.run_id = id.data();
+      claim.group = g.data();
+      claim.settings = settings.data();
+      std::memcpy(claim.participant, guid.v, 16);
+      std::cout << "claim written: " << dds_strretcode(dds_write(w, &claim)) << std::endl;
+      dds_sleepfor(DDS_SECS(std::atoi(argv[6])));
       return 0;
     } catch (const std::exception& e) {
       std::cout << "error: " << e.what() << std::endl;

@@ -33,7 +33,7 @@ namespace intruder {
 bool wait_for_episodes(fn::DdsContext& dds, const std::string& run_id, int p, const std::string& actor = "") {
   const dds_entity_t control = dds.reader(
       dds.topic(fn::message_type<fn_ActorDone>(), "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_control"),
-      fn::QosSpec{});
+      fn::QosSpec{}, dds.subscriber("*"));  // each group writes its records in its own partition
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   bool running = false;
   while (!running && std::chrono::steady_clock::now() < deadline) {
@@ -245,8 +245,8 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimStopsTheRun) {
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-  const dds_entity_t reader = dds_create_reader(dds.participant(), topic, q, nullptr);
-  const dds_entity_t writer = dds_create_writer(dds.participant(), topic, q, nullptr);
+  const dds_entity_t reader = dds_create_reader(dds.subscriber("*"), topic, q, nullptr);
+  const dds_entity_t writer = dds_create_writer(dds.publisher("left"), topic, q, nullptr);  // where left's claim is
   dds_delete_qos(q);
   fn_RunAnnounce copy{};
   std::string group, settings;
@@ -658,6 +658,36 @@ TEST(MultiProcess, SecureRunKeepsOutParticipantsWithoutACertificate) {
   std::filesystem::remove_all(dir);
 }
 
+// Inside DDS Security, one group's certificate cannot stand in for another
+// group: it may write claims (and lockstep records) only in the partition of
+// its own name, and a claim for another group from there is refused, naming
+// the participant and the partition.
+TEST(MultiProcess, AGroupsCertificateCannotClaimAnotherGroup) {
+  if (std::system("command -v openssl > /dev/null") != 0) GTEST_SKIP() << "openssl is not installed; skipped";
+  const std::string graph = write_graph("impostor", kGraph);
+  const std::string dir = ::testing::TempDir() + "/mp_impostor_" + std::to_string(getpid());
+  fn::SecurityInit init;
+  init.dir = dir;
+  fn::make_security_dir(fn::load_graph_file(graph), init);
+  const std::string run_id = "mp_impostor_" + std::to_string(getpid());
+  FILE* left = start("", graph, "left", run_id, 4, 15000, dir);
+  // The impostor holds left's certificate and claims right, the group left waits for.
+  FILE* impostor = popen(("'" + self_exe() + "' --secure-claimer '" + dir + "' left " + run_id + " right 6 2>&1").c_str(), "r");
+  int sl = 0, si = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string out_l = finish(left, &sl);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string out_i = finish(impostor, &si);
+  EXPECT_NE(out_i.find("claim in partition right refused"), std::string::npos) << out_i;
+  EXPECT_NE(out_i.find("claim written: Success"), std::string::npos) << out_i;
+  EXPECT_NE(sl, 0) << out_l;
+  EXPECT_NE(out_l.find("claims deploy group 'right' of run '" + run_id + "' from DDS partition 'left'"), std::string::npos)
+      << out_l;
+  EXPECT_EQ(out_l.find("\"status\":\"ok\""), std::string::npos) << "left ran episodes with an impostor: " << out_l;
+  EXPECT_LT(seconds, 14.0) << "refused only at the peer timeout";
+  std::filesystem::remove_all(dir);
+}
+
 #include "feudalnav/framework/run_agreement.hpp"
 
 namespace {
@@ -696,7 +726,7 @@ TEST(RunAgreement, AProcessStartsOnlyOnceThePeerListsItsClaim) {
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-  const dds_entity_t writer = dds_create_writer(theirs.participant(), topic, q, nullptr);
+  const dds_entity_t writer = dds_create_writer(theirs.publisher("consumer"), topic, q, nullptr);
   dds_delete_qos(q);
   dds_guid_t guid{};
   ASSERT_EQ(dds_get_guid(theirs.participant(), &guid), DDS_RETCODE_OK);

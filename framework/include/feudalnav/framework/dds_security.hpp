@@ -46,10 +46,16 @@ struct SecurityInit {
 };
 
 /// The topic patterns (fnmatch, any run id) that deploy group `group` of
-/// `graph` publishes and subscribes: the run's announce and control topics,
-/// its data channels from and to the group's actors, and its actors' taps.
+/// `graph` publishes and subscribes: its data channels from and to the
+/// group's actors and its actors' taps, in the default partition; and the
+/// run's announce and control topics, which it publishes only in the
+/// partition of its own name (so its certificate cannot write another
+/// group's claim or lockstep records) and reads in every partition.
 struct TopicGrants {
-  std::vector<std::string> publish, subscribe;
+  std::vector<std::string> publish, subscribe;  ///< in the default partition
+  std::string partition;                        ///< the group's own partition ("": none)
+  std::vector<std::string> publish_own;         ///< published only in `partition`
+  std::vector<std::string> subscribe_all;       ///< read in every partition ("*")
 };
 TopicGrants topic_grants(const GraphSpec& graph, const std::string& group);
 

@@ -58,15 +58,23 @@ class DdsContext {
   /// The topic `name` of `type`, created once.
   dds_entity_t topic(const MessageType& type, const std::string& name);
   dds_entity_t topic(const dds_topic_descriptor_t* desc, const std::string& name);
-  /// A writer or reader with the channel's QoS.
-  dds_entity_t writer(dds_entity_t topic, const QosSpec& qos);
-  dds_entity_t reader(dds_entity_t topic, const QosSpec& qos);
+  /// A writer or reader with the channel's QoS, under `parent` (a publisher
+  /// or subscriber below; 0: the participant, in the default partition).
+  dds_entity_t writer(dds_entity_t topic, const QosSpec& qos, dds_entity_t parent = 0);
+  dds_entity_t reader(dds_entity_t topic, const QosSpec& qos, dds_entity_t parent = 0);
+  /// A publisher (writers in DDS partition `partition`) or a subscriber
+  /// (readers in the partitions `partition` matches, "*": all, the default
+  /// one too), made once per partition. A run's claims and lockstep records
+  /// are written in the partition of the writer's deploy group, which DDS
+  /// Security grants to that group's certificate alone.
+  dds_entity_t publisher(const std::string& partition);
+  dds_entity_t subscriber(const std::string& partition);
 
  private:
   int domain_;
   dds_entity_t participant_;
   std::mutex mutex_;
-  std::map<std::string, dds_entity_t> topics_;
+  std::map<std::string, dds_entity_t> topics_, publishers_, subscribers_;
 };
 
 /// Takes every available sample from `reader` into fresh messages of `type`.

@@ -104,7 +104,11 @@ class RunAgreement {
   /// an agreed group to another participant than its owner.
   std::string claim_conflict(const std::string& group, const std::array<unsigned char, 16>& bound,
                              std::uint64_t publication);
-  /// The participant of a writer on the announce topic, as discovery reports it.
+  /// Why a claim for `group` may not stand because of where it was written, or
+  /// "": its writer's DDS partition is not the group's name.
+  std::string partition_conflict(const std::string& group, std::uint64_t publication);
+  /// The participant of a writer on the announce topic, as discovery reports it
+  /// (and its partitions into partition_of_).
   std::optional<std::array<unsigned char, 16>> writer_participant(std::uint64_t publication);
   /// Before a refusal is thrown: lets the other processes read this claim first.
   void linger_for_peers();
@@ -121,6 +125,7 @@ class RunAgreement {
   std::int32_t writer_ = 0, reader_ = 0;  // dds_entity_t
   std::array<unsigned char, 16> self_{};  ///< this process's participant GUID
   std::map<std::uint64_t, std::array<unsigned char, 16>> participant_of_;  ///< claim writer -> its participant
+  std::map<std::uint64_t, std::string> partition_of_;  ///< claim writer -> its DDS partitions, comma-separated
   std::chrono::steady_clock::time_point last_watch_{};
   std::map<std::string, std::uint64_t> heard_;  ///< group -> nonce of its process
   std::size_t published_heard_ = 0;  ///< heard_.size() when this claim was last written
