@@ -8,6 +8,7 @@
 #include <set>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -269,6 +270,12 @@ int run_run(const std::vector<std::string>& argv) {
     for (const auto& [channel, n] : ex.foreign())
       std::cerr << "ignored " << n << " DDS sample(s) on " << channel
                 << " written by a participant that is not the run's process for that channel (an outside writer)\n";
+    for (const auto& [topic, blocked] : ex.blocked_writes())
+      if (blocked.first >= 1.0)  // a slow reader costs the run this much, said even when it ends well
+        std::cerr << "writes on DDS topic " << topic << " waited " << std::fixed << std::setprecision(1) << blocked.first
+                  << std::defaultfloat << " s in all for readers that take samples slowly (" << blocked.second
+                  << "): a reliable keep-all channel waits for every reader; watch a run with `feudalnav tap` (best "
+                     "effort, never slows it), or keep outside participants out with DDS Security\n";
     std::cerr << counted(done, "episode") << " (" << failed << " failed) in " << secs << " s; results in " << o.out << "\n";
     if (foxglove)
       std::cerr << "foxglove: " << foxglove->sent() << " messages sent, " << foxglove->dropped()

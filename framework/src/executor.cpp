@@ -208,6 +208,17 @@ std::map<std::string, std::uint64_t> Executor::foreign() const {
   return out;
 }
 
+std::map<std::string, std::pair<double, std::string>> Executor::blocked_writes() const {
+  std::map<std::string, std::pair<double, std::string>> out;
+  for (const auto& p : pipelines_)
+    for (const auto& [topic, b] : p->blocked_writes()) {
+      auto& o = out[topic];
+      o.first += b.first;
+      if (!b.second.empty()) o.second = b.second;
+    }
+  return out;
+}
+
 std::map<std::string, std::uint64_t> Executor::dropped() const {
   std::map<std::string, std::uint64_t> out;
   for (const auto& p : pipelines_)

@@ -458,7 +458,12 @@ struct Pipeline::Impl {
   /// Which outputs of node `p` were written at tick `t` (waits for a remote announcement).
   std::uint64_t written_bits(int p, std::uint32_t t) {
     if (!nodes[p].local) {
-      wait([&] { return done[p].count(t) > 0; }, "actor '" + nodes[p].spec->name + "' at tick " + std::to_string(t));
+      // Its process is alive (check_peers), so it is stuck or its writes are blocked.
+      wait([&] { return done[p].count(t) > 0; },
+           "actor '" + nodes[p].spec->name + "' of deploy group '" + graph.group_of(nodes[p].spec->name) + "' at tick " +
+               std::to_string(t) +
+               ": its process is alive but sent nothing (stuck, or its DDS writes blocked by a reader that takes no "
+               "samples: see that process's error)");
     }
     auto it = done[p].find(t);
     return it == done[p].end() ? 0 : it->second.bits;
@@ -493,7 +498,13 @@ struct Pipeline::Impl {
     for (;;) {
       const auto attempt = std::chrono::steady_clock::now();
       const dds_return_t rc = dds_write(writer, sample);
-      blocked_in_episode += std::chrono::steady_clock::now() - attempt;
+      const auto took = std::chrono::steady_clock::now() - attempt;
+      blocked_in_episode += took;
+      if (took > std::chrono::milliseconds(2)) {  // an unblocked write takes microseconds
+        BlockedWrites& b = blocked_writes[topic];
+        b.seconds += std::chrono::duration<double>(took).count();
+        if (b.readers.empty() || took > std::chrono::milliseconds(50)) b.readers = stalled_readers(writer);
+      }
       if (rc != DDS_RETCODE_OK && rc != DDS_RETCODE_TIMEOUT)
         throw std::runtime_error("DDS write on " + topic + " failed: " + dds_strretcode(rc));
       if (blocked_in_episode > options.peer_timeout)
@@ -508,24 +519,33 @@ struct Pipeline::Impl {
     }
   }
 
-  /// The readers matched to `writer`, by participant, for the message above.
-  static std::string stalled_readers(dds_entity_t writer) {
+  /// The readers matched to `writer`, by participant and, in a deployed run,
+  /// whose they are: a group's process, or a participant outside the run.
+  std::string stalled_readers(dds_entity_t writer) const {
     dds_instance_handle_t handles[16];
     const dds_return_t n = dds_get_matched_subscriptions(writer, handles, 16);
     if (n <= 0) return "no reader matched now";
-    std::string out = std::to_string(n) + " matched reader(s), participants";
+    std::string out = std::to_string(n) + " matched reader(s):";
     for (int i = 0; i < std::min<int>(n, 16); ++i) {
       dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, handles[i]);
       if (!ep) continue;
-      char guid[40];
-      const unsigned char* b = ep->participant_key.v;
-      std::snprintf(guid, sizeof guid, " %02x%02x%02x%02x%02x%02x%02x%02x%02x%02x%02x%02x", b[0], b[1], b[2], b[3], b[4],
-                    b[5], b[6], b[7], b[8], b[9], b[10], b[11]);
-      out += guid;
+      std::string whose;
+      if (agreement) {
+        const std::string group = agreement->group_of_participant(ep->participant_key);
+        whose = group.empty() ? " (not a process of this run)" : " (deploy group '" + group + "')";
+      }
+      out += std::string(i ? "," : "") + " participant " + guid_text(ep->participant_key) + whose;
       dds_builtintopic_free_endpoint(ep);
     }
     return out;
   }
+
+  /// Time writes on a topic waited for readers' queues, and who read it then.
+  struct BlockedWrites {
+    double seconds = 0;
+    std::string readers;
+  };
+  std::map<std::string, BlockedWrites> blocked_writes;
 
   void announce(int node, std::uint32_t k, std::uint64_t bits, bool end, bool failed, const std::string& error) {
     if (!control_writer) return;
@@ -754,6 +774,12 @@ void Pipeline::join_run(RunAgreement* agreement) {
 }
 
 std::map<std::string, std::uint64_t> Pipeline::foreign() const { return impl_->foreign; }
+
+std::map<std::string, std::pair<double, std::string>> Pipeline::blocked_writes() const {
+  std::map<std::string, std::pair<double, std::string>> out;
+  for (const auto& [topic, b] : impl_->blocked_writes) out[topic] = {b.seconds, b.readers};
+  return out;
+}
 
 std::map<std::string, std::uint64_t> Pipeline::ignored() const {
   return impl_->ignored;

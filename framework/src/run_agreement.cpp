@@ -484,6 +484,13 @@ void RunAgreement::linger_for_peers() {
   dds_wait_for_acks(writer_, DDS_SECS(3));
 }
 
+std::string RunAgreement::group_of_participant(const dds_guid_t& participant) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [group, guid] : owner_)
+    if (guid == guid_bytes(participant)) return group;
+  return "";
+}
+
 bool RunAgreement::matched_by(const std::string& group, std::int32_t writer) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto owner = owner_.find(group);

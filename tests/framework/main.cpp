@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
                             [](const fn::EpisodeResult& r) { std::cout << r.to_json() << std::endl; });
       for (const auto& [channel, n] : ex.ignored()) std::cout << "ignored " << channel << " " << n << std::endl;
       for (const auto& [channel, n] : ex.foreign()) std::cout << "foreign " << channel << " " << n << std::endl;
+      for (const auto& [topic, b] : ex.blocked_writes())
+        std::cout << "blocked " << topic << " " << b.first << " " << b.second << std::endl;
       // Peak resident memory, for the tests that bound it.
       std::ifstream status("/proc/self/status");
       for (std::string line; std::getline(status, line);)

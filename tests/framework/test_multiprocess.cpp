@@ -576,9 +576,60 @@ TEST(MultiProcess, AReaderThatNeverTakesFailsTheRunNamingTheTopic) {
   EXPECT_NE(sl, 0);
   EXPECT_NE(out_l.find("writing on DDS topic " + topic + " has been blocked"), std::string::npos)
       << out_l.substr(out_l.size() > 2000 ? out_l.size() - 2000 : 0);
+  // The stalled reader is told apart from the run's own: it is not a process of this run.
+  fn::DdsContext* self = &dds;
+  dds_guid_t outsider{};
+  dds_get_guid(self->participant(), &outsider);
+  EXPECT_NE(out_l.find("participant " + fn::guid_text(outsider) + " (not a process of this run)"), std::string::npos)
+      << out_l.substr(out_l.size() > 2000 ? out_l.size() - 2000 : 0);
+  EXPECT_NE(out_l.find("(deploy group 'right')"), std::string::npos) << out_l.substr(out_l.size() > 2000 ? out_l.size() - 2000 : 0);
+  // The other side blames nobody wrongly: it names the actor's group and says its process is alive.
+  EXPECT_NE(out_r.find("of deploy group 'left' at tick"), std::string::npos) << out_r.substr(out_r.size() > 2000 ? out_r.size() - 2000 : 0);
   // About 7 s in a plain build, 48 s under TSan, which slows every step: the bound
   // only says that it ends; the message says why.
   EXPECT_LT(seconds, 120.0) << "the writing side's exit";
+}
+
+// A reader outside the run that takes its samples slowly (one frame every
+// 100 ms) slows a deployed run without failing it: the run says so at its
+// end, with the topic, the time its writes waited and the reader's participant.
+TEST(MultiProcess, ASlowOutsideReaderIsReportedWithTheTimeItCost) {
+  const std::string graph = write_graph("slow", kGraph);
+  const std::string run_id = "mp_slow_" + std::to_string(getpid());
+  fn::DdsContext dds;
+  const std::string topic = "fn_" + fn::topic_safe(run_id) + "_p0_" + fn::topic_safe("camera_frame_to_consumer_frame");
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_resource_limits(q, 2, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  const dds_entity_t slow = dds_create_reader(dds.participant(), dds.topic(fn::message_type<fn_Image>(), topic), q, nullptr);
+  dds_delete_qos(q);
+  ASSERT_GT(slow, 0);
+  std::atomic<bool> stop{false};
+  std::thread taker([&] {
+    while (!stop) {
+      void* samples[1] = {nullptr};
+      dds_sample_info_t info;
+      if (dds_take(slow, samples, &info, 1, 1) > 0) dds_return_loan(slow, samples, 1);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  FILE* left = start("", graph, "left", run_id, 2, 20000);
+  FILE* right = start("", graph, "right", run_id, 2, 20000);
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  stop = true;
+  taker.join();
+  EXPECT_EQ(sl, 0) << out_l;
+  EXPECT_EQ(sr, 0) << out_r;
+  dds_guid_t outsider{};
+  dds_get_guid(dds.participant(), &outsider);
+  const std::string line = "blocked " + topic + " ";
+  const auto at = out_l.find(line);
+  ASSERT_NE(at, std::string::npos) << out_l.substr(out_l.size() > 2000 ? out_l.size() - 2000 : 0);
+  EXPECT_GE(std::atof(out_l.c_str() + at + line.size()), 0.5) << out_l.substr(at, 300);
+  EXPECT_NE(out_l.find("participant " + fn::guid_text(outsider) + " (not a process of this run)", at), std::string::npos)
+      << out_l.substr(at, 300);
 }
 
 // --- DDS Security ---------------------------------------------------------

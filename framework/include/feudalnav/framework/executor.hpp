@@ -78,6 +78,9 @@ class Executor {
   /// because no process of the run wrote them, per channel ("control" for
   /// lockstep records), summed over pipelines.
   std::map<std::string, std::uint64_t> foreign() const;
+  /// Per DDS topic written here: seconds writes waited for readers (summed
+  /// over pipelines) and the readers matched then (Pipeline::blocked_writes).
+  std::map<std::string, std::pair<double, std::string>> blocked_writes() const;
 
  private:
   struct Shared;

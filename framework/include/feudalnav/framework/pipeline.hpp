@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,6 +99,10 @@ class Pipeline {
   /// DDS samples dropped on arrival, per channel ("control" for lockstep
   /// records), over the pipeline's life. Not thread-safe with run_episode().
   std::map<std::string, std::uint64_t> ignored() const;
+  /// Per DDS topic this pipeline writes: the seconds its writes waited for
+  /// readers' full queues (a slow or stalled reader), and the readers matched
+  /// then, named as stalled_readers does. Not thread-safe with run_episode().
+  std::map<std::string, std::pair<double, std::string>> blocked_writes() const;
   /// DDS samples dropped on arrival because no process of the run wrote them
   /// (an outside participant on the run's topics), per channel ("control" for
   /// lockstep records), over the pipeline's life. Not thread-safe with run_episode().

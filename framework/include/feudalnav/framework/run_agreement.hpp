@@ -86,6 +86,10 @@ class RunAgreement {
   /// runs `group` in this run. Thread-safe; answers are cached per writer.
   bool writes_for(const std::string& group, std::int32_t reader, std::uint64_t publication);
 
+  /// After agree(): the group whose process is `participant`, or "".
+  /// Thread-safe.
+  std::string group_of_participant(const struct dds_builtintopic_guid& participant);
+
   /// After agree(): whether a reader of the process that runs `group` matches
   /// `writer` (a dds_entity_t of this process). Thread-safe.
   bool matched_by(const std::string& group, std::int32_t writer);
