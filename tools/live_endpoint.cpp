@@ -10,10 +10,20 @@ namespace fn::tools {
 
 WebServerOptions parse_endpoint(const std::string& text, const std::string& option) {
   WebServerOptions o;
-  const auto colon = text.rfind(':');
-  const std::string port = colon == std::string::npos ? text : text.substr(colon + 1);
-  if (colon != std::string::npos) o.host = text.substr(0, colon);
-  if (o.host.empty()) throw UsageError(option + " expects [HOST:]PORT, got '" + text + "'");
+  std::string port = text;
+  if (!text.empty() && text[0] == '[') {  // [IPv6]:PORT, as in a URL
+    const auto close = text.find("]:");
+    if (close == std::string::npos || close == 1)
+      throw UsageError(option + " expects [IPV6]:PORT for an IPv6 address, got '" + text + "'");
+    o.host = text.substr(1, close - 1);
+    port = text.substr(close + 2);
+  } else if (const auto colon = text.rfind(':'); colon != std::string::npos) {
+    o.host = text.substr(0, colon);
+    port = text.substr(colon + 1);
+    if (o.host.find(':') != std::string::npos)
+      throw UsageError(option + " expects an IPv6 address in brackets, as in [::1]:PORT, got '" + text + "'");
+    if (o.host.empty()) throw UsageError(option + " expects [HOST:]PORT, got '" + text + "'");
+  }
   std::size_t used = 0;
   int p = -1;
   try {

@@ -287,8 +287,9 @@ void WebServer::stop() {
 int WebServer::port() const { return impl_->port; }
 
 std::string WebServer::url(const std::string& scheme) const {
-  return scheme + "://" + (impl_->options.host == "0.0.0.0" ? "127.0.0.1" : impl_->options.host) + ":" +
-         std::to_string(impl_->port);
+  std::string host = impl_->options.host == "0.0.0.0" ? "127.0.0.1" : impl_->options.host == "::" ? "::1" : impl_->options.host;
+  if (host.find(':') != std::string::npos) host = "[" + host + "]";  // an IPv6 address in a URL
+  return scheme + "://" + host + ":" + std::to_string(impl_->port);
 }
 
 bool WebServer::send_text(ConnectionId id, std::string text) {

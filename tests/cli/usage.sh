@@ -40,6 +40,8 @@ expect "--duration is for free-running graphs" run "$EX/counter_chain.yaml" --du
 "$F" run "$EX/counter_chain.yaml" --episodes 1 --seed 10451216379200822465 --out "$T/big_seed.jsonl" --quiet 2> /dev/null \
   || { echo "a full 64-bit seed was refused"; exit 1; }
 expect "has no such deploy group (it has: camera, consumer)" run "$EX/camera_split.yaml" --group nosuch
+expect "expects an IPv6 address in brackets, as in [::1]:PORT, got '::1:0'" run "$EX/camera_split.yaml" --foxglove ::1:0
+expect "expects [IPV6]:PORT for an IPv6 address" run "$EX/camera_split.yaml" --monitor "[::1]8080"
 expect "(Counter) has no parameter 'nosuch'" run "$EX/counter_chain.yaml" --set source.nosuch=3
 if echo "$COMMANDS" | grep -qx bench; then
   expect "feudalnav bench: --threads: expects an integer, got '2x'" bench c.yaml --threads 2x

@@ -157,6 +157,15 @@ TEST(WebServer, BindsToLocalhostByDefaultAndNamesAnAddressItCannotUse) {
   fn::WebServerOptions taken;
   taken.port = s->port();
   EXPECT_THROW(foxglove(taken), std::runtime_error);
+  // On IPv6 loopback the URL puts the address in brackets, as a browser needs it.
+  fn::WebServerOptions v6;
+  v6.host = "::1";
+  try {
+    auto s6 = foxglove(v6);
+    EXPECT_EQ(s6->url(), "ws://[::1]:" + std::to_string(s6->port()));
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()).find("cannot serve") == std::string::npos) throw;  // no IPv6 here: nothing to check
+  }
 }
 
 TEST(WebServer, AClientWithoutTheSubprotocolIsRefused) {
