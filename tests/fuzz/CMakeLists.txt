@@ -28,6 +28,16 @@ feudalnav_fuzz_target(fuzz_weights ${PROJECT_SOURCE_DIR}/actors/nets/src/weight_
 target_include_directories(fuzz_weights PRIVATE ${PROJECT_SOURCE_DIR}/actors/nets/src)
 target_link_libraries(fuzz_weights PRIVATE nlohmann_json::nlohmann_json)
 
+# Deploy-group and observer names, as security init and the graph loader check them.
+feudalnav_fuzz_target(fuzz_names)
+target_link_libraries(fuzz_names PRIVATE feudalnav_framework)
+
+# A LAVN trajectory's worker_graph.json (the reader alone: no libtorch).
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+feudalnav_fuzz_target(fuzz_trajectory ${PROJECT_SOURCE_DIR}/actors/src/learning/lavn.cpp)
+target_include_directories(fuzz_trajectory PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)
+target_link_libraries(fuzz_trajectory PRIVATE feudalnav_sim nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+
 # The navigation message types (actors/idl/nav.idl) without the actors and libtorch.
 get_target_property(FUZZ_NAV_IDL_SOURCES feudalnav_nav_idl INTERFACE_SOURCES)
 feudalnav_embed_text(FUZZ_NAV_IDL_TEXT feudalnav_nav_idl_text ${PROJECT_SOURCE_DIR}/actors/idl/nav.idl)

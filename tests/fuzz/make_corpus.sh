@@ -7,11 +7,13 @@
 #   sample    one CDR sample per message type and size, from recorded runs
 #   replay    those recordings
 #   weights   small model files made by init-model, and one cut short
+#   trajectory  worker_graph.json files of a small collect, and one cut short
+#   names     deploy-group names: good ones, and the hostile ones of tests/cli/security.sh
 # Usage: tests/fuzz/make_corpus.sh FEUDALNAV FUZZ_BUILD_DIR OUT_DIR  (from the repository root)
 set -euo pipefail
 FN=$1; FB=$2; OUT=$3
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-rm -rf "$OUT"; mkdir -p "$OUT"/{graph,episodes,map,mesh,sample,replay,weights}
+rm -rf "$OUT"; mkdir -p "$OUT"/{graph,episodes,map,mesh,sample,replay,weights,trajectory,names}
 
 cp graphs/*.yaml graphs/*/*.yaml "$OUT/graph/"
 
@@ -49,4 +51,10 @@ done
 cp "$T/camera.mcap" "$OUT/replay/camera.mcap"
 "$FN" run graphs/examples/counter_chain.yaml --episodes 2 --record "$OUT/replay/counter.mcap" --out "$T/c.jsonl" --quiet 2> /dev/null
 cp "$T/agent.mcap" "$OUT/replay/agent.mcap"
+"$FN" collect --split train --trajectories 2 --max-actions 8 --width 32 --height 24 --seed 1 --out "$T/demos" > /dev/null 2>&1
+i=0; for f in "$T"/demos/Virtual/*/traj_*/worker_graph.json; do cp "$f" "$OUT/trajectory/$((i += 1)).json"; done
+head -c 300 "$OUT/trajectory/1.json" > "$OUT/trajectory/short.json"
+k=0; for n in camera consumer_2 a-b "-x" "../escaped" "/tmp/abs" "x'; touch INJECTED; echo '" "" "." ".."; do
+  printf '%s' "$n" > "$OUT/names/$((k += 1))"; done
+printf 'cam\0era' > "$OUT/names/nul"; printf 'cam\nera' > "$OUT/names/newline"
 for d in "$OUT"/*/; do echo "corpus: $(ls "$d" | wc -l) seeds in $d ($(du -sh "$d" | cut -f1))"; done
