@@ -191,7 +191,9 @@ struct LiveViews::Impl {
                         {"spl", num(finished ? spl / double(finished) : 0.0)},
                         {"panes", nlohmann::json::array()}};
     for (const Pane& p : panes) {
-      nlohmann::json q = {{"episode", p.episode == kNoEpisode ? -1.0 : double(p.episode)}, {"tick", p.tick}};
+      // An integer id (-1: no episode yet), never a float.
+      nlohmann::json q = {{"episode", p.episode == kNoEpisode ? nlohmann::json(-1) : nlohmann::json(p.episode)},
+                          {"tick", p.tick}};
       if (p.has_truth) {
         q["actions"] = p.truth.actions;
         q["geodesic"] = num(p.truth.geodesic_to_goal);

@@ -50,7 +50,7 @@ function showView(buf) {
 
 function showStatus(s) {
   document.getElementById("title").textContent = "FeudalNav monitor: " + s.graph;
-  document.getElementById("total").textContent = s.episodes;
+  document.getElementById("total").textContent = s.episodes > 0 ? s.episodes : "?";  // 0: not known here (a tapped run)
   document.getElementById("finished").textContent = s.finished;
   const known = (v) => typeof v === "number";
   document.getElementById("success").textContent = s.finished && known(s.success) ? (100 * s.success).toFixed(1) + " %" : "-";
@@ -58,10 +58,10 @@ function showStatus(s) {
   s.panes.forEach((q, i) => {
     const p = pane(i);
     if (q.episode < 0) return;
-    let t = "pane " + i + ": episode " + q.episode + ", tick " + q.tick;
+    let t = "pane " + i + ": episode " + q.episode + " at tick " + q.tick;
     const metres = (v) => (typeof v === "number" ? v.toFixed(1) : "?");
     if (q.actions !== undefined)
-      t += ", " + q.actions + " actions, " + metres(q.path) + " m walked, " + metres(q.geodesic) + " m to go" +
+      t += " (" + q.actions + " actions taken), " + metres(q.path) + " m walked, " + metres(q.geodesic) + " m to go" +
            (q.finished ? " (finished)" : "");
     p.title.textContent = t;
   });
