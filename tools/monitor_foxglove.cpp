@@ -9,10 +9,13 @@ namespace fn::tools {
 
 void connect_views_to_foxglove(LiveViews& views, std::shared_ptr<FoxgloveServer> foxglove, int panes) {
   auto ids = std::make_shared<std::vector<std::vector<std::uint32_t>>>(std::size_t(panes));
+  const std::vector<bool> drawable = views.drawable();
+  const auto& names = LiveViews::view_names();
   for (int p = 0; p < panes; ++p)
-    for (const std::string& v : LiveViews::view_names())
-      (*ids)[std::size_t(p)].push_back(foxglove->add_channel("/p" + std::to_string(p) + "/views/" + v,
-                                                             "foxglove::CompressedImage", foxglove_image_idl()));
+    for (std::size_t v = 0; v < names.size(); ++v)  // 0: a view this graph never fills, not advertised
+      (*ids)[std::size_t(p)].push_back(!drawable[v] ? 0
+                                                    : foxglove->add_channel("/p" + std::to_string(p) + "/views/" + names[v],
+                                                                            "foxglove::CompressedImage", foxglove_image_idl()));
   auto id_of = [ids](int pane, int view) -> std::uint32_t {
     return pane < 0 || std::size_t(pane) >= ids->size() ? 0 : (*ids)[std::size_t(pane)][std::size_t(view)];
   };

@@ -289,6 +289,11 @@ LiveViews::LiveViews(const GraphSpec& graph, int panes, std::size_t episodes_tot
 
 LiveViews::~LiveViews() { stop(); }
 
+std::vector<bool> LiveViews::drawable() const {
+  const Impl& d = *impl_;
+  return {!d.rgb_ch.empty(), !d.goal_ch.empty(), !d.map_ch.empty(), d.episodes && !d.episodes->empty()};
+}
+
 void LiveViews::stop() {
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);

@@ -60,6 +60,11 @@ class LiveViews : public ChannelObserver {
   /// --episodes-file`): episode id -> list index. Others use id modulo the
   /// list's size, as the simulator does.
   void set_episode_index(std::map<std::uint64_t, std::size_t> index);
+  /// Whether each view (view_names() order) can ever be drawn for this graph:
+  /// it has the channels the view is drawn from (a simulator for the
+  /// observation and the goal, a memory proxy map for the map, an episode list
+  /// the simulator names for the top-down view).
+  std::vector<bool> drawable() const;
   /// The channels these views read ("actor.port"), for a monitor that taps them.
   std::vector<std::string> channels() const;
   int panes() const;
@@ -72,7 +77,8 @@ class LiveViews : public ChannelObserver {
 };
 
 /// Offers the drawn views on a Foxglove connection too, as
-/// /pK/views/VIEW (foxglove::CompressedImage, JPEG), sent only while subscribed.
+/// /pK/views/VIEW (foxglove::CompressedImage, JPEG), sent only while subscribed;
+/// only the views the graph can fill (LiveViews::drawable) are advertised.
 /// The views keep the server alive until their thread has stopped.
 void connect_views_to_foxglove(LiveViews& views, std::shared_ptr<FoxgloveServer> foxglove, int panes);
 
