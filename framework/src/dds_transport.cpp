@@ -127,6 +127,7 @@ dds_entity_t DdsContext::writer(dds_entity_t topic, const QosSpec& q, dds_entity
 }
 
 namespace {
+/// A publisher or subscriber of `participant` in DDS partition `partition`.
 dds_entity_t partitioned(dds_entity_t participant, const std::string& partition, bool publisher) {
   dds_qos_t* qos = dds_create_qos();
   const char* names[] = {partition.c_str()};
@@ -134,26 +135,22 @@ dds_entity_t partitioned(dds_entity_t participant, const std::string& partition,
   const dds_entity_t e = publisher ? dds_create_publisher(participant, qos, nullptr)
                                    : dds_create_subscriber(participant, qos, nullptr);
   dds_delete_qos(qos);
+  check(e, std::string("cannot create a ") + (publisher ? "publisher" : "subscriber") + " in DDS partition " + partition);
   return e;
 }
 }  // namespace
 
-dds_entity_t DdsContext::publisher(const std::string& partition) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  auto it = publishers_.find(partition);
-  if (it != publishers_.end()) return it->second;
-  const dds_entity_t p = partitioned(participant_, partition, true);
-  check(p, "cannot create a publisher in DDS partition " + partition);
-  return publishers_[partition] = p;
-}
+dds_entity_t DdsContext::publisher(const std::string& partition) { return partition_entity(publishers_, partition, true); }
 
-dds_entity_t DdsContext::subscriber(const std::string& partition) {
+dds_entity_t DdsContext::subscriber(const std::string& partition) { return partition_entity(subscribers_, partition, false); }
+
+dds_entity_t DdsContext::partition_entity(std::map<std::string, dds_entity_t>& made, const std::string& partition,
+                                          bool publisher) {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = subscribers_.find(partition);
-  if (it != subscribers_.end()) return it->second;
-  const dds_entity_t s = partitioned(participant_, partition, false);
-  check(s, "cannot create a subscriber in DDS partition " + partition);
-  return subscribers_[partition] = s;
+  if (const auto it = made.find(partition); it != made.end()) return it->second;
+  const dds_entity_t e = partitioned(participant_, partition, publisher);  // throws before anything is kept
+  made[partition] = e;
+  return e;
 }
 
 dds_entity_t DdsContext::reader(dds_entity_t topic, const QosSpec& q, dds_entity_t parent) {

@@ -119,6 +119,15 @@ struct Child {
   int status;
 };
 
+/// The QoS of a run's claims (run_agreement.cpp), for outsiders that read or write them.
+dds_qos_t* claim_qos() {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  return q;
+}
+
 FILE* start(const std::string& prefix, const std::string& graph, const std::string& group, const std::string& run_id,
             int episodes, int peer_timeout_ms = 20000, const std::string& security = "") {
   const std::string cmd = prefix + "'" + self_exe() + "' --group-runner '" + graph + "' " + group + " " + run_id + " " +
@@ -241,10 +250,7 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimStopsTheRun) {
   // The outsider reads left's claim (the topic is transient-local) and repeats it.
   fn::DdsContext dds;
   const dds_entity_t topic = dds.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qos_t* q = claim_qos();
   const dds_entity_t reader = dds_create_reader(dds.subscriber("*"), topic, q, nullptr);
   const dds_entity_t writer = dds_create_writer(dds.publisher("left"), topic, q, nullptr);  // where left's claim is
   dds_delete_qos(q);
@@ -302,10 +308,7 @@ TEST(MultiProcess, AFloodOfDecoyClaimsIsReportedAsAFlood) {
   const std::string run_id = "mp_decoys_" + std::to_string(getpid());
   fn::DdsContext dds;
   const dds_entity_t topic = dds.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qos_t* q = claim_qos();
   const dds_entity_t writer = dds_create_writer(dds.participant(), topic, q, nullptr);
   dds_delete_qos(q);
   std::string other = "decoy", group = "left", settings = "seed=99\n";
@@ -547,6 +550,18 @@ TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
               peak_kb(quiet_r) / 1024.0, peak_kb(out_r) / 1024.0, ignored);
 }
 
+/// An outside participant's reliable keep-all reader on a frame topic, whose
+/// queue is full after two frames: it holds the writer back until it takes.
+dds_entity_t outside_frame_reader(fn::DdsContext& dds, const std::string& topic) {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_resource_limits(q, 2, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  const dds_entity_t r = dds_create_reader(dds.participant(), dds.topic(fn::message_type<fn_Image>(), topic), q, nullptr);
+  dds_delete_qos(q);
+  return r;
+}
+
 // A reliable outside reader that never takes its samples stalls the channel's
 // writer: the run fails once its writes have been blocked for the peer timeout
 // (4 s here), naming the topic, instead of stalling or crawling for ever.
@@ -558,12 +573,7 @@ TEST(MultiProcess, AReaderThatNeverTakesFailsTheRunNamingTheTopic) {
   const std::string run_id = "mp_stall_" + std::to_string(getpid());
   fn::DdsContext dds;
   const std::string topic = "fn_" + fn::topic_safe(run_id) + "_p0_" + fn::topic_safe("camera_frame_to_consumer_frame");
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
-  dds_qset_resource_limits(q, 2, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);  // full after two frames
-  const dds_entity_t stuck = dds_create_reader(dds.participant(), dds.topic(fn::message_type<fn_Image>(), topic), q, nullptr);
-  dds_delete_qos(q);
+  const dds_entity_t stuck = outside_frame_reader(dds, topic);
   ASSERT_GT(stuck, 0);
   const auto t0 = std::chrono::steady_clock::now();
   FILE* left = start("", graph, "left", run_id, 2, 4000);
@@ -598,12 +608,7 @@ TEST(MultiProcess, ASlowOutsideReaderIsReportedWithTheTimeItCost) {
   const std::string run_id = "mp_slow_" + std::to_string(getpid());
   fn::DdsContext dds;
   const std::string topic = "fn_" + fn::topic_safe(run_id) + "_p0_" + fn::topic_safe("camera_frame_to_consumer_frame");
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
-  dds_qset_resource_limits(q, 2, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
-  const dds_entity_t slow = dds_create_reader(dds.participant(), dds.topic(fn::message_type<fn_Image>(), topic), q, nullptr);
-  dds_delete_qos(q);
+  const dds_entity_t slow = outside_frame_reader(dds, topic);
   ASSERT_GT(slow, 0);
   std::atomic<bool> stop{false};
   std::thread taker([&] {
@@ -773,10 +778,7 @@ TEST(RunAgreement, AProcessStartsOnlyOnceThePeerListsItsClaim) {
 
   // The consumer's claim, written as its process would, but that never lists the camera.
   const dds_entity_t topic = theirs.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qos_t* q = claim_qos();
   const dds_entity_t writer = dds_create_writer(theirs.publisher("consumer"), topic, q, nullptr);
   dds_delete_qos(q);
   dds_guid_t guid{};

@@ -75,6 +75,7 @@ class DdsContext {
   dds_entity_t participant_;
   std::mutex mutex_;
   std::map<std::string, dds_entity_t> topics_, publishers_, subscribers_;
+  dds_entity_t partition_entity(std::map<std::string, dds_entity_t>& made, const std::string& partition, bool publisher);
 };
 
 /// Takes every available sample from `reader` into fresh messages of `type`.
