@@ -38,8 +38,12 @@ namespace {
 /// gives one (CYCLONEDDS_URI): a socket receive buffer of up to 8 MB, which
 /// the kernel caps at net.core.rmem_max. With the default (about 200 KB) a
 /// 640x480 RGB-D frame (2.15 MB) in lockstep loses fragments at nearly every
-/// tick and waits for their repair: 16x slower (docs/BENCHMARKS.md).
-constexpr const char* kDomainConfig = "<Internal><SocketReceiveBufferSize max=\"8MB\"/></Internal>";
+/// tick and waits for their repair: 16x slower (docs/BENCHMARKS.md). And
+/// participant announcements every second rather than Cyclone's 30 s: a
+/// process that missed a peer's first announcement (both starting at once on
+/// a loaded machine) finds it within a second, not after the peer timeout.
+constexpr const char* kDomainConfig =
+    "<Internal><SocketReceiveBufferSize max=\"8MB\"/></Internal><Discovery><SPDPInterval>1s</SPDPInterval></Discovery>";
 
 /// The domains this process configured, with the number of DdsContexts on
 /// each: a domain is created with kDomainConfig by the first and deleted with

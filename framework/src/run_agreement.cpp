@@ -481,7 +481,9 @@ void RunAgreement::linger_for_peers() {
     if (all || std::chrono::steady_clock::now() > until) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  dds_wait_for_acks(writer_, DDS_SECS(3));
+  // Acknowledged only once each reader's process has discovered this writer too
+  // (discovery runs both ways): that may take a participant announcement's round.
+  dds_wait_for_acks(writer_, DDS_SECS(5));
 }
 
 std::string RunAgreement::group_of_participant(const dds_guid_t& participant) {

@@ -3,6 +3,10 @@ foreach(script validate_and_run tap_and_replay deploy_agreement)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+# Processes that must find each other over DDS within a few seconds: run alone,
+# so that the suite's other tests do not starve their discovery (on 2 cores,
+# 4 loaded processes of each test beside them delayed it past 10 s).
+set_tests_properties(cli.deploy_agreement PROPERTIES RUN_SERIAL TRUE)
 
 # An outside C program reading a deployed run (framework/examples/outside_reader.c).
 add_test(NAME cli.outside_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outside_reader.sh $<TARGET_FILE:feudalnav>
@@ -10,7 +14,7 @@ add_test(NAME cli.outside_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outsid
 set_tests_properties(cli.outside_reader PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME cli.claim_takeover COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claim_takeover.sh $<TARGET_FILE:feudalnav>
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:feudalnav_claim_copier>)
-set_tests_properties(cli.claim_takeover PROPERTIES LABELS cli TIMEOUT 120)
+set_tests_properties(cli.claim_takeover PROPERTIES LABELS cli TIMEOUT 120 RUN_SERIAL TRUE)
 
 # The scripts behind docs/RESULTS.md's figures, on a results file with known numbers.
 add_test(NAME cli.results_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_scripts.sh ${CMAKE_SOURCE_DIR})

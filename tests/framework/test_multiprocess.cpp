@@ -810,3 +810,35 @@ TEST(RunAgreement, AProcessStartsOnlyOnceThePeerListsItsClaim) {
 }
 
 }  // namespace
+
+namespace {
+// A process that was refused and has gone still tells why: its claim's
+// settings are read after its writer left, so the other side refuses naming
+// the difference instead of waiting for a group that never comes.
+TEST(RunAgreement, AGoneProcessClaimStillRefusesADifference) {
+  const std::string run_id = "gone" + std::to_string(::getpid());
+  fn::DdsContext a, b;
+  auto camera = std::make_unique<fn::RunAgreement>(a, run_id, "camera", std::vector<std::string>{"camera", "consumer"},
+                                                   fn::RunSettings{{"seed", "1"}});
+  fn::RunAgreement consumer(b, run_id, "consumer", {"camera", "consumer"}, fn::RunSettings{{"seed", "2"}});
+  // The camera's claim reaches the consumer's reader, then the camera goes.
+  for (int i = 0; i < 200; ++i) {
+    try {
+      camera->agree(std::chrono::milliseconds(10));
+    } catch (const fn::RunRefused&) {
+      break;  // it read the consumer's claim: discovery is done both ways once its own is acknowledged
+    } catch (const std::exception&) {
+    }
+  }
+  camera.reset();
+  try {
+    consumer.agree(std::chrono::milliseconds(5000));
+    FAIL() << "agreed with a process of other settings";
+  } catch (const fn::RunRefused& e) {
+    // "a process for deploy group 'camera' (gone)", or "deploy group 'camera'" if read before its end arrived
+    EXPECT_NE(std::string(e.what()).find("of run '" + run_id + "' runs with seed = 1, this process (group 'consumer') with seed = 2"),
+              std::string::npos)
+        << e.what();
+  }
+}
+}  // namespace
