@@ -11,7 +11,9 @@
 #   START (the first learner, default models/waynet-VARIANT.pt); DEMOS and
 #   DEMOS_VAL (data/demos, data/demos-val: tools/train_all.sh makes them);
 #   OUT (where rounds, models and probes go; default: data/, models/dagger/
-#   and results/dagger/); PROBE_PER_CATEGORY (the probe's, 10).
+#   and results/dagger/); PROBE_PER_CATEGORY (the probe's, 10); TAKEOVER (collect
+#   --takeover: the demonstrator drives after N frames in place, 0 = never; 4
+#   kept plain DAgger's rounds from filling with turn labels).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FN="${BUILD_DIR:-build}/tools/feudalnav"
@@ -32,7 +34,7 @@ for ((i = 1; i <= rounds; i++)); do
   b=${betas[$((i - 1))]:-${betas[-1]}}
   step "round $i: collect with $prev, beta $b"
   "$FN" collect --split train --trajectories "${TRAJECTORIES:-100}" --dagger "$prev" --beta "$b" --seed $((100 + i)) \
-    --out "$data_dir/dagger-$VN/round-$i"
+    --takeover "${TAKEOVER:-0}" --out "$data_dir/dagger-$VN/round-$i"
   datas+=(--data "$data_dir/dagger-$VN/round-$i")
   m=$models_dir/waynet-$VN-r$i.pt
   step "round $i: train on ${datas[*]}"

@@ -5,8 +5,9 @@
 #                                                    share of forward moves among the executed actions
 #   tools/dagger_figure.sh figure ROUNDS.tsv OUT.png held-out in-cell share, probe success and the share
 #                                                    of "turn on the spot" labels, against the round
-# ROUNDS.tsv: one line per round, tab-separated: round number, label, eval-waynet JSON, probe
-# table.csv, labels JSON (paths relative to the repository root).
+# ROUNDS.tsv: one line per round, tab-separated: round number, label, eval-waynet JSON (its first
+# model), probe table.csv (TABLE#GRAPH picks a graph's row), labels JSON (paths relative to the
+# repository root). Rows 1-4 are the rounds, row 5 a variant of round 1 drawn as open marks.
 set -euo pipefail
 case "${1:-}" in
 labels)
@@ -37,20 +38,21 @@ for line in open(sys.argv[1]):
     if not line.strip() or line.startswith("#"): continue
     n, label, ev, probe, labels = line.rstrip("\n").split("\t")
     e = json.load(open(ev)); e = e[0] if isinstance(e, list) else e
-    succ = [r for r in csv.DictReader(open(probe)) if r["column"] == "all"][0]["success"]
+    probe, _, graph = probe.partition("#")  # TABLE#GRAPH: that graph's row of a table of several
+    succ = [r for r in csv.DictReader(open(probe)) if r["column"] == "all" and graph in ("", r["graph"])][0]["success"]
     turn = json.load(open(labels))["reason_share"].get("turn", 0)
     print(n, f'"{label}"', 100 * e["same_cell"], succ, 100 * turn, sep="\t")
 PY
   cat "$tsv"
   gnuplot <<GP
-set terminal pngcairo size 900,480 font "sans,11"
+set terminal pngcairo size 820,560 font "sans,11"
 set output "$3"
-set title "DAgger for FeudalNav's WayNet (RGB-D + MPM, 8000 steps a round, trained from scratch on the union)"
+set title "DAgger rounds for FeudalNav's WayNet (RGB-D + MPM; each round trained from scratch on the union)"
 set xlabel "round (0: the demonstrations alone)"
 set ylabel "%"
 set yrange [0:100]
 set xtics 1
-set key outside right
+set key outside bottom center maxrows 3 width -2
 set grid ytics
 plot "$tsv" every ::0::3 using 1:3 with linespoints lw 2 pt 7 title "held-out clicks in cell", \
      "" every ::0::3 using 1:4 with linespoints lw 2 pt 5 title "probe success (60 val episodes)", \

@@ -94,7 +94,10 @@ int run_manifest(const std::vector<std::string>& argv) {
         for (const auto& d : r["dagger"])
           if (d.is_object() && d.contains("beta") && d["beta"].is_number())
             rounds += (rounds.empty() ? "" : "; ") + std::string("beta ") + std::to_string(d["beta"].get<double>()).substr(0, 5) +
-                      (d.contains("dagger") && d["dagger"].is_string() ? ", learner " + d["dagger"].get<std::string>() : "");
+                      (d.contains("dagger") && d["dagger"].is_string() ? ", learner " + d["dagger"].get<std::string>() : "") +
+                      (d.contains("takeover") && d["takeover"].is_number_integer() && d["takeover"].get<int>() > 0
+                           ? ", takeover after " + std::to_string(d["takeover"].get<int>()) + " frames in place"
+                           : "");
         if (!rounds.empty()) data += "; DAgger rounds: " + rounds;
       }
       char row[2048];
