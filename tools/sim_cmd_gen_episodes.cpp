@@ -205,8 +205,9 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
           std::snprintf(storey, sizeof storey, " (storey at %.2f m)", *grid.config().floor_level);
           where += storey;
         }
-        std::fprintf(stderr, "[%zu/%zu] %s: %zu navigable cells, %d islands, load+grid %.2f s; %zu episodes (", h + 1,
-                     specs.size(), where.c_str(), grid.navigable_cell_count(), grid.island_count(), grid_s,
+        std::fprintf(stderr, "[%zu/%zu] %s: %zu navigable cells, %d island%s, load+grid %.2f s; %zu episodes (", h + 1,
+                     specs.size(), where.c_str(), grid.navigable_cell_count(), grid.island_count(),
+                     grid.island_count() == 1 ? "" : "s", grid_s,
                      episodes.size());
         for (int c = 0; c < 6; ++c) std::fprintf(stderr, "%s%zu", c ? " " : "", st.per_category[static_cast<std::size_t>(c)]);
         std::fprintf(stderr, "), %zu paths tried, %zu followed, %zu dropped (>= %d actions); %.1f s (total %.1f s)\n",

@@ -130,7 +130,8 @@ int run_topdown(const std::vector<std::string>& argv) {
     }
     fn::sim::write_png(out, fn::sim::draw_topdown_map(grid, ov, ppm));
     std::cout << "wrote " << out << ": " << grid.width() << " x " << grid.height() << " cells, "
-              << grid.navigable_cell_count() << " navigable, " << grid.island_count() << " islands";
+              << grid.navigable_cell_count() << " navigable, " << grid.island_count()
+              << (grid.island_count() == 1 ? " island" : " islands");
     if (grid.config().floor_level) std::printf(" (the storey at %.2f m)", *grid.config().floor_level);
     std::cout << "\n";
     return 0;

@@ -12,6 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -119,7 +120,14 @@ void check_obj_materials(const std::string& obj_path) {
         std::string first;
         if (!(w >> first) || first[0] == '#') continue;
         if (first == "newmtl") break;
-        fail(mtl, "line " + std::to_string(number) + ": '" + first.substr(0, 24) + "' before any newmtl (no material to apply it to)");
+        // Name the statement only when it is one of MTL's own: the file may be any file the OBJ
+        // names (mtllib ../../etc/passwd), and its contents are not ours to echo.
+        static const std::set<std::string> kStatements = {"Ka", "Kd", "Ks", "Ke", "Ns", "Ni", "d", "Tr", "Tf", "illum",
+                                                          "map_Ka", "map_Kd", "map_Ks", "map_Ns", "map_d", "map_bump",
+                                                          "bump", "disp", "decal", "refl", "norm"};
+        fail(mtl, "line " + std::to_string(number) + ": " +
+                      (kStatements.count(first) ? "'" + first + "'" : std::string("a statement")) +
+                      " before any newmtl (no material to apply it to; is it a material library?)");
       }
     }
   }

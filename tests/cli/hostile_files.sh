@@ -137,6 +137,10 @@ variant outside 'j["node2"]["click_point"] = [-5000.0, 60.0]'
 expect_error "a click outside the image" "node2's click (-5000.000000, 60.000000) is outside its 160x120 image" \
   "$F" train waynet --variant rgb --data "$T/outside" --val '' --steps 1 --batch 2 --width 4 --input-width 32 \
   --input-height 24 --out "$T/m.pt"
+variant edge 'j["node2"]["click_point"] = [160.0, 60.0]'
+expect_error "a click on the pixel past the last column" "node2's click (160.000000, 60.000000) is outside its 160x120 image" \
+  "$F" train waynet --variant rgb --data "$T/edge" --val '' --steps 1 --batch 2 --width 4 --input-width 32 \
+  --input-height 24 --out "$T/m.pt"
 variant jpeg 'jpg = t + "/" + j["node2"]["img_path"]; d = open(jpg, "rb").read(); open(jpg, "wb").write(d[:len(d) // 2])'
 expect_error "a JPEG cut in half" ".jpg: is a truncated JPEG" "$F" cluster "$T/jpeg" --threads 2
 variant bigpng 'import struct, zlib

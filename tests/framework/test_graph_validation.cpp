@@ -180,6 +180,24 @@ TEST(GraphValidation, AnInputFedByAMistypedActorIsNotAlsoReportedUnconnected) {
   }
 }
 
+TEST(GraphValidation, InvisibleAndReorderingCharactersInAGraphAreEscapedInItsErrors) {
+  // A right-to-left override (U+202E) in a type and a zero-width space (U+200B) in a parameter
+  // name would make the terminal show another text than the file holds.
+  try {
+    fn::validate_graph(fn::parse_graph("actors:\n  a: {type: Coun\xe2\x80\xaeter}\n"
+                                       "  b: {type: Accumulator, params: {no\xe2\x80\x8bpe: 1}}\n",
+                                       "bidi.yaml"));
+    FAIL() << "accepted";
+  } catch (const fn::GraphError& e) {
+    const std::string shown = e.what();
+    EXPECT_EQ(shown.find("\xe2\x80\xae"), std::string::npos) << "raw override in: " << shown;
+    EXPECT_EQ(shown.find("\xe2\x80\x8b"), std::string::npos) << "raw zero-width space in: " << shown;
+    EXPECT_NE(shown.find("Coun\\xe2\\x80\\xaeter"), std::string::npos) << shown;
+    EXPECT_NE(shown.find("no\\xe2\\x80\\x8bpe"), std::string::npos) << shown;
+    EXPECT_NE(e.diagnostics()[0].str().find("bidi.yaml:2:"), std::string::npos) << shown;
+  }
+}
+
 TEST(GraphValidation, AValidGraphPassesAndHasAnOrder) {
   const auto g = fn::parse_graph(
       "actors:\n  b: {type: Accumulator}\n  a: {type: Counter}\nconnect:\n  - a.count -> b.value\n  - {from: b.sum, to: a.feedback, delay: 1}\n",

@@ -9,13 +9,15 @@
 #   weights   small model files made by init-model, and one cut short
 #   trajectory  worker_graph.json files of a small collect, and one cut short
 #   names     deploy-group names: good ones, and the hostile ones of tests/cli/security.sh
+#   bench_config  every bench config in configs/
 # Usage: tests/fuzz/make_corpus.sh FEUDALNAV FUZZ_BUILD_DIR OUT_DIR  (from the repository root)
 set -euo pipefail
 FN=$1; FB=$2; OUT=$3
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-rm -rf "$OUT"; mkdir -p "$OUT"/{graph,episodes,map,mesh,sample,replay,weights,trajectory,names}
+rm -rf "$OUT"; mkdir -p "$OUT"/{graph,episodes,map,mesh,sample,replay,weights,trajectory,names,bench_config}
 
 cp graphs/*.yaml graphs/*/*.yaml "$OUT/graph/"
+cp configs/*.yaml "$OUT/bench_config/"
 
 "$FN" init-model --variant rgb --width 1 --input-width 16 --input-height 16 --out "$OUT/weights/rgb.pt" > /dev/null
 "$FN" init-model --kind encoder --variant rgb --width 1 --input-width 16 --input-height 16 --outputs 4 --out "$OUT/weights/enc.pt" > /dev/null

@@ -9,9 +9,9 @@ set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 FB=$1; CORPUS=$2; WORK=$3; SECONDS_EACH=$4; shift 4
 TARGETS=("$@")
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(graph episodes map mesh sample replay weights trajectory names)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(graph episodes map mesh sample replay weights trajectory names bench_config)
 # Largest input per target: big enough for its seeds' structure, small enough to stay fast.
-declare -A MAX_LEN=([graph]=65536 [episodes]=65536 [map]=65536 [mesh]=65536 [sample]=65536 [replay]=262144 [weights]=131072 [trajectory]=65536 [names]=256)
+declare -A MAX_LEN=([graph]=65536 [episodes]=65536 [map]=65536 [mesh]=65536 [sample]=65536 [replay]=262144 [weights]=131072 [trajectory]=65536 [names]=256 [bench_config]=16384)
 
 run_one() {
   local t=$1 dir="$WORK/$1" rc

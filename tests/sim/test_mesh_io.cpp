@@ -191,6 +191,21 @@ TEST(MeshIo, AMaterialStatementBeforeAnyNewmtlIsRefusedNotACrash) {
   }
 }
 
+TEST(MeshIo, AMaterialLibraryThatIsSomeOtherFileIsRefusedWithoutEchoingItsContents) {
+  // mtllib can name any file (../../etc/passwd); its first word must not reach the message.
+  const std::string obj = tmp_path("passwd.obj"), other = tmp_path("passwd_like");
+  std::ofstream(other) << "root:x:0:0:root:/root:/bin/bash\n";
+  std::ofstream(obj) << "mtllib passwd_like\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  try {
+    load_scene(obj);
+    FAIL() << obj << " loaded";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find("root:x"), std::string::npos) << what;
+    EXPECT_NE(what.find(other + ": line 1: a statement before any newmtl"), std::string::npos) << what;
+  }
+}
+
 // A texture, material library or glTF buffer that is a FIFO was opened and read for ever.
 TEST(MeshIo, FilesAMeshNamesThatAreNotRegularFilesNeverHang) {
   const std::string dir = tmp_path("fifo");

@@ -146,7 +146,7 @@ FrameSet load_frame_set(const std::vector<std::string>& dirs, int width, int hei
     s.rgb.insert(s.rgb.end(), p.rgb.begin(), p.rgb.end());
     s.depth.insert(s.depth.end(), p.depth.begin(), p.depth.end());
     for (const auto& f : t.frames) {
-      if (!(f.click_x >= 0 && f.click_y >= 0 && f.click_x <= float(p.image_width) && f.click_y <= float(p.image_height)))
+      if (!(f.click_x >= 0 && f.click_y >= 0 && f.click_x < float(p.image_width) && f.click_y < float(p.image_height)))
         throw std::runtime_error((std::filesystem::path(t.directory) / "worker_graph.json").string() + ": node" +
                                  std::to_string(f.id) + "'s click (" + std::to_string(f.click_x) + ", " +
                                  std::to_string(f.click_y) + ") is outside its " + std::to_string(p.image_width) + "x" +

@@ -26,7 +26,10 @@ struct Diagnostic {
   SourceLocation where;
   std::string message;
   std::string fix;  ///< may be empty
-  std::string str() const;  ///< "file:line:col: error: message (fix: ...)"
+  /// "file:line:col: error: message (fix: ...)", with control characters and
+  /// invisible Unicode format characters (bidi overrides, zero-width spaces)
+  /// escaped as \xNN, so a message shows what the file holds.
+  std::string str() const;
 };
 
 /// Thrown when a graph (or its parameters) is invalid; carries every problem found.
