@@ -299,6 +299,62 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimStopsTheRun) {
   EXPECT_LT(seconds, 5.0);
 }
 
+// An outsider that claims a group before its process starts (its own nonce,
+// bound to itself, in the group's partition, with the run's settings copied
+// from the other group's claim) is refused by name: the group's process names
+// the participant that holds its group, and neither process waits for a peer
+// until its timeout.
+TEST(MultiProcess, AnOutsiderClaimingAGroupFirstIsRefusedNamingIt) {
+  const std::string graph = write_graph("first", kGraph);
+  const std::string run_id = "mp_first_" + std::to_string(getpid());
+  FILE* right = start("", graph, "right", run_id, 4, 30000);
+  fn::DdsContext dds;
+  const dds_entity_t topic = dds.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
+  dds_qos_t* q = claim_qos();
+  const dds_entity_t reader = dds_create_reader(dds.subscriber("*"), topic, q, nullptr);
+  const dds_entity_t writer = dds_create_writer(dds.publisher("left"), topic, q, nullptr);
+  dds_delete_qos(q);
+  std::string settings;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (settings.empty() && std::chrono::steady_clock::now() < deadline) {
+    void* samples[8] = {nullptr};
+    dds_sample_info_t infos[8];
+    const dds_return_t n = dds_read(reader, samples, infos, 8, 8);
+    for (int i = 0; i < n; ++i) {
+      const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
+      if (infos[i].valid_data && c->group && std::string(c->group) == "right" && c->settings) settings = c->settings;
+    }
+    if (n > 0) dds_return_loan(reader, samples, n);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_FALSE(settings.empty()) << "right's claim never appeared";
+  dds_guid_t self;
+  ASSERT_EQ(dds_get_guid(dds.participant(), &self), DDS_RETCODE_OK);
+  char self_text[33];
+  for (int i = 0; i < 16; ++i) std::snprintf(self_text + 2 * i, 3, "%02x", self.v[i]);
+  fn_RunAnnounce claim{};
+  claim.nonce = 0x5eed0f1257c1a11ULL;
+  claim.run_id = const_cast<char*>(run_id.c_str());
+  claim.group = const_cast<char*>("left");
+  claim.settings = settings.data();
+  std::memcpy(claim.participant, self.v, sizeof claim.participant);
+  ASSERT_EQ(dds_write(writer, &claim), DDS_RETCODE_OK);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // the outsider's claim is there first
+  const auto started = std::chrono::steady_clock::now();
+  FILE* left = start("", graph, "left", run_id, 4, 30000);
+  int sl = 0, sr = 0;
+  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_NE(sl, 0) << out_l;
+  EXPECT_NE(sr, 0) << out_r;
+  EXPECT_NE(out_l.find("another process already runs deploy group 'left'"), std::string::npos) << out_l;
+  EXPECT_NE(out_l.find(self_text), std::string::npos) << "the intruder is not named: " << out_l;
+  EXPECT_NE(out_r.find("deploy group 'left'"), std::string::npos) << out_r;
+  EXPECT_EQ(out_l.find("waited"), std::string::npos) << out_l;
+  EXPECT_EQ(out_r.find("waited"), std::string::npos) << out_r;
+  EXPECT_LT(seconds, 25.0) << "a refusal, not the 30 s peer timeout";
+}
+
 // 300 claims an outsider wrote under the run's id (for other run ids inside,
 // so the run reads past them) fill the announce readers' limits, and DDS drops
 // claims past them: the processes say so, instead of reporting a group that
