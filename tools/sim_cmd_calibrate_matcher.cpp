@@ -68,6 +68,45 @@ std::string write_curve_png(const calibration::MatcherCalibration& cal, const st
   return run_gnuplot(script);
 }
 
+/// The second cue's curves (whole-view similarity, over path and random
+/// views), one a gate on the goal image's keypoints: the best F1 and the
+/// lowest threshold of at least `precision`, the view threshold (GoalMatcher
+/// view_threshold) of the first gate. Written to OUT/view_cue.json.
+void view_report(const calibration::MatcherCalibration& cal, const std::vector<int>& gates, double precision,
+                 const std::string& out) {
+  std::ofstream j(out + "/view_cue.json");
+  j << "{\"gates\":[";
+  double chosen = -1;
+  std::cout << "\nView cue (whole-view similarity), over goal images with at most N keypoints:\n"
+            << "| N | views | positives | best F1 at | precision | recall | F1 | precision >= " << precision
+            << " from | recall there |\n"
+            << "|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t g = 0; g < gates.size(); ++g) {
+    int views = 0, positives = 0;
+    for (const auto& s : cal.samples)
+      if (s.goal_keypoints <= gates[g]) ++views, positives += s.positive;
+    const auto curve = calibration::view_precision_recall(cal.samples, gates[g]);
+    calibration::CurvePoint best = curve.front(), precise{-1, 0, 0, 0};
+    for (const auto& p : curve) {
+      if (p.f1 > best.f1) best = p;
+      if (precise.threshold < 0 && p.precision >= precision && p.recall > 0) precise = p;
+    }
+    std::printf("| %d | %d | %d | %.2f | %.3f | %.3f | %.3f | %s | %.3f |\n", gates[g], views, positives, best.threshold,
+                best.precision, best.recall, best.f1,
+                precise.threshold < 0 ? "never" : std::to_string(precise.threshold).substr(0, 4).c_str(), precise.recall);
+    if (g == 0) chosen = precise.threshold;
+    j << (g ? "," : "") << "{\"max_goal_keypoints\":" << gates[g] << ",\"views\":" << views << ",\"positives\":" << positives
+      << ",\"best\":[" << best.threshold << "," << best.precision << "," << best.recall << "],\"precise\":["
+      << precise.threshold << "," << precise.precision << "," << precise.recall << "],\"curve\":[";
+    for (std::size_t i = 0; i < curve.size(); ++i)
+      j << (i ? "," : "") << "[" << curve[i].threshold << "," << curve[i].precision << "," << curve[i].recall << "]";
+    j << "]}";
+  }
+  j << "],\"precision\":" << precision << ",\"view_threshold\":" << chosen << "}\n";
+  std::cout << "view threshold (GoalMatcher view_threshold, the lowest of precision >= " << precision << "): "
+            << (chosen < 0 ? std::string("none") : std::to_string(chosen).substr(0, 4)) << "\n";
+}
+
 int run_calibrate(const std::vector<std::string>& argv) {
   calibration::MatcherCalibrationConfig c;
   std::string out = "results/calibrate-matcher";
@@ -86,6 +125,14 @@ int run_calibrate(const std::vector<std::string>& argv) {
   cli::integer(*app, "--width", c.width, "image width")->capture_default_str();
   cli::integer(*app, "--height", c.height, "image height")->capture_default_str();
   cli::seed(*app, c.seed, "episode seed");
+  cli::integer(*app, "--random-views", c.random_views,
+               "views per episode from random places of the house (negatives for the view cue)")->capture_default_str();
+  std::vector<int> gates{1000000, 300, 150};
+  double view_precision = 0.8;
+  cli::number(*app, "--view-precision", view_precision,
+              "the view threshold is the lowest whose precision over the first gate's views reaches this")->capture_default_str();
+  app->add_option("--view-gates", gates,
+                  "report the view cue's curve over goal images with at most this many keypoints")->delimiter(',')->capture_default_str();
   cli::out(*app, out, "output directory");
   app->add_option("--write-graphs", graphs, "graph files whose GoalMatcher beta to set")->delimiter(',');
   return cli::run("calibrate-matcher", *app, argv, [&] {
@@ -120,6 +167,7 @@ int run_calibrate(const std::vector<std::string>& argv) {
     std::cout << cal.samples.size() << " views, " << cal.positives << " positives; beta = " << cal.best.threshold
               << "; of the positives seen at beta, " << near_depth << " of " << seen_positives
               << " have depth <= 1 m at the matched centre (the paper's stop rule)\n";
+    view_report(cal, gates, view_precision, out);
     const std::string why = write_curve_png(cal, out);
     std::cout << (why.empty() ? "wrote " + out + "/pr_curve.png" : "no chart: " + why) << "\n";
     for (const auto& g : graphs) std::cout << "set beta " << cal.best.threshold << " in " << g << " (" << write_beta(g, cal.best.threshold) << " line)\n";

@@ -50,6 +50,7 @@ std::string validate_goal_match(const void* sample) {
       !std::isfinite(m->aim_y))
     return "non-finite goal position or aim pixel";
   if (m->located && !m->seen) return "goal located but not seen";
+  if (!(m->view_similarity >= -1.0f && m->view_similarity <= 1.0f)) return "view similarity outside [-1, 1]";
   return "";
 }
 
@@ -59,8 +60,11 @@ std::string summarize_goal_match(const void* sample) {
   int n = std::snprintf(buf, sizeof buf, "confidence %.2f%s, %u inliers at (%.0f, %.0f), depth %.2f m", m->confidence,
                         m->seen ? " (seen)" : "", m->inliers, m->x, m->y, m->depth);
   if (m->located && n > 0 && std::size_t(n) < sizeof buf)
-    std::snprintf(buf + n, sizeof buf - std::size_t(n), "; goal %.2f m ahead, %.2f m right", m->goal_forward,
-                  m->goal_right);
+    n += std::snprintf(buf + n, sizeof buf - std::size_t(n), "; goal %.2f m ahead, %.2f m right", m->goal_forward,
+                       m->goal_right);
+  if (m->view_similarity != 0 && n > 0 && std::size_t(n) < sizeof buf)
+    std::snprintf(buf + n, sizeof buf - std::size_t(n), "; view %.2f%s", m->view_similarity,
+                  m->view_near ? " (near)" : "");
   return buf;
 }
 

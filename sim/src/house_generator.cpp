@@ -183,16 +183,18 @@ struct SplitDef {
   std::uint64_t base;
   bool plain;  ///< the plain appearance (house_style.hpp)
 };
-// test-plain: the test houses (same seeds, same geometry, same episodes) in the plain appearance.
+// test-plain: the test houses (same seeds, same geometry, same episodes) in the plain appearance;
+// val-plain the val houses so, to check a calibration made on train houses before the test.
 const SplitDef kSplits[] = {{"train", 200, 1000000, false},
                             {"val", 20, 2000000, false},
                             {"test", 14, 3000000, false},
-                            {"test-plain", 14, 3000000, true}};
+                            {"test-plain", 14, 3000000, true},
+                            {"val-plain", 20, 2000000, true}};
 
 const SplitDef& split_def(const std::string& name) {
   for (const auto& s : kSplits)
     if (name == s.name) return s;
-  throw std::invalid_argument("unknown split '" + name + "' (expected train, val, test or test-plain)");
+  throw std::invalid_argument("unknown split '" + name + "' (expected train, val, test, test-plain or val-plain)");
 }
 
 }  // namespace
@@ -216,7 +218,7 @@ Scene generate_house(std::uint64_t seed, const HouseConfig& cfg) {
 }
 
 const std::vector<std::string>& split_names() {
-  static const std::vector<std::string> names = {"train", "val", "test", "test-plain"};
+  static const std::vector<std::string> names = {"train", "val", "test", "test-plain", "val-plain"};
   return names;
 }
 

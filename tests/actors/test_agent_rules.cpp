@@ -12,8 +12,10 @@
 #include "agent/worker_grid.hpp"
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
+#include "calibration/matcher_calibration.hpp"
 #include "vision/goal_position.hpp"
 #include "vision/keypoints.hpp"
+#include "vision/view_similarity.hpp"
 #include "agent_test_support.hpp"
 #include "feudalnav/sim/agent.hpp"
 #include <opencv2/core.hpp>
@@ -293,6 +295,55 @@ TEST(KeypointMatching, TheGoalMatchersConfidenceIsHighForTheGoalViewAndLowFacing
     EXPECT_GT(turned, behind) << "detector " << int(d);
     EXPECT_LT(behind, 0.5f) << "detector " << int(d);
   }
+}
+
+TEST(ViewSimilarity, OnPlainWallsTheGoalViewIsLikeAViewNearItAndUnlikeTheViewsAway) {
+  // The plain appearance, where keypoints fail: flat colours, only the layout left.
+  HouseViews h;
+  h.scene = std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene("gen:test-plain/0"));
+  const fn::sim::Renderer renderer{h.scene, h.camera};
+  auto view = [&](const fn::sim::Pose& p) {
+    const auto o = renderer.render(p);
+    return cv::Mat(h.kH, h.kW, CV_8UC3, const_cast<std::uint8_t*>(o.rgb.data())).clone();
+  };
+  const fn::vision::ViewSimilarityConfig c;
+  const auto goal = fn::vision::describe_view(view(h.start), c);
+  fn::sim::Pose turned = h.start, behind = h.start, side = h.start;
+  turned.yaw += 0.13f;  // half a 15-degree turn
+  behind.yaw += float(M_PI);
+  side.yaw += float(M_PI) / 2;
+  const double same = fn::vision::view_similarity(goal, goal, c.max_shift);
+  const double near = fn::vision::view_similarity(goal, fn::vision::describe_view(view(turned), c), c.max_shift);
+  const double away = fn::vision::view_similarity(goal, fn::vision::describe_view(view(behind), c), c.max_shift);
+  const double aside = fn::vision::view_similarity(goal, fn::vision::describe_view(view(side), c), c.max_shift);
+  EXPECT_NEAR(same, 1.0, 1e-6);
+  EXPECT_GT(near, 0.8) << "half a turn from the goal view";
+  EXPECT_LT(away, near - 0.3) << "the view behind";
+  EXPECT_LT(aside, near - 0.3) << "the view to the side";
+  // A flat image carries nothing to compare: no similarity, no exception.
+  const auto flat = fn::vision::describe_view(cv::Mat(h.kH, h.kW, CV_8UC3, cv::Scalar(90, 90, 90)), c);
+  EXPECT_EQ(fn::vision::view_similarity(goal, flat, c.max_shift), -1.0);
+  EXPECT_THROW(fn::vision::describe_view(cv::Mat(), c), std::invalid_argument);
+}
+
+TEST(MatcherCalibration, TheViewCuesCurveCountsOnlyGoalsWithinTheKeypointGateAndTheMatchersOnlyPathViews) {
+  using fn::calibration::Sample;
+  // {confidence, distance, depth, positive, view similarity, goal keypoints, on the path}
+  const std::vector<Sample> samples = {{0.2f, 0.5f, 1.0f, true, 0.9f, 100, true},
+                                       {0.9f, 4.0f, 2.0f, false, 0.8f, 100, false},
+                                       {0.1f, 6.0f, 3.0f, false, 0.95f, 900, true}};
+  const auto at = [](const std::vector<fn::calibration::CurvePoint>& curve, double th) {
+    return curve.at(std::size_t(std::lround(th * 100)));
+  };
+  const auto gated = fn::calibration::view_precision_recall(samples, 300);
+  EXPECT_DOUBLE_EQ(at(gated, 0.85).precision, 1.0);  // the 900-keypoint goal's view is left out
+  EXPECT_DOUBLE_EQ(at(gated, 0.85).recall, 1.0);
+  EXPECT_DOUBLE_EQ(at(gated, 0.5).precision, 0.5);   // the random view counts as a negative
+  EXPECT_DOUBLE_EQ(at(fn::calibration::view_precision_recall(samples, 1000), 0.85).precision, 0.5);
+  // The matcher's curve: path views only, so the random view's confidence 0.9 is no false positive.
+  const auto matcher = fn::calibration::precision_recall(samples);
+  EXPECT_DOUBLE_EQ(at(matcher, 0.15).precision, 1.0);
+  EXPECT_DOUBLE_EQ(at(matcher, 0.05).precision, 0.5);
 }
 
 TEST(GoalPosition, PnPFromTheMatchesFindsWhereTheGoalViewWasTaken) {

@@ -49,6 +49,7 @@ class ScriptedGoal : public Actor {
   Param<int> seen_from{this, "seen_from", 1000, "tick"};
   Param<double> depth{this, "depth", 0.8, "metres"};
   Param<double> ahead{this, "ahead", -1, "located goal metres ahead (< 0: not located)"};
+  Param<int> view_near_from{this, "view_near_from", 1000, "tick from which the view cue says the goal is here"};
   Output<fn_GoalMatch> match{this, "match"};
   void fire(FireContext& ctx) override {
     auto m = match.make();
@@ -58,6 +59,8 @@ class ScriptedGoal : public Actor {
     m->x = 80, m->y = 30, m->depth = float(*depth);
     m->located = m->seen && *ahead >= 0;
     if (m->located) m->goal_forward = float(*ahead), m->goal_right = 0.1f, m->aim_x = 80, m->aim_y = 60;
+    m->view_near = int(ctx.tick()) >= *view_near_from;
+    m->view_similarity = m->view_near ? 0.8f : 0.2f;
     match.write(m);
   }
 };
@@ -113,6 +116,13 @@ TEST(Worker, ATurnThenForwardCellTakesBothTicksOfItsWaypoint) {
   EXPECT_EQ(actions("{epsilon: 0}", "{x: 150, y: 30}"), "RFRFRFRFRFRF");
   EXPECT_EQ(actions("{epsilon: 0}", "{x: 80, y: 30}"), "FFFFFFFFFFFF");
   EXPECT_EQ(actions("{epsilon: 0}", "{x: 10, y: 110}"), "LLLLLLLLLLLL");
+}
+
+TEST(Worker, StopsWhenTheViewCueSaysTheGoalIsHereWhateverTheKeypointsSay) {
+  // The goal's keypoints are never seen, as on a plain wall; the second cue alone stops the agent.
+  EXPECT_EQ(actions("{epsilon: 0, stop_rule: position}", "{x: 80, y: 30}", "{view_near_from: 3}"), "FFFS");
+  EXPECT_EQ(actions("{epsilon: 0, stop_rule: depth}", "{x: 80, y: 30}", "{view_near_from: 3}"), "FFFS");
+  EXPECT_EQ(actions("{epsilon: 0, stop_rule: position}", "{x: 80, y: 30}", "{}"), "FFFFFFFFFFFF");
 }
 
 TEST(Worker, StopsOnlyWhenTheGoalIsSeenAndNear) {

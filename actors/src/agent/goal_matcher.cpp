@@ -5,7 +5,14 @@
 // depth there, which the mid-level manager's goal override and the worker's
 // stop rule use. With `locate`, it also estimates where the goal camera stands
 // (vision/goal_position.hpp) once the goal is seen, and the pixel to steer for
-// toward it. An agent actor: RGB, depth and the goal image only.
+// toward it. With `view_cue`, a second cue that needs no keypoints: when the
+// goal image has at most `view_max_goal_keypoints` keypoints (a goal the
+// matcher can hardly see, such as a plain wall), the whole-view similarity of
+// the observation to the goal image (vision/view_similarity.hpp) above
+// `view_threshold` for `view_ticks` ticks in a row says the goal is here
+// (docs/AGENT.md, "The second goal cue"). An agent actor: RGB, depth and the
+// goal image only.
+#include <algorithm>
 #include <opencv2/core.hpp>
 
 #include "feudalnav/actors/nav_messages.hpp"
@@ -13,6 +20,7 @@
 #include "vision/cv_image.hpp"
 #include "vision/goal_position.hpp"
 #include "vision/keypoints.hpp"
+#include "vision/view_similarity.hpp"
 
 namespace fn::actors {
 namespace {
@@ -32,6 +40,20 @@ class GoalMatcher : public Actor {
   Param<int> min_pose_inliers{this, "min_pose_inliers", 12, "PnP inliers needed to report a position",
                               Range{6, 1000}};
 
+  Param<bool> view_cue{this, "view_cue", false,
+                       "second goal cue: whole-view similarity to the goal image, for goals with few keypoints"};
+  // 0.7: the lowest threshold whose precision is at least 0.9 on train houses (calibrate-matcher --random-views).
+  Param<double> view_threshold{this, "view_threshold", 0.7, "view similarity above which the goal is here",
+                               Range{-1, 1}};
+  Param<int> view_max_goal_keypoints{this, "view_max_goal_keypoints", 300,
+                                     "the view cue is used when the goal image has at most this many keypoints",
+                                     Range{0, 1000000}};
+  Param<int> view_ticks{this, "view_ticks", 2, "ticks in a row the view similarity must stay above the threshold",
+                        Range{1, 100}};
+  Param<bool> view_peak{this, "view_peak", false,
+                        "say the goal is here one tick after the similarity peaks (above the threshold) instead of "
+                        "as soon as it is above"};
+
   Input<fn_Image> rgb{this, "rgb"};
   Input<fn_Image> depth{this, "depth"};
   Input<fn_Image> goal{this, "goal"};
@@ -42,16 +64,26 @@ class GoalMatcher : public Actor {
   void configure(Resources&) override {
     matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, *ratio);
   }
-  void reset(const EpisodeInfo&) override { described_goal_ = nullptr; }
+  void reset(const EpisodeInfo&) override {
+    described_goal_ = nullptr;
+    view_run_ = 0;
+    view_previous_ = -1;
+  }
 
-  void fire(FireContext&) override {
+  void fire(FireContext& ctx) override {
     const auto g = goal.latest();
     const auto obs = rgb.latest();
     const auto d = depth.latest();
     if (!g || !obs || !d) throw std::runtime_error(name() + ": needs rgb, depth and goal at the first tick");
     if (g.get() != described_goal_) {  // a new episode's goal: describe it once
-      goal_features_ = matcher_->detect(vision::rgb_view(*g, name() + ".goal"));
+      const cv::Mat goal_rgb = vision::rgb_view(*g, name() + ".goal");
+      goal_features_ = matcher_->detect(goal_rgb);
+      use_view_ = *view_cue && int(goal_features_.keypoints.size()) <= *view_max_goal_keypoints;
+      if (use_view_) goal_view_ = vision::describe_view(goal_rgb, view_config_);
       described_goal_ = g.get();
+      // In the episode's result: how visible the goal is to keypoints, and whether the view cue is in use.
+      ctx.report("goal_keypoints", double(goal_features_.keypoints.size()));
+      if (*view_cue) ctx.report("view_cue", use_view_ ? 1.0 : 0.0);
     }
     const vision::Features here = matcher_->detect(vision::rgb_view(*obs, name() + ".rgb"));
     const vision::MatchResult r = matcher_->match(goal_features_, here, vision::Geometry::Fundamental);
@@ -65,6 +97,17 @@ class GoalMatcher : public Actor {
       const cv::Mat z = vision::depth_view(*d, name() + ".depth");
       out->depth = vision::depth_at(z, r.mean.x, r.mean.y, *depth_window);
       if (*locate && out->seen) locate_goal(r, z, *out);
+    }
+    if (use_view_) {
+      const double similarity =
+          vision::view_similarity(goal_view_, vision::describe_view(vision::rgb_view(*obs, name() + ".rgb"), view_config_),
+                                  view_config_.max_shift);
+      out->view_similarity = float(std::clamp(similarity, -1.0, 1.0));
+      const int run = similarity > *view_threshold ? view_run_ + 1 : 0;
+      // At the peak: the view was above the threshold long enough and is now getting less like the goal's.
+      out->view_near = *view_peak ? view_run_ >= *view_ticks && similarity < view_previous_ : run >= *view_ticks;
+      view_run_ = run;
+      view_previous_ = similarity;
     }
     match.write(out);
   }
@@ -92,6 +135,11 @@ class GoalMatcher : public Actor {
 
   std::unique_ptr<vision::KeypointMatcher> matcher_;
   vision::Features goal_features_;
+  const vision::ViewSimilarityConfig view_config_{};
+  bool use_view_ = false;
+  vision::ViewDescriptor goal_view_;
+  int view_run_ = 0;
+  double view_previous_ = -1;
   const void* described_goal_ = nullptr;
 };
 

@@ -3,6 +3,9 @@
 //   "depth"    the paper's: the goal is seen (confidence > beta) and the depth
 //              at the matched keypoints' centre is at most `distance` metres;
 //   "position" the matcher located the goal camera within `radius` metres.
+// Either way the agent also stops when the matcher's second cue, the whole-
+// view similarity, says the goal is here (view_near; off unless the matcher's
+// view_cue is on).
 #pragma once
 
 #include <cmath>
@@ -23,7 +26,9 @@ struct StopRule {
     if (rule != "depth" && rule != "position")
       throw std::runtime_error(who + ": stop_rule must be 'depth' or 'position', not '" + rule + "'");
   }
-  bool stops(const fn_GoalMatch& g) const {
+  bool stops(const fn_GoalMatch& g) const { return g.view_near || stops_by_keypoints(g); }
+  /// The rule's own part, without the view cue.
+  bool stops_by_keypoints(const fn_GoalMatch& g) const {
     if (rule == "position") return g.located && std::hypot(double(g.goal_forward), double(g.goal_right)) <= radius;
     return g.seen && g.depth > 0 && g.depth <= distance;
   }

@@ -85,6 +85,8 @@ class Worker : public Actor {
 
     const auto g = goal.latest();
     if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) {
+      // Which cue stopped the agent, for the episode's result: the keypoints' rule, or the view cue alone.
+      ctx.report("stop_cue", stop_.stops_by_keypoints(*g) ? "keypoints" : "view");
       emit(kStop);
       return;
     }

@@ -6,11 +6,17 @@
 // (heading within half the field of view of the goal image's). Sweeping the
 // threshold gives precision and recall of "confidence > threshold" for that
 // event; beta is the threshold of highest F1.
+// The same views (and, with `random_views`, views from random places of the
+// house, which the shortest path never shows) also give the curve of the
+// second goal cue, the whole-view similarity (vision/view_similarity.hpp).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "vision/view_similarity.hpp"
 
 namespace fn::calibration {
 
@@ -26,6 +32,8 @@ struct MatcherCalibrationConfig {
   double half_inliers = 25;       ///< the GoalMatcher's confidence scale
   double success_distance = 1.0;
   std::uint64_t seed = 1;
+  int random_views = 0;           ///< views per episode from random navigable places and headings
+  vision::ViewSimilarityConfig view;
 };
 
 struct Sample {
@@ -33,6 +41,9 @@ struct Sample {
   float distance;       ///< Euclidean to the goal, metres
   float depth;          ///< depth at the matched centre (0 = no match)
   bool positive;
+  float view_similarity;  ///< the second cue (vision/view_similarity.hpp)
+  int goal_keypoints;     ///< keypoints the detector found on the goal image
+  bool on_path;           ///< a view of the shortest path (else a random one)
 };
 
 struct CurvePoint {
@@ -50,7 +61,12 @@ struct MatcherCalibration {
 MatcherCalibration calibrate_matcher(const MatcherCalibrationConfig& config,
                                      const std::function<void(int, int)>& progress = {});
 
-/// The curve from samples (exposed for tests).
+/// The curve of "confidence > threshold" over the shortest paths' views
+/// (exposed for tests).
 std::vector<CurvePoint> precision_recall(const std::vector<Sample>& samples);
+
+/// The curve of "view_similarity > threshold" (thresholds 0.00 .. 0.99) over
+/// the samples whose goal image has at most `max_goal_keypoints` keypoints.
+std::vector<CurvePoint> view_precision_recall(const std::vector<Sample>& samples, int max_goal_keypoints);
 
 }  // namespace fn::calibration

@@ -29,14 +29,14 @@ struct HouseConfig {
 /// in the same order as Mesh::room ids); floors sit at y = 0.
 Scene generate_house(std::uint64_t seed, const HouseConfig& config = {});
 
-/// The named splits: "train" (200 houses), "val" (20), "test" (14), and
+/// The named splits: "train" (200 houses), "val" (20), "test" (14),
 /// "test-plain" (the 14 test houses in the plain appearance, never trained
-/// on). The seed ranges of train, val and test are disjoint, so no house
+/// on) and "val-plain" (the val houses so, to check calibrations). The seed ranges of train, val and test are disjoint, so no house
 /// appears in two of them.
 const std::vector<std::string>& split_names();
 /// Number of houses in a split; throws std::invalid_argument for an unknown name.
 int split_size(const std::string& split);
-/// True for the splits whose houses have the plain appearance (test-plain).
+/// True for the splits whose houses have the plain appearance (test-plain, val-plain).
 bool split_is_plain(const std::string& split);
 /// The seed of house `index` of a split; throws std::out_of_range past the end.
 std::uint64_t split_seed(const std::string& split, int index);
