@@ -232,6 +232,38 @@ TEST(AgentGraphs, TheLearningFreeTwinRunsEndToEnd) {
   for (const auto& r : results) ASSERT_EQ(r.status, "ok") << r.error;
 }
 
+// The second goal cue through the real matcher and worker: with a threshold every view passes
+// it stops the agent on its second tick (two ticks in a row), and the result says why; gated
+// off by the goal's keypoints it is not in use and the episode is the one without it.
+TEST(AgentGraphs, TheViewCueStopsTheAgentAndTheResultSaysWhich) {
+  const std::string twin = std::string(FEUDALNAV_SOURCE_DIR) + "/graphs/baselines/feudal_depth_twin.yaml";
+  const auto on = fn::test::run_graph(
+      fn::test::graph_on_test_episodes(fn::load_graph_file(twin), {{"matcher.view_cue", "true"},
+                                                                   {"matcher.view_threshold", "-1"},
+                                                                   {"matcher.view_max_goal_keypoints", "1000000"}}),
+      1, 2);
+  for (const auto& r : on) {
+    ASSERT_EQ(r.status, "ok") << r.error;
+    EXPECT_EQ(r.end_reason, "stop");
+    EXPECT_EQ(r.ticks, 3u);  // the stop written on tick 1 (the second above the threshold) ends tick 2
+    EXPECT_EQ(r.texts.at("stop_cue"), "view");
+    EXPECT_EQ(r.numbers.at("view_cue"), 1.0);
+    EXPECT_GT(r.numbers.at("goal_keypoints"), 0.0);
+  }
+  const auto gated = fn::test::run_graph(
+      fn::test::graph_on_test_episodes(fn::load_graph_file(twin), {{"matcher.view_cue", "true"},
+                                                                   {"matcher.view_threshold", "-1"},
+                                                                   {"matcher.view_max_goal_keypoints", "0"}}),
+      1, 2);
+  const auto off = fn::test::run_graph(fn::test::graph_on_test_episodes(fn::load_graph_file(twin)), 1, 2);
+  for (std::size_t i = 0; i < gated.size(); ++i) {
+    ASSERT_EQ(gated[i].status, "ok") << gated[i].error;
+    EXPECT_EQ(gated[i].numbers.at("view_cue"), 0.0);
+    EXPECT_EQ(gated[i].digests.at("worker.action"), off.at(i).digests.at("worker.action")) << "episode " << i;
+    EXPECT_EQ(gated[i].ticks, off.at(i).ticks);
+  }
+}
+
 TEST(AgentGraphs, ASeedFixesFeudalNavAndBehaviourCloningWhateverTheThreadsAndPipelines) {
   for (const char* file : {"graphs/feudalnav.yaml", "graphs/baselines/bc.yaml"}) {
     const auto g = learned_graph(file);
