@@ -34,15 +34,15 @@ int run_topdown(const std::vector<std::string>& argv) {
                            "A multi-storey scene has a grid per storey: the episode's, the one nearest\n"
                            "--floor-level, or the lowest; --levels lists the levels found.");
   app->add_option("SCENE", scene_arg, "scene spec or file (default with --episodes: the episode's scene)");
-  cli::out(*app, out, "PNG to write");
+  auto* out_opt = cli::out(*app, out, "PNG to write");
   cli::number(*app, "--ppm", ppm_arg, "pixels per metre")->check(cli::number_in(0, 1000, true));
   cli::number(*app, "--cell", cell, "grid cell size, metres")->check(cli::number_in(0, 1, true));
   cli::number(*app, "--radius", radius, "agent radius, metres");
   auto* floor_opt = cli::number(*app, "--floor-level", floor_level, "draw the storey nearest this height, metres");
   floor_opt->default_str("the lowest, or the episode's");
   app->add_flag("--levels", list_levels,
-                "also print the levels where an agent can stand (height, area, indoor share, the drawn grid's cells there); "
-                "the map is drawn to --out as without it");
+                "print the levels where an agent can stand (height, area, indoor share, the drawn grid's cells there); "
+                "the map is drawn only when --out is given too");
   app->add_option("--episodes", episodes, "an episode file (*.json.gz) to draw one episode of");
   app->add_option("--episode", episode_id, "episode id in --episodes");
   app->add_option("--video", video, "also write an MP4 of the follower walking the episode");
@@ -93,6 +93,7 @@ int run_topdown(const std::vector<std::string>& argv) {
         std::printf("%5zu  %8.2f  %7.1f  %10.0f %%  %20zu%s\n", k, levels[k].y, levels[k].area_m2,
                     100.0 * levels[k].covered_share, here, levels[k].indoor() ? "  (a floor)" : "");
       }
+      if (out_opt->count() == 0 && !ep) return 0;  // a question about the scene: no file left behind
     }
     fn::sim::TopDownOverlay ov;
     const float ppm = static_cast<float>(ppm_arg);

@@ -3,7 +3,8 @@
 # and a roof; gen-episodes gives every floor its own episodes, each with start
 # and goal on one storey; --floor picks one (by height, or the lowest); the
 # simulator judges each episode on its storey's grid, so the oracle reaches
-# every goal; render stands on the storey asked for.
+# every goal; render stands on the storey asked for. topdown --levels alone
+# lists and writes no file.
 set -euo pipefail
 F=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); ROOT=$(cd "$2" && pwd); T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 cd "$T"
@@ -11,6 +12,10 @@ scene="$ROOT/tests/sim/data/two_storeys.obj"
 "$F" topdown "$scene" --levels --out top.png > levels.txt 2> err || { cat err; exit 1; }
 [ "$(grep -c '(a floor)' levels.txt)" -eq 2 ] || { echo "expected two floors:"; cat levels.txt; exit 1; }
 grep -q '^ *2  *5.60 ' levels.txt || { echo "expected the roof as a third level:"; cat levels.txt; exit 1; }
+# --levels alone is a question: it lists, and leaves no topdown.png in the working directory.
+"$F" topdown "$scene" --levels > levels2.txt 2> err || { cat err; exit 1; }
+[ ! -e topdown.png ] || { echo "topdown --levels wrote topdown.png"; exit 1; }
+grep -q '(a floor)' levels2.txt || { echo "topdown --levels listed nothing:"; cat levels2.txt; exit 1; }
 
 # Heights of the starts and goals (the middle number of each position), one per line.
 heights() { for f in "$1"/*.json.gz; do gzip -dc "$f"; done | grep -o '"\(start_\)\{0,1\}position":\[[^]]*\]' |
