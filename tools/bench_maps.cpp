@@ -31,6 +31,7 @@ struct EpisodeDrawer::Scene {
   std::shared_ptr<const sim::RayScene> rays;
   std::unique_ptr<sim::FloorGrids> grids;  ///< one per storey, as the simulator's
   std::unique_ptr<sim::Renderer> renderer;
+  std::unique_ptr<sim::Renderer> goal_renderer;  ///< at the task's camera, made on first use
 };
 
 EpisodeDrawer::EpisodeDrawer(float pixels_per_meter, int video_width, int video_height)
@@ -38,7 +39,7 @@ EpisodeDrawer::EpisodeDrawer(float pixels_per_meter, int video_width, int video_
 
 EpisodeDrawer::~EpisodeDrawer() = default;
 
-const EpisodeDrawer::Scene& EpisodeDrawer::scene(const std::string& scene_id) {
+EpisodeDrawer::Scene& EpisodeDrawer::scene(const std::string& scene_id) {
   auto& s = scenes_[scene_id];
   if (!s) {
     s = std::make_unique<Scene>();
@@ -66,6 +67,13 @@ void EpisodeDrawer::map(const sim::Episode& episode, const std::vector<sim::Pose
   std::vector<Eigen::Vector3f> trajectory;
   for (const auto& p : poses) trajectory.push_back(p.position);
   sim::write_png(png, map_image(episode, trajectory));
+}
+
+void EpisodeDrawer::goal(const sim::Episode& episode, const std::string& png) {
+  Scene& s = scene(episode.scene_id);
+  if (!s.goal_renderer) s.goal_renderer = std::make_unique<sim::Renderer>(s.rays, sim::CameraConfig{});
+  sim::write_png(png, sim::frame_rgb(s.goal_renderer->render(
+                          sim::Pose{episode.goal_position, sim::quaternion_to_yaw(episode.goal_rotation)})));
 }
 
 void EpisodeDrawer::video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4) {

@@ -27,10 +27,13 @@ class EpisodeDrawer {
   sim::Image8 map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory);
   /// The episode's MP4: each pose's view beside the map so far.
   void video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4);
+  /// The episode's goal image as the agents see it (the task's 640 x 480, 120 degree camera;
+  /// PNG), so that a person can judge whether the goal can be recognised at all.
+  void goal(const sim::Episode& episode, const std::string& png);
 
  private:
   struct Scene;
-  const Scene& scene(const std::string& scene_id);
+  Scene& scene(const std::string& scene_id);
   float pixels_per_meter_;
   int video_width_, video_height_;
   std::map<std::string, std::unique_ptr<Scene>> scenes_;

@@ -307,6 +307,19 @@ int run_benchmark(const BenchOptions& o) {
       const auto& ep = (*episodes)[std::size_t(e)];
       const EpisodeFiles f = episode_files(out, name, e, category_of(e));
       const fs::path &traj = f.trajectory, &png = f.map, &mp4 = f.video;
+      // The goal image, once for all graphs: it needs no trajectory.
+      const fs::path goal_png = fs::path(out) / "goals" / ("episode-" + std::to_string(e) + "-" + category_of(e) + ".png");
+      if (int(e) < cfg.map_episodes && !fs::exists(goal_png)) {
+        try {
+          fs::create_directories(goal_png.parent_path());
+          const fs::path tmp = goal_png.parent_path() / (goal_png.stem().string() + ".tmp.png");
+          drawer.goal(ep, tmp.string());
+          fs::rename(tmp, goal_png);
+        } catch (const std::exception& ex) {
+          ++drawing_failed;
+          progress.note("bench: no goal image of episode " + std::to_string(e) + ": " + ex.what());
+        }
+      }
       const bool want_map = int(e) < cfg.map_episodes && !fs::exists(png);
       const bool want_video = int(e) < cfg.video_episodes && !fs::exists(mp4);
       if (!want_map && !want_video) continue;

@@ -51,6 +51,10 @@ grep -q "4 to run (4 again, to draw them), $TOTAL done before" "$T/maps.log" || 
 for g in oracle explorer; do
   [ -s "$T/part/maps/$g/episode-1-straight_medium.png" ] || { echo "no map of $g episode 1"; exit 1; }
 done
+# The goal images of the mapped episodes, once for all graphs, at the agents' 640 x 480.
+[ "$(ls "$T/part/goals" | wc -l)" -eq 2 ] || { echo "expected 2 goal images:"; ls "$T/part/goals"; exit 1; }
+head -c 24 "$T/part/goals/episode-1-straight_medium.png" | od -An -tx1 | tr -d ' \n' | grep -q "00000280000001e0" ||
+  { echo "the goal image is not 640 x 480"; exit 1; }
 same_tables "$T/full" "$T/part"
 
 # A changed benchmark does not resume into old results.
