@@ -121,6 +121,8 @@ int run_calibrate(const std::vector<std::string>& argv) {
   cli::integer(*app, "--houses", c.houses, "first houses of the split")->capture_default_str();
   cli::integer(*app, "--per-category", c.per_category, "episodes per category per house")->capture_default_str();
   app->add_option("--detector", c.detector, "orb, akaze or sift")->capture_default_str();
+  cli::integer(*app, "--fast-threshold", c.fast_threshold, "ORB's FAST corner threshold (lower: fainter corners)")
+      ->check(CLI::Range(1, 100))->capture_default_str();
   cli::number(*app, "--half-inliers", c.half_inliers, "GoalMatcher.half_inliers (confidence scale)")->capture_default_str();
   cli::integer(*app, "--width", c.width, "image width")->capture_default_str();
   cli::integer(*app, "--height", c.height, "image height")->capture_default_str();

@@ -255,12 +255,19 @@ TEST(AgentGraphs, TheViewCueStopsTheAgentAndTheResultSaysWhich) {
                                                                    {"matcher.view_threshold", "-1"},
                                                                    {"matcher.view_max_goal_keypoints", "0"}}),
       1, 2);
+  // The sparse goals' lower FAST threshold, gated off the same way, changes nothing either.
+  const auto sparse_gated = fn::test::run_graph(
+      fn::test::graph_on_test_episodes(fn::load_graph_file(twin), {{"matcher.sparse_fast_threshold", "4"},
+                                                                   {"matcher.sparse_goal_keypoints", "0"}}),
+      1, 2);
   const auto off = fn::test::run_graph(fn::test::graph_on_test_episodes(fn::load_graph_file(twin)), 1, 2);
   for (std::size_t i = 0; i < gated.size(); ++i) {
     ASSERT_EQ(gated[i].status, "ok") << gated[i].error;
     EXPECT_EQ(gated[i].numbers.at("view_cue"), 0.0);
     EXPECT_EQ(gated[i].digests.at("worker.action"), off.at(i).digests.at("worker.action")) << "episode " << i;
     EXPECT_EQ(gated[i].ticks, off.at(i).ticks);
+    EXPECT_EQ(sparse_gated.at(i).numbers.at("sparse_goal"), 0.0);
+    EXPECT_EQ(sparse_gated.at(i).digests.at("matcher.match"), off.at(i).digests.at("matcher.match")) << "episode " << i;
   }
 }
 

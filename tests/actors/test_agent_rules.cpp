@@ -210,8 +210,10 @@ TEST(Isomap, TheLayoutStaysPutAsClustersAreAdded) {
 // Rendered views of a generated house at a test episode's start, for the keypoint rules.
 struct HouseViews {
   static constexpr int kW = 320, kH = 240;
-  std::shared_ptr<const fn::sim::RayScene> scene =
-      std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene("gen:test/0"));
+  /// `spec`: test house 0, or the same house in another appearance (gen:test-plain/0).
+  explicit HouseViews(const char* spec = "gen:test/0")
+      : scene(std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene(spec))) {}
+  std::shared_ptr<const fn::sim::RayScene> scene;
   fn::sim::CameraConfig camera = [] {
     fn::sim::CameraConfig c;
     c.width = kW;
@@ -299,23 +301,17 @@ TEST(KeypointMatching, TheGoalMatchersConfidenceIsHighForTheGoalViewAndLowFacing
 
 TEST(ViewSimilarity, OnPlainWallsTheGoalViewIsLikeAViewNearItAndUnlikeTheViewsAway) {
   // The plain appearance, where keypoints fail: flat colours, only the layout left.
-  HouseViews h;
-  h.scene = std::make_shared<const fn::sim::RayScene>(fn::sim::load_scene("gen:test-plain/0"));
-  const fn::sim::Renderer renderer{h.scene, h.camera};
-  auto view = [&](const fn::sim::Pose& p) {
-    const auto o = renderer.render(p);
-    return cv::Mat(h.kH, h.kW, CV_8UC3, const_cast<std::uint8_t*>(o.rgb.data())).clone();
-  };
+  const HouseViews h("gen:test-plain/0");
   const fn::vision::ViewSimilarityConfig c;
-  const auto goal = fn::vision::describe_view(view(h.start), c);
+  const auto goal = fn::vision::describe_view(h.view(h.start), c);
   fn::sim::Pose turned = h.start, behind = h.start, side = h.start;
   turned.yaw += 0.13f;  // half a 15-degree turn
   behind.yaw += float(M_PI);
   side.yaw += float(M_PI) / 2;
   const double same = fn::vision::view_similarity(goal, goal, c.max_shift);
-  const double near = fn::vision::view_similarity(goal, fn::vision::describe_view(view(turned), c), c.max_shift);
-  const double away = fn::vision::view_similarity(goal, fn::vision::describe_view(view(behind), c), c.max_shift);
-  const double aside = fn::vision::view_similarity(goal, fn::vision::describe_view(view(side), c), c.max_shift);
+  const double near = fn::vision::view_similarity(goal, fn::vision::describe_view(h.view(turned), c), c.max_shift);
+  const double away = fn::vision::view_similarity(goal, fn::vision::describe_view(h.view(behind), c), c.max_shift);
+  const double aside = fn::vision::view_similarity(goal, fn::vision::describe_view(h.view(side), c), c.max_shift);
   EXPECT_NEAR(same, 1.0, 1e-6);
   EXPECT_GT(near, 0.8) << "half a turn from the goal view";
   EXPECT_LT(away, near - 0.3) << "the view behind";
@@ -324,6 +320,19 @@ TEST(ViewSimilarity, OnPlainWallsTheGoalViewIsLikeAViewNearItAndUnlikeTheViewsAw
   const auto flat = fn::vision::describe_view(cv::Mat(h.kH, h.kW, CV_8UC3, cv::Scalar(90, 90, 90)), c);
   EXPECT_EQ(fn::vision::view_similarity(goal, flat, c.max_shift), -1.0);
   EXPECT_THROW(fn::vision::describe_view(cv::Mat(), c), std::invalid_argument);
+}
+
+TEST(KeypointMatching, ALowerFastThresholdFindsMoreOfAPlainGoalAndMatchesItBetter) {
+  const HouseViews h("gen:test-plain/0");
+  fn::sim::Pose turned = h.start;
+  turned.yaw += 0.13f;
+  const cv::Mat goal = h.view(h.start), near = h.view(turned);
+  const fn::vision::KeypointMatcher standard(fn::vision::Detector::Orb, 1000, 0.8), faint(fn::vision::Detector::Orb, 1000, 0.8, 4);
+  const auto g20 = standard.detect(goal), g4 = faint.detect(goal);
+  EXPECT_GT(g4.keypoints.size(), g20.keypoints.size() + 20) << "FAST 4 against 20 on a plain view";
+  const int inliers20 = standard.match(g20, standard.detect(near), fn::vision::Geometry::Fundamental).inliers;
+  const int inliers4 = faint.match(g4, faint.detect(near), fn::vision::Geometry::Fundamental).inliers;
+  EXPECT_GT(inliers4, inliers20) << "verified matches half a turn from the goal view";
 }
 
 TEST(MatcherCalibration, TheViewCuesCurveCountsOnlyGoalsWithinTheKeypointGateAndTheMatchersOnlyPathViews) {

@@ -40,6 +40,12 @@ class GoalMatcher : public Actor {
   Param<int> min_pose_inliers{this, "min_pose_inliers", 12, "PnP inliers needed to report a position",
                               Range{6, 1000}};
 
+  Param<int> sparse_fast_threshold{this, "sparse_fast_threshold", 0,
+                                   "ORB FAST threshold for goals with at most sparse_goal_keypoints keypoints, for the "
+                                   "goal and every observation of the episode (0 = OpenCV's 20 always)",
+                                   Range{0, 100}};
+  Param<int> sparse_goal_keypoints{this, "sparse_goal_keypoints", 300,
+                                   "a goal image with at most this many keypoints is sparse", Range{0, 1000000}};
   Param<bool> view_cue{this, "view_cue", false,
                        "second goal cue: whole-view similarity to the goal image, for goals with few keypoints"};
   // 0.7: the lowest threshold whose precision is at least 0.9 on train houses (calibrate-matcher --random-views).
@@ -63,6 +69,11 @@ class GoalMatcher : public Actor {
 
   void configure(Resources&) override {
     matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, *ratio);
+    if (*sparse_fast_threshold > 0) {
+      if (*detector != "orb") throw std::runtime_error(name() + ": sparse_fast_threshold is for the orb detector");
+      sparse_matcher_ = std::make_unique<vision::KeypointMatcher>(vision::Detector::Orb, *max_features, *ratio,
+                                                                  *sparse_fast_threshold);
+    }
   }
   void reset(const EpisodeInfo&) override {
     described_goal_ = nullptr;
@@ -78,15 +89,24 @@ class GoalMatcher : public Actor {
     if (g.get() != described_goal_) {  // a new episode's goal: describe it once
       const cv::Mat goal_rgb = vision::rgb_view(*g, name() + ".goal");
       goal_features_ = matcher_->detect(goal_rgb);
-      use_view_ = *view_cue && int(goal_features_.keypoints.size()) <= *view_max_goal_keypoints;
+      const int goal_keypoints = int(goal_features_.keypoints.size());  // with the default detector
+      // A sparse goal (a plain wall): this episode detects with the lower FAST threshold, goal and views alike.
+      episode_matcher_ = matcher_.get();
+      const bool sparse = goal_keypoints <= *sparse_goal_keypoints;
+      if (sparse_matcher_ && sparse) {
+        episode_matcher_ = sparse_matcher_.get();
+        goal_features_ = episode_matcher_->detect(goal_rgb);
+      }
+      use_view_ = *view_cue && goal_keypoints <= *view_max_goal_keypoints;
       if (use_view_) goal_view_ = vision::describe_view(goal_rgb, view_config_);
       described_goal_ = g.get();
       // In the episode's result: how visible the goal is to keypoints, and whether the view cue is in use.
-      ctx.report("goal_keypoints", double(goal_features_.keypoints.size()));
+      ctx.report("goal_keypoints", double(goal_keypoints));
+      if (sparse_matcher_) ctx.report("sparse_goal", sparse ? 1.0 : 0.0);
       if (*view_cue) ctx.report("view_cue", use_view_ ? 1.0 : 0.0);
     }
-    const vision::Features here = matcher_->detect(vision::rgb_view(*obs, name() + ".rgb"));
-    const vision::MatchResult r = matcher_->match(goal_features_, here, vision::Geometry::Fundamental);
+    const vision::Features here = episode_matcher_->detect(vision::rgb_view(*obs, name() + ".rgb"));
+    const vision::MatchResult r = episode_matcher_->match(goal_features_, here, vision::Geometry::Fundamental);
     auto out = match.make();
     out->inliers = std::uint32_t(r.inliers);
     out->confidence = vision::match_confidence(r.inliers, *half_inliers);
@@ -134,6 +154,8 @@ class GoalMatcher : public Actor {
   }
 
   std::unique_ptr<vision::KeypointMatcher> matcher_;
+  std::unique_ptr<vision::KeypointMatcher> sparse_matcher_;  ///< with sparse_fast_threshold, when set
+  vision::KeypointMatcher* episode_matcher_ = nullptr;       ///< the one this episode's goal chose
   vision::Features goal_features_;
   const vision::ViewSimilarityConfig view_config_{};
   bool use_view_ = false;

@@ -52,7 +52,7 @@ MatcherCalibration calibrate_matcher(const MatcherCalibrationConfig& c, const st
   MatcherCalibration out;
   const auto specs = sim::split_scene_specs(c.split);
   const int houses = std::min<int>(c.houses, int(specs.size()));
-  vision::KeypointMatcher matcher(vision::parse_detector(c.detector), c.max_features, c.ratio);
+  vision::KeypointMatcher matcher(vision::parse_detector(c.detector), c.max_features, c.ratio, c.fast_threshold);
   sim::CameraConfig cam;
   cam.width = c.width, cam.height = c.height, cam.hfov_deg = float(c.hfov);
   const int total = houses * 6 * c.per_category;

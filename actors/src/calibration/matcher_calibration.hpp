@@ -28,6 +28,7 @@ struct MatcherCalibrationConfig {
   double hfov = 120;
   std::string detector = "orb";
   int max_features = 1000;
+  int fast_threshold = 20;        ///< ORB's FAST threshold (GoalMatcher.sparse_fast_threshold for sparse goals)
   double ratio = 0.8;
   double half_inliers = 25;       ///< the GoalMatcher's confidence scale
   double success_distance = 1.0;

@@ -25,12 +25,14 @@ struct KeypointMatcher::Impl {
   double ratio = 0.8;
 };
 
-KeypointMatcher::KeypointMatcher(Detector detector, int max_features, double ratio) : impl_(std::make_unique<Impl>()) {
+KeypointMatcher::KeypointMatcher(Detector detector, int max_features, double ratio, int fast_threshold)
+    : impl_(std::make_unique<Impl>()) {
   impl_->max_features = max_features;
   impl_->ratio = ratio;
   switch (detector) {
     case Detector::Orb:
-      impl_->feature = cv::ORB::create(max_features);
+      // OpenCV's defaults but the FAST threshold (scale 1.2, 8 levels, edge 31, Harris score, patch 31).
+      impl_->feature = cv::ORB::create(max_features, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, fast_threshold);
       impl_->binary = true;
       break;
     case Detector::Akaze:

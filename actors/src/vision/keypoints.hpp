@@ -38,8 +38,10 @@ struct MatchResult {
 
 class KeypointMatcher {
  public:
-  /// `max_features` caps keypoints per image; `ratio` is Lowe's ratio test.
-  KeypointMatcher(Detector detector, int max_features, double ratio);
+  /// `max_features` caps keypoints per image; `ratio` is Lowe's ratio test;
+  /// `fast_threshold` is ORB's FAST corner threshold (OpenCV's default 20;
+  /// lower finds corners of fainter contrast, such as plain walls' edges).
+  KeypointMatcher(Detector detector, int max_features, double ratio, int fast_threshold = 20);
   ~KeypointMatcher();
   KeypointMatcher(KeypointMatcher&&) noexcept;
   KeypointMatcher& operator=(KeypointMatcher&&) noexcept;
