@@ -3,7 +3,8 @@
 # val-plain: the val houses' geometry, so the val probe's episodes, with every
 # surface a flat colour), never the test set. FeudalNav without the view cue,
 # and with it at the calibrated threshold and at others, held for 1-3 ticks
-# or taken one tick after its peak.
+# or taken one tick after its peak; with sparse goals detected at FAST 4,
+# alone and with the view cue.
 name: probe_plain
 episodes:
   dir: data/episodes/val-plain-{n}
@@ -22,7 +23,11 @@ graphs:
   - {file: graphs/feudalnav.yaml, name: v60_2, set: {matcher.view_cue: true, matcher.view_threshold: 0.6, matcher.view_ticks: 2}}
   - {file: graphs/feudalnav.yaml, name: peak75_1, set: {matcher.view_cue: true, matcher.view_threshold: 0.75, matcher.view_ticks: 1, matcher.view_peak: true}}
   - {file: graphs/feudalnav.yaml, name: peak70_1, set: {matcher.view_cue: true, matcher.view_threshold: 0.7, matcher.view_ticks: 1, matcher.view_peak: true}}
+  - {file: graphs/feudalnav.yaml, name: sparse4, set: {matcher.sparse_fast_threshold: 4}}
+  - {file: graphs/feudalnav.yaml, name: sparse4_v70_2, set: {matcher.sparse_fast_threshold: 4, matcher.view_cue: true, matcher.view_threshold: 0.7, matcher.view_ticks: 2}}
 compare:
   - [v70_2, feudalnav]
+  - [sparse4, feudalnav]
+  - [sparse4_v70_2, feudalnav]
 maps: {episodes: 0, videos: 0}
 intervals: {bootstrap: 2000, seed: 1}
