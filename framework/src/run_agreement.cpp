@@ -509,11 +509,14 @@ void RunAgreement::agree(std::chrono::milliseconds timeout) {
       throw;
     }
     check_peers();  // a process that announced and then went is not waited for
-    std::string missing, unacknowledged;
+    std::string missing, unacknowledged, holders;
     for (const auto& g : groups_) {
       if (g == group_) continue;
       if (!heard_.count(g)) missing += (missing.empty() ? "" : ", ") + g;
-      else if (!acked_.count(g)) unacknowledged += (unacknowledged.empty() ? "" : ", ") + g;
+      else if (!acked_.count(g)) {
+        unacknowledged += (unacknowledged.empty() ? "" : ", ") + g;
+        if (owner_.count(g)) holders += (holders.empty() ? "" : ", ") + guid_text(owner_.at(g));
+      }
     }
     const auto now = std::chrono::steady_clock::now();
     if (missing.empty() && unacknowledged.empty()) {
@@ -527,7 +530,8 @@ void RunAgreement::agree(std::chrono::milliseconds timeout) {
       throw PeerLost("the process of deploy group(s) " + unacknowledged + " of run '" + run_id_ +
                      "' has not read this process's claim within " + std::to_string(timeout.count() / 1000) +
                      " s: it runs already, with another process for group '" + group_ +
-                     "' (a second run under the same --run-id?)");
+                     "' (a second run under the same --run-id?), or the claim is an outsider's (participant " +
+                     holders + "; deploy with DDS Security to keep outsiders out)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

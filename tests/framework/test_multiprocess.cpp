@@ -307,7 +307,7 @@ TEST(MultiProcess, AnOutsiderRepeatingAGroupsClaimStopsTheRun) {
 TEST(MultiProcess, AnOutsiderClaimingAGroupFirstIsRefusedNamingIt) {
   const std::string graph = write_graph("first", kGraph);
   const std::string run_id = "mp_first_" + std::to_string(getpid());
-  FILE* right = start("", graph, "right", run_id, 4, 30000);
+  FILE* right = start("", graph, "right", run_id, 4, 15000);
   fn::DdsContext dds;
   const dds_entity_t topic = dds.topic(&fn_RunAnnounce_desc, "fn_" + fn::topic_safe(run_id) + "_announce");
   dds_qos_t* q = claim_qos();
@@ -343,16 +343,20 @@ TEST(MultiProcess, AnOutsiderClaimingAGroupFirstIsRefusedNamingIt) {
   const auto started = std::chrono::steady_clock::now();
   FILE* left = start("", graph, "left", run_id, 4, 30000);
   int sl = 0, sr = 0;
-  const std::string out_l = finish(left, &sl), out_r = finish(right, &sr);
+  const std::string out_l = finish(left, &sl);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::string out_r = finish(right, &sr);
+  // Left's process refuses at once, naming the participant that holds its group.
   EXPECT_NE(sl, 0) << out_l;
-  EXPECT_NE(sr, 0) << out_r;
   EXPECT_NE(out_l.find("another process already runs deploy group 'left'"), std::string::npos) << out_l;
   EXPECT_NE(out_l.find(self_text), std::string::npos) << "the intruder is not named: " << out_l;
-  EXPECT_NE(out_r.find("deploy group 'left'"), std::string::npos) << out_r;
+  EXPECT_LT(seconds, 25.0) << "a refusal, not left's 30 s peer timeout";
+  // Right refuses too, naming the intruder: as soon as it reads both claims to group left, or, when
+  // the refused left was gone before right read it, once the intruder never acknowledged its claim.
+  EXPECT_NE(sr, 0) << out_r;
+  EXPECT_NE(out_r.find(self_text), std::string::npos) << "the intruder is not named: " << out_r;
   EXPECT_EQ(out_l.find("waited"), std::string::npos) << out_l;
   EXPECT_EQ(out_r.find("waited"), std::string::npos) << out_r;
-  EXPECT_LT(seconds, 25.0) << "a refusal, not the 30 s peer timeout";
 }
 
 // 300 claims an outsider wrote under the run's id (for other run ids inside,
