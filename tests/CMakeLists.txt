@@ -49,6 +49,16 @@ if(FEUDALNAV_BUILD_SIM)
   endif()
 endif()
 
+# Learning tests: demonstrations, datasets, clusters, held-out scores, DAgger's rollouts.
+if(FEUDALNAV_BUILD_SIM)
+  file(GLOB LEARNING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/*.cpp)
+  add_executable(learning_tests ${LEARNING_TEST_SOURCES})
+  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+  target_link_libraries(learning_tests PRIVATE feudalnav_learning feudalnav_actors GTest::gtest_main ${OpenCV_LIBS})
+  target_compile_definitions(learning_tests PRIVATE FEUDALNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS learning TIMEOUT 600)
+endif()
+
 # Unit tests of the command-line tools' helpers.
 if(FEUDALNAV_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -16,7 +16,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs highgui)
 target_link_libraries(feudalnav PRIVATE feudalnav_framework feudalnav_example_actors ${OpenCV_LIBS} CLI11::CLI11)
 target_include_directories(feudalnav PRIVATE ${OpenCV_INCLUDE_DIRS})
 if(FEUDALNAV_BUILD_SIM)
-  target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES} cmd_bench.cpp gnuplot.cpp progress.cpp
+  target_sources(feudalnav PRIVATE ${FEUDALNAV_SIM_COMMAND_SOURCES} cmd_bench.cpp gnuplot.cpp
                  ${FEUDALNAV_BENCH_SOURCES} ${FEUDALNAV_LEARN_COMMAND_SOURCES} ${FEUDALNAV_MONITOR_SOURCES} cmd_monitor.cpp)
   # The monitor page (run --monitor, feudalnav monitor) draws top-down maps with the simulator;
   # its page and script travel in the binary.
@@ -24,9 +24,7 @@ if(FEUDALNAV_BUILD_SIM)
   feudalnav_embed_text(FEUDALNAV_MONITOR_JS feudalnav_monitor_js ${CMAKE_CURRENT_SOURCE_DIR}/monitor/monitor.js)
   target_sources(feudalnav PRIVATE ${FEUDALNAV_MONITOR_HTML} ${FEUDALNAV_MONITOR_JS})
   target_compile_definitions(feudalnav PRIVATE FEUDALNAV_WITH_SIM)
-  target_link_libraries(feudalnav PRIVATE feudalnav_sim feudalnav_actors yaml-cpp nlohmann_json::nlohmann_json)
-  # bench reads episode sets through the simulator actor's own code (actors/src/sim/sim_assets.hpp).
-  target_include_directories(feudalnav PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)
+  target_link_libraries(feudalnav PRIVATE feudalnav_sim feudalnav_actors feudalnav_learning yaml-cpp nlohmann_json::nlohmann_json)
 endif()
 target_include_directories(feudalnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS feudalnav RUNTIME DESTINATION bin)

@@ -12,7 +12,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "sim/sim_assets.hpp"  // fn::actors::episode_list: the simulator's order, by its own code
+#include "feudalnav/actors/sim_assets.hpp"  // fn::actors::episode_list: the simulator's order, by its own code
 
 namespace fn::tools {
 namespace fs = std::filesystem;

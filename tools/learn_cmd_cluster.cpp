@@ -1,5 +1,5 @@
-// `feudalnav cluster DATA`: the training clusters (actors/src/learning/
-// clusters.hpp) of every trajectory under DATA, in parallel, cached as
+// `feudalnav cluster DATA`: the training clusters (learning/src/
+// clusters.cpp) of every trajectory under DATA, in parallel, cached as
 // <traj>/clusters.json, with statistics per house: clusters per visited room,
 // frames per cluster, and purity (share of a cluster's frames in the room of
 // its centre; rooms come from the house, for the statistics only).
@@ -16,8 +16,8 @@
 #include "command.hpp"
 #include "feudalnav/sim/episodes.hpp"
 #include "feudalnav/sim/scene_io.hpp"
-#include "learning/clusters.hpp"
-#include "progress.hpp"
+#include "feudalnav/learning/clusters.hpp"
+#include "feudalnav/framework/progress.hpp"
 
 namespace fn::tools {
 namespace {

@@ -1,5 +1,5 @@
-// `feudalnav collect`: the scripted demonstrator (actors/src/learning/
-// demonstrator.hpp) over a split's houses, in parallel, into the LAVN layout:
+// `feudalnav collect`: the scripted demonstrator (learning/src/
+// demonstrator.cpp) over a split's houses, in parallel, into the LAVN layout:
 // OUT/Virtual/FeudalNav/traj_<house>[_<pass>]/. Resumes: a trajectory whose
 // worker_graph.json exists is kept; an interrupted one is recorded again.
 #include <atomic>
@@ -13,10 +13,10 @@
 #include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/sim/house_generator.hpp"
-#include "learn_waynet_frames.hpp"
-#include "learning/demonstrator.hpp"
-#include "learning/waynet_learner.hpp"
-#include "progress.hpp"
+#include "feudalnav/learning/waynet_frames.hpp"
+#include "feudalnav/learning/demonstrator.hpp"
+#include "feudalnav/learning/waynet_learner.hpp"
+#include "feudalnav/framework/progress.hpp"
 
 namespace fn::tools {
 namespace {
@@ -74,7 +74,7 @@ int run_collect(const std::vector<std::string>& argv) {
       if (waynet->spec().kind != "waynet") throw UsageError("--dagger " + dagger + " is a " + waynet->spec().kind + ", not a WayNet");
       if (nets::variant_has_map(waynet->spec().variant)) {
         enc = nets::Net::load(encoder);
-        if (alpha < 0) alpha = calibrated_alpha(encoder);
+        if (alpha < 0) alpha = learning::calibrated_alpha(encoder);
         if (alpha < 0) throw UsageError("no --alpha and " + encoder + ".json has none: run eval-encoders or give --alpha");
       }
     }

@@ -13,9 +13,9 @@
 
 #include "cli.hpp"
 #include "command.hpp"
-#include "learning/clusters.hpp"
-#include "learning/evaluation.hpp"
-#include "progress.hpp"
+#include "feudalnav/learning/clusters.hpp"
+#include "feudalnav/learning/evaluation.hpp"
+#include "feudalnav/framework/progress.hpp"
 
 namespace fn::tools {
 namespace {

@@ -12,8 +12,8 @@
 #include "cli.hpp"
 #include "command.hpp"
 #include "learn_train.hpp"
-#include "learn_waynet_frames.hpp"
-#include "learning/evaluation.hpp"
+#include "feudalnav/learning/waynet_frames.hpp"
+#include "feudalnav/learning/evaluation.hpp"
 
 namespace fn::tools {
 namespace {
@@ -46,7 +46,7 @@ int run_eval_waynet(const std::vector<std::string>& argv) {
     for (const auto& n : nets)
       if (nets::variant_has_map(n->spec().variant) && !enc) {
         enc = nets::Net::load(encoder);
-        if (alpha < 0) alpha = calibrated_alpha(encoder);
+        if (alpha < 0) alpha = learning::calibrated_alpha(encoder);
         if (alpha < 0) throw UsageError("no --alpha and " + encoder + ".json has none: run eval-encoders or give --alpha");
       }
     const auto dirs = dataset_dirs(val);
@@ -56,7 +56,7 @@ int run_eval_waynet(const std::vector<std::string>& argv) {
     for (std::size_t k = 0; k < nets.size(); ++k) {
       const nets::NetSpec& s = nets[k]->spec();
       const auto key = std::make_tuple(s.input_width, s.input_height, nets::variant_has_map(s.variant));
-      if (!sets.count(key)) sets[key] = load_waynet_frames(dirs, s.input_width, s.input_height, s.variant, enc.get(), alpha);
+      if (!sets.count(key)) sets[key] = learning::load_waynet_frames(dirs, s.input_width, s.input_height, s.variant, enc.get(), alpha);
       const learning::FrameSet& set = sets[key];
       std::vector<int> rows(set.size());
       for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = int(i);

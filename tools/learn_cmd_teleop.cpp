@@ -3,7 +3,7 @@
 // is "go there" (the grid cell's actions), a right click marks a landmark;
 // keys: s = stop (ends the trajectory), u = undo the last click, q or Esc =
 // save and quit. The trajectory goes to OUT in the LAVN layout
-// (actors/src/learning/teleop_session.hpp does the recording).
+// (learning/src/teleop_session.cpp does the recording).
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -19,7 +19,7 @@
 
 #include "cli.hpp"
 #include "command.hpp"
-#include "learning/teleop_session.hpp"
+#include "feudalnav/learning/teleop_session.hpp"
 
 namespace fn::tools {
 namespace {

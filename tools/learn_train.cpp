@@ -9,7 +9,7 @@
 
 #include "cli.hpp"
 #include "command.hpp"
-#include "learning/lavn.hpp"
+#include "feudalnav/learning/lavn.hpp"
 
 namespace fn::tools {
 namespace {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "feudalnav/nets/train.hpp"
-#include "progress.hpp"
+#include "feudalnav/framework/progress.hpp"
 
 namespace fn::tools {
 

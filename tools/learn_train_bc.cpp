@@ -8,10 +8,10 @@
 // held-out share of choices made as the demonstrator made them.
 #include <cstdio>
 
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "cli.hpp"
 #include "learn_train.hpp"
-#include "learning/dataset.hpp"
+#include "feudalnav/learning/dataset.hpp"
 
 namespace fn::tools {
 namespace {

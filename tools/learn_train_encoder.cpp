@@ -10,8 +10,8 @@
 
 #include "cli.hpp"
 #include "learn_train.hpp"
-#include "learning/clusters.hpp"
-#include "learning/dataset.hpp"
+#include "feudalnav/learning/clusters.hpp"
+#include "feudalnav/learning/dataset.hpp"
 
 namespace fn::tools {
 namespace {

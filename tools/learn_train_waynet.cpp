@@ -12,9 +12,9 @@
 
 #include "cli.hpp"
 #include "learn_train.hpp"
-#include "learn_waynet_frames.hpp"
-#include "learning/dataset.hpp"
-#include "learning/evaluation.hpp"
+#include "feudalnav/learning/waynet_frames.hpp"
+#include "feudalnav/learning/dataset.hpp"
+#include "feudalnav/learning/evaluation.hpp"
 
 namespace fn::tools {
 namespace {
@@ -78,7 +78,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
     std::shared_ptr<nets::Net> enc;
     if (maps) {
       enc = nets::Net::load(encoder);
-      if (alpha < 0) alpha = calibrated_alpha(encoder);
+      if (alpha < 0) alpha = learning::calibrated_alpha(encoder);
       if (alpha < 0) throw UsageError("no --alpha and " + encoder + ".json has none: run eval-encoders or give --alpha");
     }
     std::vector<std::string> dirs;
@@ -90,7 +90,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
       data_text += (data_text.empty() ? "" : " + ") + root;
       if (const auto round = dagger_record(root); !round.is_null()) dagger_rounds.push_back(round);
     }
-    learning::FrameSet set = load_waynet_frames(dirs, spec.input_width, spec.input_height, spec.variant, enc.get(), alpha);
+    learning::FrameSet set = learning::load_waynet_frames(dirs, spec.input_width, spec.input_height, spec.variant, enc.get(), alpha);
     std::ofstream log;
     auto bar = start_training(run, "waynet " + spec.variant, log);
     nets::Net net(spec, run.options.seed);
@@ -113,7 +113,7 @@ int run_train_waynet(const std::vector<std::string>& argv) {
     std::printf("train waynet: %s -> %s, final loss %.5f, %.0f s\n", spec.variant.c_str(), run.out.c_str(), loss, seconds);
     if (!val.empty()) {
       const auto vdirs = dataset_dirs(val);
-      learning::FrameSet vset = load_waynet_frames(vdirs, spec.input_width, spec.input_height, spec.variant, enc.get(), alpha);
+      learning::FrameSet vset = learning::load_waynet_frames(vdirs, spec.input_width, spec.input_height, spec.variant, enc.get(), alpha);
       std::vector<int> rows(vset.size());
       for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = int(i);
       const auto predicted = learning::predict_clicks(net, vset, rows);

@@ -11,11 +11,11 @@
 #include <map>
 #include <set>
 
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "bench_maps.hpp"
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/messages.hpp"
-#include "sim/sim_assets.hpp"
+#include "feudalnav/actors/sim_assets.hpp"
 
 namespace fn::tools {
 

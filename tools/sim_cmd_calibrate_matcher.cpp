@@ -1,6 +1,6 @@
 // `feudalnav calibrate-matcher`: precision and recall of the goal matcher's
 // "goal seen" (confidence > beta) against the truth "goal within 1 m and in
-// view" on train-house episodes (actors/src/calibration/matcher_calibration.hpp),
+// view" on train-house episodes (learning/include/feudalnav/learning/matcher_calibration.hpp),
 // the curve as a PNG, the chosen beta as JSON, and optionally written into
 // graph files' GoalMatcher parameters.
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <regex>
 #include <sstream>
 
-#include "calibration/matcher_calibration.hpp"
+#include "feudalnav/learning/matcher_calibration.hpp"
 #include "cli.hpp"
 #include "command.hpp"
 #include "gnuplot.hpp"

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "agent/memory_proxy_map.hpp"
-#include "agent/net_input.hpp"
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "agent_test_support.hpp"
 #include "feudalnav/framework/core_gate.hpp"
 #include "feudalnav/framework/graph.hpp"

@@ -8,14 +8,13 @@
 #include <set>
 
 #include "agent/goal_override.hpp"
-#include "agent/memory_proxy_map.hpp"
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
-#include "calibration/matcher_calibration.hpp"
 #include "vision/goal_position.hpp"
-#include "vision/keypoints.hpp"
-#include "vision/view_similarity.hpp"
+#include "feudalnav/actors/vision/keypoints.hpp"
+#include "feudalnav/actors/vision/view_similarity.hpp"
 #include "agent_test_support.hpp"
 #include "feudalnav/sim/agent.hpp"
 #include <opencv2/core.hpp>
@@ -333,26 +332,6 @@ TEST(KeypointMatching, ALowerFastThresholdFindsMoreOfAPlainGoalAndMatchesItBette
   const int inliers20 = standard.match(g20, standard.detect(near), fn::vision::Geometry::Fundamental).inliers;
   const int inliers4 = faint.match(g4, faint.detect(near), fn::vision::Geometry::Fundamental).inliers;
   EXPECT_GT(inliers4, inliers20) << "verified matches half a turn from the goal view";
-}
-
-TEST(MatcherCalibration, TheViewCuesCurveCountsOnlyGoalsWithinTheKeypointGateAndTheMatchersOnlyPathViews) {
-  using fn::calibration::Sample;
-  // {confidence, distance, depth, positive, view similarity, goal keypoints, on the path}
-  const std::vector<Sample> samples = {{0.2f, 0.5f, 1.0f, true, 0.9f, 100, true},
-                                       {0.9f, 4.0f, 2.0f, false, 0.8f, 100, false},
-                                       {0.1f, 6.0f, 3.0f, false, 0.95f, 900, true}};
-  const auto at = [](const std::vector<fn::calibration::CurvePoint>& curve, double th) {
-    return curve.at(std::size_t(std::lround(th * 100)));
-  };
-  const auto gated = fn::calibration::view_precision_recall(samples, 300);
-  EXPECT_DOUBLE_EQ(at(gated, 0.85).precision, 1.0);  // the 900-keypoint goal's view is left out
-  EXPECT_DOUBLE_EQ(at(gated, 0.85).recall, 1.0);
-  EXPECT_DOUBLE_EQ(at(gated, 0.5).precision, 0.5);   // the random view counts as a negative
-  EXPECT_DOUBLE_EQ(at(fn::calibration::view_precision_recall(samples, 1000), 0.85).precision, 0.5);
-  // The matcher's curve: path views only, so the random view's confidence 0.9 is no false positive.
-  const auto matcher = fn::calibration::precision_recall(samples);
-  EXPECT_DOUBLE_EQ(at(matcher, 0.15).precision, 1.0);
-  EXPECT_DOUBLE_EQ(at(matcher, 0.05).precision, 0.5);
 }
 
 TEST(GoalPosition, PnPFromTheMatchesFindsWhereTheGoalViewWasTaken) {

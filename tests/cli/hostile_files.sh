@@ -32,7 +32,7 @@ expect_error() {
 sed 's/max_ticks: *[0-9]*/max_ticks: 4/' "$ROOT/graphs/ablations/waynet_rgb.yaml" > "$T/g.yaml"
 run=("$F" run "$T/g.yaml" --episodes 1 --threads 1 --out "$T/r.jsonl" --set sim.episodes="$T/eps" --quiet)
 "${run[@]}" --set mlm.model="$T/w.pt" > /dev/null 2>&1 || fail "an intact model did not run"
-# Hostile weight files (the FNWEIGHT layout of actors/nets/src/weight_file.hpp), made from the intact one.
+# Hostile weight files (the FNWEIGHT layout of nets/src/weight_file.hpp), made from the intact one.
 python3 - "$T" <<'PY'
 import json, struct, sys, zipfile
 t = sys.argv[1]

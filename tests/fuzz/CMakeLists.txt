@@ -24,8 +24,8 @@ target_link_libraries(fuzz_mesh PRIVATE feudalnav_sim)
 
 # The weight-file layout alone (no libtorch): what every model file passes first.
 find_package(nlohmann_json REQUIRED)
-feudalnav_fuzz_target(fuzz_weights ${PROJECT_SOURCE_DIR}/actors/nets/src/weight_format.cpp)
-target_include_directories(fuzz_weights PRIVATE ${PROJECT_SOURCE_DIR}/actors/nets/src)
+feudalnav_fuzz_target(fuzz_weights ${PROJECT_SOURCE_DIR}/nets/src/weight_format.cpp)
+target_include_directories(fuzz_weights PRIVATE ${PROJECT_SOURCE_DIR}/nets/src)
 target_link_libraries(fuzz_weights PRIVATE nlohmann_json::nlohmann_json)
 
 # Deploy-group and observer names, as security init and the graph loader check them.
@@ -34,8 +34,8 @@ target_link_libraries(fuzz_names PRIVATE feudalnav_framework)
 
 # A LAVN trajectory's worker_graph.json (the reader alone: no libtorch).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
-feudalnav_fuzz_target(fuzz_trajectory ${PROJECT_SOURCE_DIR}/actors/src/learning/lavn.cpp)
-target_include_directories(fuzz_trajectory PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)
+feudalnav_fuzz_target(fuzz_trajectory ${PROJECT_SOURCE_DIR}/learning/src/lavn.cpp)
+target_include_directories(fuzz_trajectory PRIVATE ${PROJECT_SOURCE_DIR}/learning/include)
 target_link_libraries(fuzz_trajectory PRIVATE feudalnav_sim nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 
 # The navigation message types (actors/idl/nav.idl) without the actors and libtorch.

@@ -1,4 +1,4 @@
-// libFuzzer target: a LAVN trajectory's worker_graph.json (actors/src/learning/lavn.hpp),
+// libFuzzer target: a LAVN trajectory's worker_graph.json (learning/src/lavn.cpp),
 // which `train`, `cluster` and `eval-waynet` read from datasets a user brings. An
 // input is the file's bytes, written into a fresh trajectory directory with one
 // frame's images beside it; a refusal is a std::runtime_error naming the file.
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "learning/lavn.hpp"
+#include "feudalnav/learning/lavn.hpp"
 
 namespace {
 const std::string& trajectory_dir() {

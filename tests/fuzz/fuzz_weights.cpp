@@ -1,4 +1,4 @@
-// libFuzzer target: the weight-file parser (actors/nets/src/weight_format.hpp),
+// libFuzzer target: the weight-file parser (nets/src/weight_format.hpp),
 // which every model and checkpoint passes before a tensor is made. An input
 // is a whole file's bytes; a refusal is a std::runtime_error.
 #include <cstdint>

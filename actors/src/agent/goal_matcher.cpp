@@ -8,7 +8,7 @@
 // toward it. With `view_cue`, a second cue that needs no keypoints: when the
 // goal image has at most `view_max_goal_keypoints` keypoints (a goal the
 // matcher can hardly see, such as a plain wall), the whole-view similarity of
-// the observation to the goal image (vision/view_similarity.hpp) above
+// the observation to the goal image (feudalnav/actors/vision/view_similarity.hpp) above
 // `view_threshold` for `view_ticks` ticks in a row says the goal is here
 // (docs/AGENT.md, "The second goal cue"). An agent actor: RGB, depth and the
 // goal image only.
@@ -17,10 +17,10 @@
 
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/registry.hpp"
-#include "vision/cv_image.hpp"
+#include "feudalnav/actors/vision/cv_image.hpp"
 #include "vision/goal_position.hpp"
-#include "vision/keypoints.hpp"
-#include "vision/view_similarity.hpp"
+#include "feudalnav/actors/vision/keypoints.hpp"
+#include "feudalnav/actors/vision/view_similarity.hpp"
 
 namespace fn::actors {
 namespace {

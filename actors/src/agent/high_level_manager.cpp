@@ -6,8 +6,8 @@
 // (`every: k` in the graph); the map is sample-and-hold between firings.
 #include <Eigen/Core>
 
-#include "agent/memory_proxy_map.hpp"
-#include "agent/net_input.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
 #include "agent/shared_net.hpp"
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/registry.hpp"

@@ -1,4 +1,4 @@
-#include "agent/memory_proxy_map.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -9,7 +9,7 @@
 #include <deque>
 
 #include "agent/goal_override.hpp"
-#include "agent/net_input.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
 #include "agent/shared_net.hpp"
 #include "feudalnav/framework/registry.hpp"
 

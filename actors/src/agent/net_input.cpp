@@ -1,8 +1,8 @@
-#include "agent/net_input.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
 
 #include <opencv2/imgproc.hpp>
 
-#include "vision/cv_image.hpp"
+#include "feudalnav/actors/vision/cv_image.hpp"
 
 namespace fn::agent {
 

@@ -23,11 +23,11 @@
 #include <random>
 
 #include "agent/stop_rule.hpp"
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/registry.hpp"
-#include "vision/cv_image.hpp"
-#include "vision/keypoints.hpp"
+#include "feudalnav/actors/vision/cv_image.hpp"
+#include "feudalnav/actors/vision/keypoints.hpp"
 
 namespace fn::actors {
 namespace {

@@ -1,4 +1,4 @@
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 
 namespace fn::agent {
 

@@ -8,10 +8,10 @@
 // matcher's output only.
 #include <random>
 
-#include "agent/net_input.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
 #include "agent/shared_net.hpp"
 #include "agent/stop_rule.hpp"
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/framework/registry.hpp"
 
 namespace fn::actors {

@@ -10,7 +10,7 @@
 
 #include "agent/goal_override.hpp"
 #include "feudalnav/framework/registry.hpp"
-#include "vision/cv_image.hpp"
+#include "feudalnav/actors/vision/cv_image.hpp"
 
 namespace fn::actors {
 namespace {

@@ -14,7 +14,7 @@
 #include "feudalnav/sim/follower.hpp"
 #include "feudalnav/sim/geodesic.hpp"
 #include "feudalnav/framework/graph.hpp"  // fn::printable
-#include "sim/sim_assets.hpp"
+#include "feudalnav/actors/sim_assets.hpp"
 
 namespace fn::actors {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/sim_assets.hpp"
+#include "feudalnav/actors/sim_assets.hpp"
 
 #include <filesystem>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 #include <map>
 #include <opencv2/calib3d.hpp>
 
-#include "cv_image.hpp"
+#include "feudalnav/actors/vision/cv_image.hpp"
 
 namespace fn::vision {
 

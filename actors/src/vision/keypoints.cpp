@@ -1,11 +1,11 @@
-#include "keypoints.hpp"
+#include "feudalnav/actors/vision/keypoints.hpp"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "cv_image.hpp"
+#include "feudalnav/actors/vision/cv_image.hpp"
 #include "hamming_knn.hpp"
 
 namespace fn::vision {

@@ -1,4 +1,4 @@
-#include "vision/view_similarity.hpp"
+#include "feudalnav/actors/vision/view_similarity.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>

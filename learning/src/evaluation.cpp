@@ -1,4 +1,4 @@
-#include "learning/evaluation.hpp"
+#include "feudalnav/learning/evaluation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "agent/net_input.hpp"
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/sim/episodes.hpp"
 #include "feudalnav/sim/geodesic.hpp"
 #include "feudalnav/sim/navigation.hpp"

@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "feudalnav/nets/net.hpp"
-#include "learning/dataset.hpp"
+#include "feudalnav/learning/dataset.hpp"
 
-namespace fn::tools {
+namespace fn::learning {
 
 /// The alpha that `eval-encoders` calibrated for an encoder (ENCODER.json's "alpha"), or -1.
 double calibrated_alpha(const std::string& encoder_file);
 
 /// Loads `dirs`' frames at width x height (a progress bar on stderr) and, when
 /// `variant` has a map, draws each frame's memory proxy map with `encoder` and `alpha`.
-learning::FrameSet load_waynet_frames(const std::vector<std::string>& dirs, int width, int height,
+FrameSet load_waynet_frames(const std::vector<std::string>& dirs, int width, int height,
                                       const std::string& variant, const nets::Net* encoder, double alpha);
 
-}  // namespace fn::tools
+}  // namespace fn::learning

@@ -1,4 +1,4 @@
-#include "learning/clusters.hpp"
+#include "feudalnav/learning/clusters.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include "vision/keypoints.hpp"
+#include "feudalnav/actors/vision/keypoints.hpp"
 
 namespace fn::learning {
 

@@ -1,4 +1,4 @@
-#include "learning/dataset.hpp"
+#include "feudalnav/learning/dataset.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <mutex>
 #include <thread>
 
-#include "agent/net_input.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
 #include "feudalnav/nets/net.hpp"
 
 namespace fn::learning {

@@ -1,8 +1,8 @@
-#include "learning/teleop_session.hpp"
+#include "feudalnav/learning/teleop_session.hpp"
 
 #include <filesystem>
 
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/sim/episodes.hpp"
 
 namespace fn::learning {

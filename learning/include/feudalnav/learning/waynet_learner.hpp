@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "agent/memory_proxy_map.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
 #include "feudalnav/nets/net.hpp"
 
 namespace fn::learning {

@@ -8,7 +8,7 @@
 // event; beta is the threshold of highest F1.
 // The same views (and, with `random_views`, views from random places of the
 // house, which the shortest path never shows) also give the curve of the
-// second goal cue, the whole-view similarity (vision/view_similarity.hpp).
+// second goal cue, the whole-view similarity (feudalnav/actors/vision/view_similarity.hpp).
 #pragma once
 
 #include <cstdint>
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "vision/view_similarity.hpp"
+#include "feudalnav/actors/vision/view_similarity.hpp"
 
 namespace fn::calibration {
 
@@ -42,7 +42,7 @@ struct Sample {
   float distance;       ///< Euclidean to the goal, metres
   float depth;          ///< depth at the matched centre (0 = no match)
   bool positive;
-  float view_similarity;  ///< the second cue (vision/view_similarity.hpp)
+  float view_similarity;  ///< the second cue (feudalnav/actors/vision/view_similarity.hpp)
   int goal_keypoints;     ///< keypoints the detector found on the goal image
   bool on_path;           ///< a view of the shortest path (else a random one)
 };

@@ -1,10 +1,10 @@
-#include "progress.hpp"
+#include "feudalnav/framework/progress.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
 
-namespace fn::tools {
+namespace fn {
 
 Progress::Progress(std::string label, long total, std::string unit)
     : label_(std::move(label)), unit_(std::move(unit)), total_(total < 1 ? 1 : total), tty_(::isatty(2)) {}
@@ -65,4 +65,4 @@ void Progress::finish(const std::string& note) {
   std::fprintf(stderr, "%s%s: done in %dm%02ds\n", tty_ ? "\n" : "", label_.c_str(), int(t) / 60, int(t) % 60);
 }
 
-}  // namespace fn::tools
+}  // namespace fn

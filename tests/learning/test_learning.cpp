@@ -12,16 +12,16 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "agent/net_input.hpp"
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/nets/net.hpp"
 #include "feudalnav/nets/train.hpp"
 #include "feudalnav/sim/agent.hpp"
-#include "learning/clusters.hpp"
-#include "learning/dataset.hpp"
-#include "learning/demonstrator.hpp"
-#include "learning/evaluation.hpp"
-#include "learning/lavn.hpp"
+#include "feudalnav/learning/clusters.hpp"
+#include "feudalnav/learning/dataset.hpp"
+#include "feudalnav/learning/demonstrator.hpp"
+#include "feudalnav/learning/evaluation.hpp"
+#include "feudalnav/learning/lavn.hpp"
 
 namespace fs = std::filesystem;
 using namespace fn::learning;

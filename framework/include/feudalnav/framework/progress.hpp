@@ -8,7 +8,7 @@
 #include <mutex>
 #include <string>
 
-namespace fn::tools {
+namespace fn {
 
 class Progress {
  public:
@@ -36,4 +36,4 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_draw_{};
 };
 
-}  // namespace fn::tools
+}  // namespace fn

@@ -1,4 +1,4 @@
-#include "calibration/matcher_calibration.hpp"
+#include "feudalnav/learning/matcher_calibration.hpp"
 
 #include <cmath>
 #include <random>
@@ -12,8 +12,8 @@
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
-#include "vision/cv_image.hpp"
-#include "vision/keypoints.hpp"
+#include "feudalnav/actors/vision/cv_image.hpp"
+#include "feudalnav/actors/vision/keypoints.hpp"
 
 namespace fn::calibration {
 

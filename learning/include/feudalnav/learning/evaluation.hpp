@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "agent/memory_proxy_map.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
 #include "feudalnav/nets/net.hpp"
-#include "learning/dataset.hpp"
+#include "feudalnav/learning/dataset.hpp"
 
 namespace fn::learning {
 

@@ -1,9 +1,9 @@
-#include "learning/waynet_learner.hpp"
+#include "feudalnav/learning/waynet_learner.hpp"
 
 #include <Eigen/Core>
 #include <stdexcept>
 
-#include "agent/net_input.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
 
 namespace fn::learning {
 namespace {

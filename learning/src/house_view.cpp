@@ -1,4 +1,4 @@
-#include "learning/house_view.hpp"
+#include "feudalnav/learning/house_view.hpp"
 
 #include <stdexcept>
 

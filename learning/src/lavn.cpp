@@ -1,4 +1,4 @@
-#include "learning/lavn.hpp"
+#include "feudalnav/learning/lavn.hpp"
 
 #include <algorithm>
 #include <cmath>

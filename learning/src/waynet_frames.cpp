@@ -1,14 +1,14 @@
-#include "learn_waynet_frames.hpp"
+#include "feudalnav/learning/waynet_frames.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "agent/memory_proxy_map.hpp"
-#include "learning/evaluation.hpp"
-#include "progress.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
+#include "feudalnav/learning/evaluation.hpp"
+#include "feudalnav/framework/progress.hpp"
 
-namespace fn::tools {
+namespace fn::learning {
 
 double calibrated_alpha(const std::string& encoder_file) {
   std::ifstream in(encoder_file + ".json");
@@ -21,10 +21,10 @@ double calibrated_alpha(const std::string& encoder_file) {
   }
 }
 
-learning::FrameSet load_waynet_frames(const std::vector<std::string>& dirs, int width, int height,
+FrameSet load_waynet_frames(const std::vector<std::string>& dirs, int width, int height,
                                       const std::string& variant, const nets::Net* encoder, double alpha) {
   Progress loading("load frames", 1, "frames");
-  learning::FrameSet set = learning::load_frame_set(dirs, width, height, 2, [&](long d, long t) {
+  FrameSet set = learning::load_frame_set(dirs, width, height, 2, [&](long d, long t) {
     loading.set_total(t), loading.update(d);
   });
   loading.finish(std::to_string(set.size()) + " frames of " + std::to_string(dirs.size()) + " trajectories");
@@ -32,7 +32,7 @@ learning::FrameSet load_waynet_frames(const std::vector<std::string>& dirs, int 
   if (!encoder) throw std::invalid_argument("the " + variant + " variant needs the high-level manager's encoder");
   const auto& es = encoder->spec();
   Progress p("maps: encoder frames", 1, "frames");
-  const learning::FrameSet enc = learning::load_frame_set(dirs, es.input_width, es.input_height, 2, [&](long d, long t) {
+  const FrameSet enc = learning::load_frame_set(dirs, es.input_width, es.input_height, 2, [&](long d, long t) {
     p.set_total(t), p.update(d);
   });
   p.finish();
@@ -44,4 +44,4 @@ learning::FrameSet load_waynet_frames(const std::vector<std::string>& dirs, int 
   return set;
 }
 
-}  // namespace fn::tools
+}  // namespace fn::learning

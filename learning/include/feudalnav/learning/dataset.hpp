@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/lavn.hpp"
+#include "feudalnav/learning/lavn.hpp"
 
 namespace fn::learning {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "learning/house_view.hpp"
-#include "learning/lavn.hpp"
+#include "feudalnav/learning/house_view.hpp"
+#include "feudalnav/learning/lavn.hpp"
 
 namespace fn::learning {
 

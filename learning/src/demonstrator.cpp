@@ -1,6 +1,6 @@
-#include "learning/demonstrator.hpp"
+#include "feudalnav/learning/demonstrator.hpp"
 
-#include "learning/house_view.hpp"
+#include "feudalnav/learning/house_view.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "agent/worker_grid.hpp"
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/sim/agent.hpp"
 #include "feudalnav/sim/episodes.hpp"
 #include "feudalnav/sim/follower.hpp"

@@ -19,7 +19,7 @@
 
 #include "feudalnav/sim/renderer.hpp"
 
-#include "learning/lavn.hpp"
+#include "feudalnav/learning/lavn.hpp"
 
 namespace fn::learning {
 
