@@ -12,8 +12,8 @@
 #include <opencv2/features2d.hpp>
 #include <random>
 
-#include "agent/memory_proxy_map.hpp"
-#include "agent/net_input.hpp"
+#include "feudalnav/actors/agent/memory_proxy_map.hpp"
+#include "feudalnav/actors/agent/net_input.hpp"
 #include "feudalnav/framework/messages.hpp"
 #include "feudalnav/nets/net.hpp"
 #include "feudalnav/nets/train.hpp"
@@ -22,7 +22,7 @@
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
 #include "vision/hamming_knn.hpp"
-#include "vision/keypoints.hpp"
+#include "feudalnav/actors/vision/keypoints.hpp"
 
 namespace {
 
