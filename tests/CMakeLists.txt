@@ -59,9 +59,9 @@ if(FEUDALNAV_BUILD_SIM)
   gtest_discover_tests(learning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS learning TIMEOUT 600)
 endif()
 
-# Unit tests of the command-line tools' helpers.
-if(FEUDALNAV_BUILD_TOOLS)
-  add_subdirectory(tools)
+# Unit tests of the evaluation wing (eval/).
+if(FEUDALNAV_BUILD_SIM)
+  add_subdirectory(eval)
 endif()
 
 # CLI tests (scripts run against the built binary) are registered in cli/.

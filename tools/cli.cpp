@@ -22,10 +22,6 @@ int guarded(const char* command, const std::function<int()>& body) {
   }
 }
 
-std::string counted(std::size_t n, const std::string& noun, const std::string& plural) {
-  return std::to_string(n) + " " + (n == 1 ? noun : plural.empty() ? noun + "s" : plural);
-}
-
 }  // namespace fn::tools
 
 namespace fn::tools::cli {

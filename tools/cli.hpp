@@ -14,20 +14,17 @@
 
 #include <stdexcept>
 
+#include "feudalnav/framework/usage_error.hpp"
+
 namespace fn::tools {
 
-/// Thrown for a usage error found after parsing; the message says what is wrong.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using fn::UsageError;  // exit 2 (feudalnav/framework/usage_error.hpp)
+using fn::counted;
 
 /// Runs `body`, turning UsageError into exit 2 and other exceptions into exit 1,
 /// each with a one-line message on stderr.
 int guarded(const char* command, const std::function<int()>& body);
 
-/// "1 episode", "3 episodes": a count with its noun, in the singular for one;
-/// `plural` for a noun that does not just add an s ("trajectories").
-std::string counted(std::size_t n, const std::string& noun, const std::string& plural = "");
 
 }  // namespace fn::tools
 

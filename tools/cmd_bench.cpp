@@ -13,15 +13,15 @@
 #include <iostream>
 #include <set>
 
-#include "bench_config.hpp"
-#include "bench_episodes.hpp"
-#include "bench_manifest.hpp"
-#include "bench_maps.hpp"
-#include "bench_merge.hpp"
-#include "bench_progress.hpp"
-#include "bench_report.hpp"
-#include "bench_results.hpp"
-#include "bench_shard.hpp"
+#include "feudalnav/eval/config.hpp"
+#include "feudalnav/eval/episodes.hpp"
+#include "feudalnav/eval/manifest.hpp"
+#include "feudalnav/eval/maps.hpp"
+#include "feudalnav/eval/merge.hpp"
+#include "feudalnav/eval/progress.hpp"
+#include "feudalnav/eval/report.hpp"
+#include "feudalnav/eval/results.hpp"
+#include "feudalnav/eval/shard.hpp"
 #include "cli.hpp"
 #include "command.hpp"
 #include "feudalnav/framework/executor.hpp"
@@ -30,6 +30,7 @@
 namespace fn::tools {
 namespace {
 namespace fs = std::filesystem;
+using namespace fn::eval;  // the harness (eval/): this file is its command line
 
 const char* const kTrajectoryActor = "bench_trajectory";
 

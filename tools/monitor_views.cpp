@@ -12,7 +12,7 @@
 #include <set>
 
 #include "feudalnav/actors/agent/worker_grid.hpp"
-#include "bench_maps.hpp"
+#include "feudalnav/eval/maps.hpp"
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/messages.hpp"
 #include "feudalnav/actors/sim_assets.hpp"
@@ -20,6 +20,7 @@
 namespace fn::tools {
 
 namespace {
+using eval::EpisodeDrawer;
 enum View { kObservation, kGoal, kMap, kTopDown, kViews };
 constexpr double kSuccessDistance = 1.0;  // the judge's default (ImageGoalJudge's success_distance)
 constexpr std::uint64_t kNoEpisode = ~std::uint64_t(0);

@@ -14,7 +14,7 @@
 #include "feudalnav/learning/matcher_calibration.hpp"
 #include "cli.hpp"
 #include "command.hpp"
-#include "gnuplot.hpp"
+#include "feudalnav/eval/gnuplot.hpp"
 
 namespace fn::tools {
 namespace {
@@ -53,19 +53,19 @@ std::string write_curve_png(const calibration::MatcherCalibration& cal, const st
     for (const auto& p : cal.curve) d << p.threshold << "\t" << p.precision << "\t" << p.recall << "\t" << p.f1 << "\n";
   }
   std::ofstream g(script);
-  g << "set terminal pngcairo size 900,420 font 'sans,10'\nset output " << gnuplot_quoted(dir + "/pr_curve.png") << "\n"
-    << "set multiplot layout 1,2 title " << gnuplot_quoted("Goal matcher: goal within 1 m and in view (" +
+  g << "set terminal pngcairo size 900,420 font 'sans,10'\nset output " << eval::gnuplot_quoted(dir + "/pr_curve.png") << "\n"
+    << "set multiplot layout 1,2 title " << eval::gnuplot_quoted("Goal matcher: goal within 1 m and in view (" +
                                                              std::to_string(cal.positives) + " of " +
                                                              std::to_string(cal.samples.size()) + " views)")
     << "\nset grid\nset key bottom left\nset xlabel 'recall'\nset ylabel 'precision'\nset xrange [0:1]\nset yrange [0:1.02]\n"
-    << "plot " << gnuplot_quoted(data) << " using 3:2 with linespoints pt 7 ps 0.4 title 'threshold sweep', '-' using 1:2 with points pt 9 ps 2 title "
-    << gnuplot_quoted("beta = " + std::to_string(cal.best.threshold).substr(0, 4)) << "\n"
+    << "plot " << eval::gnuplot_quoted(data) << " using 3:2 with linespoints pt 7 ps 0.4 title 'threshold sweep', '-' using 1:2 with points pt 9 ps 2 title "
+    << eval::gnuplot_quoted("beta = " + std::to_string(cal.best.threshold).substr(0, 4)) << "\n"
     << cal.best.recall << " " << cal.best.precision << "\ne\n"
     << "set xlabel 'threshold (beta)'\nset ylabel ''\nset key top right\n"
-    << "plot " << gnuplot_quoted(data) << " using 1:2 with lines lw 2 title 'precision', '' using 1:3 with lines lw 2 title 'recall', "
+    << "plot " << eval::gnuplot_quoted(data) << " using 1:2 with lines lw 2 title 'precision', '' using 1:3 with lines lw 2 title 'recall', "
     << "'' using 1:4 with lines lw 2 dt 2 title 'F1'\nunset multiplot\n";
   g.close();
-  return run_gnuplot(script);
+  return eval::run_gnuplot(script);
 }
 
 /// The second cue's curves (whole-view similarity, over path and random

@@ -55,9 +55,8 @@ target_link_libraries(fuzz_seed_samples PRIVATE feudalnav_framework)
 target_include_directories(fuzz_seed_samples PRIVATE ${PROJECT_SOURCE_DIR}/actors/include ${PROJECT_BINARY_DIR}/actors)
 add_dependencies(fuzz_targets fuzz_seed_samples)
 
-# bench's config reader (tools/bench_config.cpp) alone.
+# bench's config reader (eval/src/config.cpp) alone.
 find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
-feudalnav_fuzz_target(fuzz_bench_config ${PROJECT_SOURCE_DIR}/tools/bench_config.cpp)
-target_include_directories(fuzz_bench_config PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-target_link_libraries(fuzz_bench_config PRIVATE feudalnav_framework yaml-cpp CLI11::CLI11)
+feudalnav_fuzz_target(fuzz_bench_config ${PROJECT_SOURCE_DIR}/eval/src/config.cpp)
+target_include_directories(fuzz_bench_config PRIVATE ${PROJECT_SOURCE_DIR}/eval/include)
+target_link_libraries(fuzz_bench_config PRIVATE feudalnav_framework yaml-cpp)

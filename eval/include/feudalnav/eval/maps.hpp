@@ -1,0 +1,42 @@
+// Top-down maps (trajectory, start, goal) and MP4s of benchmark episodes,
+// drawn after the episodes ran from the poses that the TrajectoryLog actor
+// reported (saved as OUT/trajectories/GRAPH/episode-I.txt).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "feudalnav/sim/episodes.hpp"
+#include "feudalnav/sim/image.hpp"
+#include "feudalnav/sim/renderer.hpp"
+
+namespace fn::eval {
+
+/// Parses TrajectoryLog's text ("x y z yaw;x y z yaw..."); throws on a malformed pose.
+std::vector<sim::Pose> parse_trajectory(const std::string& text);
+
+class EpisodeDrawer {
+ public:
+  EpisodeDrawer(float pixels_per_meter, int video_width, int video_height);
+  ~EpisodeDrawer();
+  /// The top-down map of `episode` with the poses as its trajectory (PNG).
+  void map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png);
+  /// The same map as an image, with a trajectory of positions (the monitor page).
+  sim::Image8 map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory);
+  /// The episode's MP4: each pose's view beside the map so far.
+  void video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4);
+  /// The episode's goal image as the agents see it (the task's 640 x 480, 120 degree camera;
+  /// PNG), so that a person can judge whether the goal can be recognised at all.
+  void goal(const sim::Episode& episode, const std::string& png);
+
+ private:
+  struct Scene;
+  Scene& scene(const std::string& scene_id);
+  float pixels_per_meter_;
+  int video_width_, video_height_;
+  std::map<std::string, std::unique_ptr<Scene>> scenes_;
+};
+
+}  // namespace fn::eval
