@@ -16,7 +16,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   graphviz iproute2 python3                # python3: tests that edit files (tests/cli/*.sh), bench/*.py
   openssl                                  # DDS Security files (feudalnav security init)
-  libcli11-dev gnuplot-nox                 # command line (tools/cli.hpp); bench charts
+  libcli11-dev gnuplot-nox                 # command line (tools/cli/cli.hpp); bench charts
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
   nodejs chromium                          # independent clients in tests (tests/js/): MCAP, Foxglove, the page

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every command of `feudalnav` behaves alike on its command line (CLI11,
-# tools/cli.hpp): --help exits 0 and lists its options; an unknown option or a
+# tools/cli/cli.hpp): --help exits 0 and lists its options; an unknown option or a
 # bad value exits 2 with one line naming the command and the problem.
 set -euo pipefail
 F=$1; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
@@ -15,7 +15,7 @@ for c in $COMMANDS; do
   [ $rc -eq 2 ] || { echo "$c --no-such-option: exit $rc, not 2"; exit 1; }
   grep -q "^feudalnav $c: .*--no-such-option" "$T/err" || { echo "$c: unclear error:"; cat "$T/err"; exit 1; }
 done
-# Shared options parse alike everywhere (declared once in tools/cli.cpp).
+# Shared options parse alike everywhere (declared once in tools/cli/cli.cpp).
 expect() {  # MESSAGE COMMAND...
   local msg=$1; shift
   set +e; "$F" "$@" > /dev/null 2> "$T/err"; local rc=$?; set -e

@@ -1,0 +1,55 @@
+// `feudalnav validate GRAPH`: check a graph file without running it.
+#include <iostream>
+
+#include "cli/cli.hpp"
+#include "cli/command.hpp"
+#include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/registry.hpp"
+
+namespace fn::tools {
+namespace {
+
+int run_validate(const std::vector<std::string>& argv) {
+  std::string graph;
+  bool list = false;
+  auto app = cli::make_app("validate",
+                           "Checks a graph file against the actor classes (types, ports, parameters, clocks,\n"
+                           "cycles, privileged channels, deploy groups) without running it. Exit 0 if valid,\n"
+                           "1 with one line per problem (file:line:column: error: ... (fix: ...)) otherwise.");
+  app->add_option("GRAPH", graph, "graph YAML file");
+  app->add_flag("--list", list, "list the registered actor types and exit");
+  return cli::run("validate", *app, argv, [&] {
+    if (list) {
+      auto& reg = ActorRegistry::instance();
+      for (const auto& t : reg.types()) {
+        auto actor = reg.find(t)->make();
+        std::cout << t << ": " << reg.find(t)->summary << "\n";
+        for (auto* p : actor->inputs())
+          std::cout << "    in  " << p->name() << " : " << p->type().name << (p->required() ? "" : " (optional)") << "\n";
+        for (auto* p : actor->outputs())
+          std::cout << "    out " << p->name() << " : " << p->type().name << (p->privileged() ? " (privileged)" : "") << "\n";
+        for (auto* p : actor->params())
+          std::cout << "    param " << p->name() << " : " << p->type_name()
+                    << (p->required() ? " (required)" : " = " + p->default_text()) << "  " << p->help() << "\n";
+      }
+      return 0;
+    }
+    if (graph.empty()) throw UsageError("missing argument GRAPH (see --help)");
+    try {
+      GraphSpec g = load_graph_file(graph);
+      validate_graph(g);
+      std::cout << graph << ": ok (" << counted(g.actors.size(), "actor") << ", " << counted(g.connections.size(), "connection")
+                << ", mode " << g.mode << ", groups:";
+      for (const auto& grp : g.groups()) std::cout << " " << grp;
+      std::cout << ")\n";
+      return 0;
+    } catch (const GraphError& e) {
+      std::cerr << e.what() << "\n";
+      return 1;
+    }
+  });
+}
+
+}  // namespace
+FEUDALNAV_COMMAND("validate", "check a graph file before running it", run_validate);
+}  // namespace fn::tools
