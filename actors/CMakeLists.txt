@@ -14,6 +14,14 @@ get_target_property(FEUDALNAV_NAV_IDL_SOURCES feudalnav_nav_idl INTERFACE_SOURCE
 feudalnav_embed_text(FEUDALNAV_NAV_IDL_TEXT feudalnav_nav_idl_text ${CMAKE_CURRENT_SOURCE_DIR}/idl/nav.idl)
 
 file(GLOB_RECURSE FEUDALNAV_ACTOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# `feudalnav validate --list` groups the actor types by the folder that registers them.
+foreach(wing sim:simulator agent:agent baselines:baselines)
+  string(REPLACE ":" ";" pair ${wing})
+  list(GET pair 0 folder)
+  list(GET pair 1 label)
+  file(GLOB sources ${CMAKE_CURRENT_SOURCE_DIR}/src/${folder}/*.cpp)
+  set_source_files_properties(${sources} PROPERTIES COMPILE_DEFINITIONS "FEUDALNAV_ACTOR_LIBRARY=\"${label}\"")
+endforeach()
 # OBJECT library: actor registrations are static initialisers and must all be linked.
 add_library(feudalnav_actors OBJECT ${FEUDALNAV_ACTOR_SOURCES} ${FEUDALNAV_NAV_IDL_SOURCES} ${FEUDALNAV_NAV_IDL_TEXT})
 target_include_directories(feudalnav_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR})

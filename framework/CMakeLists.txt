@@ -61,6 +61,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/feudalnavConfig.cmake ${CMAKE_CURRENT_
 # library so their static registrations are always linked in.
 add_library(feudalnav_example_actors OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/examples/example_actors.cpp)
 target_link_libraries(feudalnav_example_actors PUBLIC feudalnav_framework)
+target_compile_definitions(feudalnav_example_actors PRIVATE "FEUDALNAV_ACTOR_LIBRARY=\"framework examples\"")
 
 # An outside program in C against the public IDL alone (no FeudalNav code):
 # how other tools find and read a run's topics (docs/FRAMEWORK.md, "Topics").

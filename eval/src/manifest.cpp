@@ -52,10 +52,15 @@ BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSp
   id["seed"] = config.seed;
   id["bootstrap"] = {{"resamples", config.bootstrap_resamples}, {"seed", config.bootstrap_seed}};
   id["graphs"] = nlohmann::ordered_json::array();
-  for (const auto& g : config.graphs) {
+  for (std::size_t i = 0; i < config.graphs.size(); ++i) {
+    const auto& g = config.graphs[i];
     nlohmann::ordered_json set = nlohmann::ordered_json::object();
     for (const auto& [k, v] : g.set) set[k] = value_text(v);
-    id["graphs"].push_back({{"name", g.name}, {"file", g.file}, {"hash", file_hash(g.file)}, {"set", set}});
+    // A graph that extends others is all of its files: an edit of its base is an edit of it.
+    std::string hash = file_hash(g.file);
+    if (i < graphs.size())
+      for (std::size_t s = 1; s < graphs[i].sources.size(); ++s) hash += "+" + file_hash(graphs[i].sources[s]);
+    id["graphs"].push_back({{"name", g.name}, {"file", g.file}, {"hash", hash}, {"set", set}});
   }
   // Every file a graph's parameters name (model weights above all), by content.
   std::map<std::string, std::string> files;

@@ -1,5 +1,6 @@
-// Small actors that exercise the framework without any navigation: they are
-// the framework's own test subjects and the demo graphs in graphs/examples/.
+// Small actors that exercise the framework without any navigation: the demo
+// graphs in graphs/examples/ and the framework's tests and benchmarks use them.
+// Actors that exist only for tests are in tests/framework/test_actors.cpp.
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -66,19 +67,6 @@ class Accumulator : public Actor {
   std::string fired_, seen_;
 };
 
-/// Throws at a given tick for episodes whose id is in a given residue class:
-/// the test subject for failure isolation.
-class Faulty : public Actor {
- public:
-  Input<fn_Scalar> value{this, "value"};
-  Param<int> fail_at{this, "fail_at", 3, "tick at which to throw", Range{0, 1e9}};
-  Param<int> every_nth_episode{this, "every_nth_episode", 2, "throw in episodes with id % n == 0", Range{1, 1e9}};
-  void fire(FireContext& ctx) override {
-    if (int(ctx.tick()) == *fail_at && ctx.episode().id % std::uint64_t(*every_nth_episode) == 0)
-      throw std::runtime_error("deliberate failure in episode " + std::to_string(ctx.episode().id));
-  }
-};
-
 /// Produces frames of seeded noise (RGB u8 or depth f32), like a camera.
 class FrameSource : public Actor {
  public:
@@ -123,50 +111,9 @@ class FrameSink : public Actor {
   std::uint64_t frames_ = 0, checksum_ = 0;
 };
 
-/// Publishes a privileged value (ground truth).
-class Oracle : public Actor {
- public:
-  Output<fn_Scalar> truth{this, "truth", Privileged{}};
-  void fire(FireContext& ctx) override {
-    auto m = truth.make();
-    m->value = double(ctx.tick());
-    truth.write(m);
-  }
-};
-
-/// An agent-side actor: the validator refuses it privileged inputs.
-class AgentProbe : public Actor {
- public:
-  Input<fn_Scalar> value{this, "value"};
-  Output<fn_Scalar> action{this, "action"};
-  bool is_agent() const override { return true; }
-  void fire(FireContext& ctx) override {
-    auto m = action.make();
-    m->value = value.latest() ? value.latest()->value * 2 : 0.0;
-    action.write(m);
-    ctx.report(name() + ".last", m->value);
-  }
-};
-
-/// Needs a parameter; for validation tests.
-class NeedsModel : public Actor {
- public:
-  Param<std::string> model{this, "model", Required{}, "weights file"};
-  Param<std::vector<double>> size{this, "size", {96, 128}, "input size"};
-  Output<fn_Scalar> out{this, "out"};
-  void configure(Resources&) override {
-    if (model->empty()) throw std::runtime_error("model path is empty");
-  }
-  void fire(FireContext&) override {}
-};
-
 }  // namespace fn::examples
 
 FEUDALNAV_REGISTER_ACTOR(fn::examples::Counter, "Counter", "writes start + tick*step (+ seeded jitter)");
 FEUDALNAV_REGISTER_ACTOR(fn::examples::Accumulator, "Accumulator", "sums received values; reports them");
-FEUDALNAV_REGISTER_ACTOR(fn::examples::Faulty, "Faulty", "throws at a given tick (failure isolation)");
 FEUDALNAV_REGISTER_ACTOR(fn::examples::FrameSource, "FrameSource", "writes seeded image frames");
 FEUDALNAV_REGISTER_ACTOR(fn::examples::FrameSink, "FrameSink", "consumes frames; reports a checksum");
-FEUDALNAV_REGISTER_ACTOR(fn::examples::Oracle, "Oracle", "publishes a privileged ground-truth value");
-FEUDALNAV_REGISTER_ACTOR(fn::examples::AgentProbe, "AgentProbe", "an agent actor (may not read privileged data)");
-FEUDALNAV_REGISTER_ACTOR(fn::examples::NeedsModel, "NeedsModel", "has a required parameter");

@@ -63,9 +63,15 @@ constexpr std::uintmax_t kMaxGraphFileBytes = std::uintmax_t(1) << 20;
 constexpr std::size_t kMaxActors = 4096;
 constexpr std::size_t kMaxConnections = 16384;
 
+/// How deep `extends:` may chain (a graph extending a graph extending ...).
+constexpr std::size_t kMaxExtendsDepth = 8;
+
+GraphSpec load_graph_file_in(const std::string& path, std::vector<std::string> chain);
+
 class Loader {
  public:
-  explicit Loader(std::string file) : file_(std::move(file)) {}
+  /// `chain`: the files whose `extends:` led here, outermost first (empty for a graph read directly).
+  explicit Loader(std::string file, std::vector<std::string> chain = {}) : file_(std::move(file)), chain_(std::move(chain)) {}
 
   SourceLocation at(const YAML::Node& n) const {
     const YAML::Mark m = n.Mark();
@@ -260,6 +266,135 @@ class Loader {
     }
   }
 
+  /// Reads the graph `node` names (relative to this file's folder) into `g`. False when it cannot.
+  bool extend(const YAML::Node& node, GraphSpec& g) {
+    if (!node.IsScalar() || node.Scalar().empty()) {
+      error(node, "extends must name a graph file", "write e.g. `extends: ../feudalnav.yaml` (relative to this file)");
+      return false;
+    }
+    std::filesystem::path base = node.Scalar();
+    if (base.is_relative()) base = std::filesystem::path(file_).parent_path() / base;
+    const std::string path = base.lexically_normal().string();
+    std::vector<std::string> chain = chain_;
+    chain.push_back(file_);
+    std::error_code ec;
+    const auto same = [&](const std::string& f) {
+      return f == path || std::filesystem::equivalent(f, path, ec);
+    };
+    if (std::any_of(chain.begin(), chain.end(), same)) {
+      std::string loop;
+      for (const auto& f : chain) loop += f + " -> ";
+      error(node, "extends " + path + ", which is already being read: the graphs extend each other in a loop (" + loop + path + ")",
+            "make one of them a graph written out in full");
+      return false;
+    }
+    if (chain.size() >= kMaxExtendsDepth) {
+      error(node, "extends " + path + ": more than " + std::to_string(kMaxExtendsDepth) + " graphs deep",
+            "extend a graph closer to the one written out in full");
+      return false;
+    }
+    try {
+      g = load_graph_file_in(path, chain);
+    } catch (const GraphError& e) {
+      diags_.insert(diags_.end(), e.diagnostics().begin(), e.diagnostics().end());
+      error(node, "the graph this one extends (" + path + ") has the problems above", "fix them there");
+      return false;
+    }
+    return true;
+  }
+
+  /// "actor.param" into its two names; false (with an error at `n`) when it is not one.
+  bool actor_dot_param(const YAML::Node& n, const GraphSpec& g, std::string& actor, std::string& param, const char* what) {
+    const std::string t = trimmed(n.Scalar());
+    const std::size_t dot = t.find('.');
+    if (!n.IsScalar() || dot == std::string::npos || dot == 0 || dot + 1 == t.size()) {
+      error(n, std::string(what) + " takes ACTOR.PARAM, got '" + shortened(n.IsScalar() ? n.Scalar() : "a collection") + "'",
+            "write e.g. `mlm.model`");
+      return false;
+    }
+    actor = t.substr(0, dot), param = t.substr(dot + 1);
+    if (!g.find_actor(actor)) {
+      error(n, std::string(what) + ": the graph it extends has no actor '" + printable(actor) + "'", "use one of: " + actor_names(g));
+      return false;
+    }
+    return true;
+  }
+  static std::string actor_names(const GraphSpec& g) {
+    std::string list;
+    for (const auto& a : g.actors) list += (list.empty() ? "" : ", ") + a.name;
+    return list;
+  }
+  ActorSpec& actor_named(GraphSpec& g, const std::string& name) {
+    return *std::find_if(g.actors.begin(), g.actors.end(), [&](const ActorSpec& a) { return a.name == name; });
+  }
+
+  /// What a graph that extends another changes of it, before its own `actors:` and `connect:`:
+  /// `remove` (actors, with every connection to or from them), `disconnect` (connections),
+  /// `unset` and `set` (parameters).
+  void edit(const YAML::Node& root, GraphSpec& g) {
+    if (const YAML::Node r = root["remove"]) {
+      if (!r.IsSequence()) error(r, "remove must list actor names", "write remove: [hlm]");
+      else
+        for (const auto& e : r) {
+          const std::string name = e.IsScalar() ? e.Scalar() : std::string();
+          if (!g.find_actor(name)) {
+            error(e, "remove: the graph it extends has no actor '" + printable(name) + "'", "use one of: " + actor_names(g));
+            continue;
+          }
+          g.actors.erase(std::find_if(g.actors.begin(), g.actors.end(), [&](const ActorSpec& a) { return a.name == name; }));
+          g.connections.erase(std::remove_if(g.connections.begin(), g.connections.end(),
+                                             [&](const ConnectionSpec& c) { return c.from.actor == name || c.to.actor == name; }),
+                              g.connections.end());
+          for (auto& [group, members] : g.deploy) members.erase(std::remove(members.begin(), members.end(), name), members.end());
+        }
+    }
+    if (const YAML::Node d = root["disconnect"]) {
+      if (!d.IsSequence()) error(d, "disconnect must list connections", "write disconnect: [sim.rgb -> mlm.rgb]");
+      else
+        for (const auto& e : d) {
+          GraphSpec one;
+          connection(e, one);
+          for (const ConnectionSpec& c : one.connections) {
+            const auto it = std::find_if(g.connections.begin(), g.connections.end(), [&](const ConnectionSpec& b) {
+              return b.from.str() == c.from.str() && b.to.str() == c.to.str();
+            });
+            if (it == g.connections.end())
+              error(e, "disconnect: the graph it extends has no connection " + c.from.str() + " -> " + c.to.str(),
+                    "`feudalnav graph FILE` draws the connections it has");
+            else
+              g.connections.erase(it);
+          }
+        }
+    }
+    if (const YAML::Node u = root["unset"]) {
+      if (!u.IsSequence()) error(u, "unset must list parameters", "write unset: [worker.stop_rule]");
+      else
+        for (const auto& e : u) {
+          std::string actor, param;
+          if (!actor_dot_param(e, g, actor, param, "unset")) continue;
+          if (!actor_named(g, actor).params.erase(param))
+            error(e, "unset: actor '" + actor + "' of the graph it extends has no parameter '" + printable(param) + "'",
+                  "`feudalnav validate --list` lists each type's parameters");
+        }
+    }
+    if (const YAML::Node st = root["set"]) {
+      if (!st.IsMap()) error(st, "set must map ACTOR.PARAM to values", "write set: {mlm.model: models/other.pt}");
+      else
+        for (auto it = st.begin(), seen_end = st.begin(); it != st.end(); seen_end = ++it) {
+          std::string actor, param;
+          const bool repeated = std::any_of(st.begin(), seen_end, [&](const auto& kv) { return kv.first.Scalar() == it->first.Scalar(); });
+          if (repeated) {
+            error(it->first, "duplicate key '" + printable(it->first.Scalar()) + "' in set", "remove one of them");
+            continue;
+          }
+          if (!actor_dot_param(it->first, g, actor, param, "set")) continue;
+          ParamValue v = param_value(it->second);
+          v.where = at(it->first);
+          actor_named(g, actor).params[param] = v;
+        }
+    }
+  }
+
   GraphSpec parse(const std::string& text) {
     GraphSpec g;
     g.file = file_;
@@ -287,9 +422,20 @@ class Loader {
       diags_.push_back({{file_, 1, 1}, "a graph file must be a YAML map", "start with `name:` and `actors:`"});
       throw GraphError(diags_);
     }
-    check_keys(root, {"name", "mode", "max_ticks", "transport", "actors", "connect", "deploy", "plugins", "security"},
+    check_keys(root, {"name", "mode", "max_ticks", "transport", "actors", "connect", "deploy", "plugins", "security",
+                      "extends", "set", "unset", "remove", "disconnect"},
                "graph");
-    g.name = root["name"] ? root["name"].Scalar() : std::string("graph");
+    const bool extending = bool(root["extends"]);
+    if (extending) {
+      if (!extend(root["extends"], g)) throw GraphError(diags_);
+    } else {
+      for (const char* key : {"set", "unset", "remove", "disconnect"})
+        if (root[key]) error(root[key], std::string("`") + key + "` changes the graph named by `extends`, and this graph extends none",
+                             "add `extends: base.yaml` (a path relative to this file), or write the graph out in full");
+    }
+    g.file = file_;
+    g.sources.insert(g.sources.begin(), file_);
+    if (root["name"] || !extending) g.name = root["name"] ? root["name"].Scalar() : std::string("graph");
     if (root["mode"]) {
       g.mode = root["mode"].Scalar();
       if (g.mode != "lockstep" && g.mode != "free_running")
@@ -307,8 +453,11 @@ class Loader {
       else
         for (const auto& e : p) g.plugins.push_back(e.Scalar()), g.plugins_where.push_back(at(e));
     }
+    if (extending) edit(root, g);
     const YAML::Node actors = root["actors"];
-    if (!actors || !actors.IsMap() || actors.size() == 0) {
+    if (extending && !actors) {
+      // The base's actors, as edited above.
+    } else if (!actors || !actors.IsMap() || actors.size() == 0) {
       error(actors ? actors : root, "the graph has no actors", "add an `actors:` map of name: {type: ...}");
     } else if (actors.size() > kMaxActors) {
       error(actors, "the graph declares " + std::to_string(actors.size()) + " actors, more than " +
@@ -323,6 +472,9 @@ class Loader {
           error(it->first, "duplicate actor name '" + a.name + "'", "give each actor a unique name");
           continue;
         }
+        // An actor of the graph this one extends, given again: replaced whole, in its place
+        // (so firing-order ties stay as the base has them); its connections stay.
+        const auto inherited = std::find_if(g.actors.begin(), g.actors.end(), [&](const ActorSpec& b) { return b.name == a.name; });
         const YAML::Node body = it->second;
         if (!body.IsMap()) {
           error(body, "actor '" + a.name + "' must be a map", "write " + a.name + ": {type: SomeType}");
@@ -355,7 +507,8 @@ class Loader {
             error(body["agent"], "agent must be true or false");
           }
         }
-        g.actors.push_back(std::move(a));
+        if (inherited != g.actors.end()) *inherited = std::move(a);
+        else g.actors.push_back(std::move(a));
       }
     }
     if (const YAML::Node c = root["connect"]) {
@@ -367,6 +520,7 @@ class Loader {
                      std::to_string(kMaxConnections), "split the graph");
     }
     if (const YAML::Node d = root["deploy"]) {
+      g.deploy.clear();  // a graph that extends another and gives `deploy:` gives all of it
       g.deploy_where = at(d);
       if (!d.IsMap()) {
         error(d, "deploy must map group names to lists of actors", "write deploy: {planner: [hlm, mlm]}");
@@ -403,6 +557,7 @@ class Loader {
 
  private:
   std::string file_;
+  std::vector<std::string> chain_;
   std::vector<Diagnostic> diags_;
 };
 
@@ -436,7 +591,10 @@ std::string printable(const std::string& text, std::size_t limit) {
   return out;
 }
 
-GraphSpec load_graph_file(const std::string& path) {
+GraphSpec load_graph_file(const std::string& path) { return load_graph_file_in(path, {}); }
+
+namespace {
+GraphSpec load_graph_file_in(const std::string& path, std::vector<std::string> chain) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
@@ -447,8 +605,9 @@ GraphSpec load_graph_file(const std::string& path) {
   if (!in) throw GraphError({{{path, 0, 0}, "cannot open graph file", "check the path"}});
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_graph(ss.str(), path);
+  return Loader(path, std::move(chain)).parse(ss.str());
 }
+}  // namespace
 
 const ActorSpec* GraphSpec::find_actor(const std::string& n) const {
   for (const auto& a : actors)

@@ -144,7 +144,7 @@ TEST(Worker, AnUnknownStopRuleIsRefusedByName) {
     actions("{stop_rule: nearby}");
     FAIL() << "accepted";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("stop_rule must be 'depth' or 'position', not 'nearby'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'nearby' is not one of: depth, position"), std::string::npos)
         << e.what();
   }
 }

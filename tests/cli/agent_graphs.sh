@@ -34,10 +34,21 @@ if "$F" run "$ROOT/graphs/feudalnav.yaml" --episodes 1 --out "$T/bad.jsonl" "${c
      --set mlm.model="$T/missing.pt" 2> "$T/err"; then echo "a missing model file was accepted"; exit 1; fi
 grep -q "model file $T/missing.pt does not exist" "$T/err" "$T/bad.jsonl" || { cat "$T/err"; exit 1; }
 
-cp "$ROOT/graphs/baselines/feudal_depth_twin.yaml" "$T/twin.yaml"
-"$F" calibrate-matcher --houses 1 --per-category 1 --width 160 --height 120 --out "$T/cal" --write-graphs "$T/twin.yaml" > "$T/cal.txt" 2> /dev/null
+# Calibration writes beta in the one place it is written: feudalnav.yaml, which the twin extends.
+mkdir -p "$T/g/baselines"
+cp "$ROOT/graphs/feudalnav.yaml" "$T/g/"
+cp "$ROOT/graphs/baselines/feudal_depth_twin.yaml" "$T/g/baselines/twin.yaml"
+lines=$(wc -l < "$T/g/feudalnav.yaml")
+if "$F" calibrate-matcher --houses 1 --per-category 1 --width 160 --height 120 --out "$T/cal" \
+     --write-graphs "$T/g/baselines/twin.yaml" > "$T/cal.txt" 2> "$T/cal.err"; then
+  echo "calibrate-matcher wrote beta into a graph that takes it from the graph it extends"; exit 1
+fi
+grep -q "takes its GoalMatcher's beta from the graph it extends (../feudalnav.yaml)" "$T/cal.err" || { cat "$T/cal.err"; exit 1; }
+"$F" calibrate-matcher --houses 1 --per-category 1 --width 160 --height 120 --out "$T/cal" \
+  --write-graphs "$T/g/feudalnav.yaml" > "$T/cal.txt" 2> /dev/null
 beta=$(grep -o '"beta":[0-9.]*' "$T/cal/calibration.json" | cut -d: -f2)
 [ -s "$T/cal/pr_curve.png" ] || { echo "no precision/recall chart"; exit 1; }
-grep -q "type: GoalMatcher, params: {detector: orb, beta: $(printf '%.2f' "$beta"), locate: true}" "$T/twin.yaml" || { cat "$T/twin.yaml"; exit 1; }
-"$F" validate "$T/twin.yaml" > /dev/null
+grep -q "type: GoalMatcher, params: {detector: orb, beta: $(printf '%.2f' "$beta"), locate: true}" "$T/g/feudalnav.yaml" || { cat "$T/g/feudalnav.yaml"; exit 1; }
+[ "$(wc -l < "$T/g/feudalnav.yaml")" -eq "$lines" ] && grep -q "^# alpha 0.25 is calibrated" "$T/g/feudalnav.yaml" || { echo "the graph's other lines changed"; exit 1; }
+"$F" validate "$T/g/baselines/twin.yaml" > /dev/null
 echo "cli agent graphs: ok"

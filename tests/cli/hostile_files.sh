@@ -29,7 +29,7 @@ expect_error() {
 # --- model files -------------------------------------------------------------
 "$F" gen-episodes --scene gen:test/0 --per-category 1 --out "$T/eps" > /dev/null
 "$F" init-model --variant rgb --width 4 --input-width 32 --input-height 24 --out "$T/w.pt" > /dev/null
-sed 's/max_ticks: *[0-9]*/max_ticks: 4/' "$ROOT/graphs/ablations/waynet_rgb.yaml" > "$T/g.yaml"
+printf 'extends: %s\nmax_ticks: 4\n' "$ROOT/graphs/ablations/waynet_rgb.yaml" > "$T/g.yaml"
 run=("$F" run "$T/g.yaml" --episodes 1 --threads 1 --out "$T/r.jsonl" --set sim.episodes="$T/eps" --quiet)
 "${run[@]}" --set mlm.model="$T/w.pt" > /dev/null 2>&1 || fail "an intact model did not run"
 # Hostile weight files (the FNWEIGHT layout of nets/src/weight_file.hpp), made from the intact one.

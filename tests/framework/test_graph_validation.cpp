@@ -36,6 +36,8 @@ const BadGraph kBad[] = {
     {"bad_param_type", "actors:\n  a: {type: Counter, params: {step: fast}}\n", "expected a number", 2},
     {"param_out_of_range", "actors:\n  a: {type: Counter, params: {jitter: -1}}\n", "outside [0, 1e+06]", 2},
     {"missing_required_param", "actors:\n  m: {type: NeedsModel}\n", "needs parameter 'model'", 2},
+    {"word_param_not_one_of", "actors:\n  m: {type: NeedsModel, params: {model: a.pt, mode: quick}}\n",
+     "'quick' is not one of: fast, exact", 2},
     {"list_param_not_list", "actors:\n  m: {type: NeedsModel, params: {model: a.pt, size: 3}}\n", "expected a list<double>", 2},
     {"unknown_port", "actors:\n  a: {type: Counter}\n  b: {type: Accumulator}\nconnect:\n  - a.cnt -> b.value\n",
      "has no output 'cnt'", 5},

@@ -1,5 +1,8 @@
 // `feudalnav validate GRAPH`: check a graph file without running it.
+#include <algorithm>
 #include <iostream>
+#include <map>
+#include <vector>
 
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
@@ -20,17 +23,30 @@ int run_validate(const std::vector<std::string>& argv) {
   app->add_flag("--list", list, "list the registered actor types and exit");
   return cli::run("validate", *app, argv, [&] {
     if (list) {
+      // By the library that registered them, in the order of the floors, then alphabetically.
       auto& reg = ActorRegistry::instance();
-      for (const auto& t : reg.types()) {
-        auto actor = reg.find(t)->make();
-        std::cout << t << ": " << reg.find(t)->summary << "\n";
-        for (auto* p : actor->inputs())
-          std::cout << "    in  " << p->name() << " : " << p->type().name << (p->required() ? "" : " (optional)") << "\n";
-        for (auto* p : actor->outputs())
-          std::cout << "    out " << p->name() << " : " << p->type().name << (p->privileged() ? " (privileged)" : "") << "\n";
-        for (auto* p : actor->params())
-          std::cout << "    param " << p->name() << " : " << p->type_name()
-                    << (p->required() ? " (required)" : " = " + p->default_text()) << "  " << p->help() << "\n";
+      const std::vector<std::string> order = {"framework examples", "simulator", "agent", "baselines"};
+      std::map<std::string, std::vector<std::string>> by_library;
+      for (const auto& t : reg.types()) by_library[reg.find(t)->library].push_back(t);
+      std::vector<std::string> libraries = order;
+      for (const auto& [library, types] : by_library)
+        if (std::find(order.begin(), order.end(), library) == order.end()) libraries.push_back(library);
+      bool first = true;
+      for (const auto& library : libraries) {
+        if (!by_library.count(library)) continue;
+        std::cout << (first ? "" : "\n") << "# " << library << "\n";
+        first = false;
+        for (const auto& t : by_library[library]) {
+          auto actor = reg.find(t)->make();
+          std::cout << t << ": " << reg.find(t)->summary << "\n";
+          for (auto* p : actor->inputs())
+            std::cout << "    in  " << p->name() << " : " << p->type().name << (p->required() ? "" : " (optional)") << "\n";
+          for (auto* p : actor->outputs())
+            std::cout << "    out " << p->name() << " : " << p->type().name << (p->privileged() ? " (privileged)" : "") << "\n";
+          for (auto* p : actor->params())
+            std::cout << "    param " << p->name() << " : " << p->type_name()
+                      << (p->required() ? " (required)" : " = " + p->default_text()) << "  " << p->help() << "\n";
+        }
       }
       return 0;
     }

@@ -5,11 +5,13 @@
 // graph files' GoalMatcher parameters.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <regex>
 #include <sstream>
+#include <vector>
+#include <yaml-cpp/yaml.h>
 
 #include "feudalnav/learning/matcher_calibration.hpp"
 #include "cli/cli.hpp"
@@ -19,30 +21,52 @@
 namespace fn::tools {
 namespace {
 
-/// Sets beta in the GoalMatcher lines of a graph file, keeping everything else
-/// (comments, layout) as it was. Returns how many lines changed.
+/// Sets the GoalMatcher's beta where a graph file writes it, at the position the YAML parser
+/// gives that value: comments and layout stay as they were. A graph that extends another takes
+/// its beta from there, so it is refused, naming the file to write instead. Returns the count set.
 int write_beta(const std::string& file, double beta) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read graph file " + file);
-  std::stringstream out;
-  int changed = 0;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(file + ": not a graph file (" + e.msg + "); `feudalnav validate " + file + "` says more");
+  }
   char value[32];
   std::snprintf(value, sizeof value, "%.2f", beta);
-  static const std::regex beta_re(R"(beta:\s*[0-9.eE+-]+)");
-  for (std::string line; std::getline(in, line);) {
-    if (line.find("type: GoalMatcher") != std::string::npos) {
-      const std::string updated = std::regex_search(line, beta_re)
-                                      ? std::regex_replace(line, beta_re, std::string("beta: ") + value)
-                                      : line;
-      changed += updated != line || std::regex_search(line, beta_re);
-      line = updated;
+  std::vector<std::pair<std::size_t, std::size_t>> spans;  // [position, length) of each beta value
+  if (root.IsMap() && root["actors"] && root["actors"].IsMap())
+    for (const auto& actor : root["actors"]) {
+      const YAML::Node body = actor.second;
+      if (!body.IsMap() || !body["type"] || body["type"].Scalar() != "GoalMatcher") continue;
+      const YAML::Node params = body["params"];
+      if (!params || !params.IsMap() || !params["beta"] || !params["beta"].IsScalar()) continue;
+      const YAML::Node b = params["beta"];
+      const std::size_t pos = std::size_t(b.Mark().pos);
+      if (b.Mark().pos < 0 || text.compare(pos, b.Scalar().size(), b.Scalar()) != 0)
+        throw std::runtime_error(file + ":" + std::to_string(b.Mark().line + 1) + ": the GoalMatcher's beta is not a plain number; write it as e.g. `beta: 0.7`");
+      spans.emplace_back(pos, b.Scalar().size());
     }
-    out << line << "\n";
+  if (spans.empty()) {
+    if (root.IsMap() && root["extends"] && root["extends"].IsScalar())
+      throw std::runtime_error(file + " takes its GoalMatcher's beta from the graph it extends (" + root["extends"].Scalar() +
+                               "): give that file to --write-graphs");
+    throw std::runtime_error(file + " has no GoalMatcher with a beta parameter to set");
   }
-  if (changed == 0) throw std::runtime_error(file + " has no GoalMatcher line with a beta parameter to set");
-  in.close();
-  std::ofstream(file, std::ios::trunc) << out.str();
-  return changed;
+  std::sort(spans.rbegin(), spans.rend());
+  for (const auto& [pos, length] : spans) text.replace(pos, length, value);
+  const std::string tmp = file + ".calibrating";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, file);
+  return int(spans.size());
 }
 
 std::string write_curve_png(const calibration::MatcherCalibration& cal, const std::string& dir) {
@@ -116,7 +140,8 @@ int run_calibrate(const std::vector<std::string>& argv) {
                            "episodes on train houses is matched against its goal image; a view is a positive\n"
                            "when the goal is within 1 m and in view (heading within half the field of view).\n"
                            "Writes OUT/calibration.json, OUT/pr_curve.png and, with --write-graphs, the chosen\n"
-                           "beta (highest F1) into those graphs' GoalMatcher.");
+                           "beta (highest F1) into those graphs' GoalMatcher, where each writes it (the graphs that\n"
+                           "extend graphs/feudalnav.yaml take it from there).");
   app->add_option("--split", c.split, "house split to calibrate on")->capture_default_str();
   cli::integer(*app, "--houses", c.houses, "first houses of the split")->capture_default_str();
   cli::integer(*app, "--per-category", c.per_category, "episodes per category per house")->capture_default_str();
@@ -172,7 +197,7 @@ int run_calibrate(const std::vector<std::string>& argv) {
     view_report(cal, gates, view_precision, out);
     const std::string why = write_curve_png(cal, out);
     std::cout << (why.empty() ? "wrote " + out + "/pr_curve.png" : "no chart: " + why) << "\n";
-    for (const auto& g : graphs) std::cout << "set beta " << cal.best.threshold << " in " << g << " (" << write_beta(g, cal.best.threshold) << " line)\n";
+    for (const auto& g : graphs) std::cout << "set beta " << cal.best.threshold << " in " << g << " (" << counted(std::size_t(write_beta(g, cal.best.threshold)), "goal matcher") << ")\n";
     return 0;
   });
 }

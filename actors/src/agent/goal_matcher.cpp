@@ -27,7 +27,8 @@ namespace {
 
 class GoalMatcher : public Actor {
  public:
-  Param<std::string> detector{this, "detector", "orb", "keypoint detector/descriptor: orb, akaze or sift"};
+  Param<std::string> detector{this, "detector", "orb", "keypoint detector/descriptor",
+                               OneOf{{"orb", "akaze", "sift"}}};
   Param<int> max_features{this, "max_features", 1000, "keypoints per image", Range{16, 20000}};
   Param<double> ratio{this, "ratio", 0.8, "Lowe's ratio test", Range{0.1, 1.0}};
   Param<double> half_inliers{this, "half_inliers", 25, "verified matches that give confidence 0.5", Range{1, 1000}};
@@ -133,8 +134,13 @@ class GoalMatcher : public Actor {
   }
 
  private:
-  // The aim pixel: toward the goal's bearing in the top row when it is within
-  // the view (minus a margin), else the bottom corner cell on its side.
+  // Where the aim pixel goes (fractions of the image). Toward the goal's bearing, at mid height,
+  // while the bearing lies within kAimEdge of the centre; else low in the bottom corner cell on
+  // the goal's side, which the worker's grid (worker_grid.hpp: lines at 0.4 W, 0.6 W, 0.8 H)
+  // turns into a turn on the spot toward it.
+  static constexpr double kAimEdge = 0.45;
+  static constexpr float kAimMidHeight = 0.5f, kCornerLeft = 0.2f, kCornerRight = 0.8f, kCornerHeight = 0.9f;
+
   void locate_goal(const vision::MatchResult& r, const cv::Mat& z, fn_GoalMatch& out) const {
     const auto camera = vision::Pinhole::from_hfov(z.cols, z.rows, *hfov_deg);
     const auto g = vision::estimate_goal_position(r.points, r.query_points, z, camera, *min_pose_inliers);
@@ -142,14 +148,14 @@ class GoalMatcher : public Actor {
     out.located = true;
     out.goal_forward = float(g->forward);
     out.goal_right = float(g->right);
-    const double edge = 0.45 * double(z.cols);  // keep the aim inside the image, off its border
+    const double edge = kAimEdge * double(z.cols);  // keep the aim inside the image, off its border
     const double u = g->forward > 0 ? camera.focal * g->right / g->forward : 0.0;
     if (g->forward > 0 && std::abs(u) <= edge) {
       out.aim_x = float(camera.cx + u);
-      out.aim_y = 0.5f * float(z.rows);
+      out.aim_y = kAimMidHeight * float(z.rows);
     } else {
-      out.aim_x = (g->right < 0 ? 0.2f : 0.8f) * float(z.cols);
-      out.aim_y = 0.9f * float(z.rows);
+      out.aim_x = (g->right < 0 ? kCornerLeft : kCornerRight) * float(z.cols);
+      out.aim_y = kCornerHeight * float(z.rows);
     }
   }
 

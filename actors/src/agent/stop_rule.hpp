@@ -21,11 +21,7 @@ struct StopRule {
   double distance = 1.0;  ///< "depth": metres at the matched centre
   double radius = 0.5;    ///< "position": metres from the located goal
 
-  /// Throws std::runtime_error naming `who` for an unknown rule.
-  void check(const std::string& who) const {
-    if (rule != "depth" && rule != "position")
-      throw std::runtime_error(who + ": stop_rule must be 'depth' or 'position', not '" + rule + "'");
-  }
+  // `rule` is "depth" or "position": the actors' stop_rule parameters are OneOf those words.
   bool stops(const fn_GoalMatch& g) const { return g.view_near || stops_by_keypoints(g); }
   /// The rule's own part, without the view cue.
   bool stops_by_keypoints(const fn_GoalMatch& g) const {

@@ -34,6 +34,9 @@ namespace {
 
 using namespace fn::agent;
 
+/// Lowe's ratio for re-finding the waypoint's crop in the next frame: the goal matcher's default.
+constexpr double kRefindRatio = 0.8;
+
 class Worker : public Actor {
  public:
   Param<double> epsilon{this, "epsilon", 0.1, "probability of a random action", Range{0, 1}};
@@ -41,11 +44,13 @@ class Worker : public Actor {
                               Range{0, 100}};
   Param<std::string> stop_rule{this, "stop_rule", "depth",
                                "depth: the paper's (seen, depth at the match <= stop_distance); position: the "
-                               "located goal within stop_radius"};
+                               "located goal within stop_radius",
+                               OneOf{{"depth", "position"}}};
   Param<double> stop_radius{this, "stop_radius", 0.5, "stop_rule position: metres from the located goal",
                             Range{0, 100}};
   Param<int> crop{this, "crop", 48, "half-size of the crop around a waypoint, pixels", Range{4, 1024}};
-  Param<std::string> detector{this, "detector", "orb", "keypoint detector for re-finding the waypoint: orb, akaze, sift"};
+  Param<std::string> detector{this, "detector", "orb", "keypoint detector for re-finding the waypoint",
+                               OneOf{{"orb", "akaze", "sift"}}};
   Param<int> max_features{this, "max_features", 500, "keypoints per observation when re-finding", Range{16, 20000}};
   Param<int> min_matches{this, "min_matches", 6, "verified matches needed to move the waypoint", Range{4, 1000}};
   Param<bool> keep_turn_direction{this, "keep_turn_direction", false,
@@ -64,8 +69,7 @@ class Worker : public Actor {
 
   void configure(Resources&) override {
     stop_ = agent::StopRule{*stop_rule, *stop_distance, *stop_radius};
-    stop_.check(name());
-    matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, 0.8);
+    matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, kRefindRatio);
   }
   void reset(const EpisodeInfo&) override {
     plan_.clear();
@@ -80,8 +84,11 @@ class Worker : public Actor {
     const int w = int(obs->width), h = int(obs->height);
     std::uniform_real_distribution<double> coin(0.0, 1.0);
     const double draw = coin(ctx.rng());  // drawn every tick so the stream never depends on the path taken
-    const std::uint8_t random_action = std::uint8_t(1 + std::uniform_int_distribution<int>(0, 2)(ctx.rng()));
-    const std::uint8_t random_turn = std::uint8_t(2 + std::uniform_int_distribution<int>(0, 1)(ctx.rng()));
+    // An epsilon-random move (forward or a turn, never stop) and a random turn, both drawn every tick.
+    static constexpr std::uint8_t kRandomMoves[] = {kForward, kTurnLeft, kTurnRight};
+    static constexpr std::uint8_t kRandomTurns[] = {kTurnLeft, kTurnRight};
+    const std::uint8_t random_action = kRandomMoves[std::uniform_int_distribution<int>(0, 2)(ctx.rng())];
+    const std::uint8_t random_turn = kRandomTurns[std::uniform_int_distribution<int>(0, 1)(ctx.rng())];
 
     const auto g = goal.latest();
     if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) {

@@ -20,8 +20,10 @@ namespace {
 class BehaviourCloning : public Actor {
  public:
   Param<std::string> model{this, "model", Required{}, "behaviour-cloning model file (kind bc)"};
-  Param<std::string> policy{this, "policy", "sample", "sample: draw the choice from its scores (seeded); argmax: the best"};
-  Param<std::string> stop_rule{this, "stop_rule", "position", "depth (the paper's) or position (the located goal)"};
+  Param<std::string> policy{this, "policy", "sample", "sample: draw the choice from its scores (seeded); argmax: the best",
+                             OneOf{{"sample", "argmax"}}};
+  Param<std::string> stop_rule{this, "stop_rule", "position", "depth (the paper's) or position (the located goal)",
+                                OneOf{{"depth", "position"}}};
   Param<double> stop_distance{this, "stop_distance", 1.0, "stop_rule depth: metres at the matched centre", Range{0, 100}};
   Param<double> stop_radius{this, "stop_radius", 0.5, "stop_rule position: metres from the located goal", Range{0, 100}};
 
@@ -34,10 +36,7 @@ class BehaviourCloning : public Actor {
 
   void configure(Resources& resources) override {
     net_ = std::make_unique<agent::SharedNet>(resources, *model, "bc", false);
-    if (*policy != "sample" && *policy != "argmax")
-      throw std::runtime_error(name() + ": policy must be 'sample' or 'argmax', not '" + *policy + "'");
     stop_ = agent::StopRule{*stop_rule, *stop_distance, *stop_radius};
-    stop_.check(name());
     if (net_->spec().outputs != agent::kGridChoices)
       throw std::runtime_error(*model + ": a bc model scores " + std::to_string(agent::kGridChoices) + " choices, this one " +
                                std::to_string(net_->spec().outputs));

@@ -30,7 +30,7 @@ class ImageGoalSim : public Actor {
   Param<double> hfov{this, "hfov", 120.0, "horizontal field of view, degrees", Range{10, 170}};
   Param<double> sensor_height{this, "sensor_height", 1.25, "camera height above the floor, metres", Range{0.1, 3}};
   Param<int> max_actions{this, "max_actions", 500, "episode ends after this many actions", Range{1, 100000}};
-  Param<std::string> collision{this, "collision", "slide", "slide (Habitat default) or stop"};
+  Param<std::string> collision{this, "collision", "slide", "slide (Habitat default) or stop", OneOf{{"slide", "stop"}}};
   Param<double> noise_forward{this, "noise_forward", 0.0, "actuation noise std of move_forward, metres", Range{0, 1}};
   Param<double> noise_turn{this, "noise_turn", 0.0, "actuation noise std of turns, degrees", Range{0, 45}};
 
@@ -41,8 +41,6 @@ class ImageGoalSim : public Actor {
   Output<fn_GroundTruth> ground_truth{this, "ground_truth", Privileged{}};
 
   void configure(Resources& resources) override {
-    if (*collision != "slide" && *collision != "stop")
-      throw std::runtime_error("collision must be slide or stop, got '" + *collision + "'");
     resources_ = &resources;
     list_ = episode_list(resources, *episodes);
     camera_.width = *width;

@@ -16,6 +16,18 @@
 //        qos: {reliability: reliable, history: keep_last, depth: 8}}
 //   deploy: {left: [source], right: [sink]}
 //   plugins: [libmy_actors.so]
+//
+// A graph can extend another and change what differs (docs/FRAMEWORK.md, "Graphs that extend
+// another"); every key above then applies over the base's:
+//
+//   extends: ../feudalnav.yaml         # relative to this file
+//   name: glimpse
+//   set: {mlm.steer_confidence: 0.3}   # ACTOR.PARAM: value, added or replaced
+//   unset: [worker.stop_rule]          # parameters back to the type's default
+//   remove: [hlm]                      # actors, with every connection to or from them
+//   disconnect: [sim.rgb -> mlm.rgb]   # connections
+//   actors: {mlm: {type: DepthWaypoint, clock: {every: 2}}}   # added, or replaced whole in place
+//   connect: [sim.depth -> mlm.depth]  # added
 #pragma once
 
 #include <map>
@@ -75,6 +87,8 @@ struct ActorSpec {
 struct GraphSpec {
   std::string name;
   std::string file;
+  /// The files the graph was read from: `file` first, then each graph it extends, in turn.
+  std::vector<std::string> sources;
   std::string mode = "lockstep";  ///< "lockstep" or "free_running"
   int max_ticks = 1000;
   std::string transport = "inproc";

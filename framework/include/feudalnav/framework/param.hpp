@@ -3,11 +3,13 @@
 //
 //   Param<double> beta{this, "beta", 0.7, "keypoint confidence to accept the goal", Range{0.0, 1.0}};
 //   Param<std::string> model{this, "model", Required{}, "weights file"};
+//   Param<std::string> policy{this, "policy", "sample", "how a choice is made", OneOf{{"sample", "argmax"}}};
 //
 // The loader checks type, range, required and unknown keys, and reports each
 // error at the parameter's place in the file.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,6 +35,11 @@ struct Range {
 };
 /// Marks a parameter without default.
 struct Required {};
+/// The words a string parameter may take (an enum written as text): any other is refused at the
+/// graph's file:line with the list, before anything runs.
+struct OneOf {
+  std::vector<std::string> words;
+};
 
 /// Type-erased parameter, as the framework sees it.
 class ParamBase {
@@ -87,12 +94,22 @@ class Param : public ParamBase {
       : ParamBase(owner, std::move(name), std::move(help), false), value_(std::move(default_value)), range_(range) {}
   Param(Actor* owner, std::string name, Required, std::string help, std::optional<Range> range = {})
       : ParamBase(owner, std::move(name), std::move(help), true), value_(), range_(range) {}
+  /// A string parameter that takes one of `choices`' words (`default_value` among them).
+  Param(Actor* owner, std::string name, T default_value, std::string help, OneOf choices)
+      : ParamBase(owner, std::move(name), std::move(help), false), value_(std::move(default_value)), choices_(std::move(choices.words)) {
+    static_assert(std::is_same_v<T, std::string>, "OneOf is for string parameters");
+  }
 
   const T& operator*() const { return value_; }
   const T* operator->() const { return &value_; }
   const T& get() const { return value_; }
 
-  std::string type_name() const override { return param_detail::name_of<T>(); }
+  std::string type_name() const override {
+    if (choices_.empty()) return param_detail::name_of<T>();
+    std::string words;
+    for (const auto& w : choices_) words += (words.empty() ? "" : "|") + w;
+    return words;
+  }
   std::string default_text() const override { return required() ? "" : param_detail::to_text(value_); }
 
  protected:
@@ -105,6 +122,13 @@ class Param : public ParamBase {
         return "value " + v.scalar + " is outside [" + param_detail::to_text(range_->min) + ", " +
                param_detail::to_text(range_->max) + "]";
     }
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (!choices_.empty() && std::find(choices_.begin(), choices_.end(), parsed) == choices_.end()) {
+        std::string words;
+        for (const auto& w : choices_) words += (words.empty() ? "" : ", ") + w;
+        return "'" + parsed + "' is not one of: " + words;
+      }
+    }
     value_ = parsed;
     return "";
   }
@@ -112,6 +136,7 @@ class Param : public ParamBase {
  private:
   T value_;
   std::optional<Range> range_;
+  std::vector<std::string> choices_;  ///< OneOf's words; empty = any value of T
 };
 
 template <class E>

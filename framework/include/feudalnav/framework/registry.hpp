@@ -4,7 +4,9 @@
 //   FEUDALNAV_REGISTER_ACTOR(MyActor, "MyActor", "what it does");
 //
 // Linked into a program, or loaded at run time from a shared library named in
-// a graph's `plugins:` list.
+// a graph's `plugins:` list. A library names itself for `feudalnav validate --list`
+// by compiling its registrations with FEUDALNAV_ACTOR_LIBRARY="its name" defined
+// (CMake: target_compile_definitions); otherwise its actors are listed as "plugins".
 #pragma once
 
 #include <functional>
@@ -20,6 +22,7 @@ namespace fn {
 struct ActorClass {
   std::string type;
   std::string summary;
+  std::string library;  ///< which library registered it (FEUDALNAV_ACTOR_LIBRARY), for listings
   std::function<std::unique_ptr<Actor>()> make;
 };
 
@@ -38,8 +41,8 @@ class ActorRegistry {
 };
 
 struct RegisterActor {
-  RegisterActor(const char* type, const char* summary, std::function<std::unique_ptr<Actor>()> make) {
-    ActorRegistry::instance().add({type, summary, std::move(make)});
+  RegisterActor(const char* type, const char* summary, const char* library, std::function<std::unique_ptr<Actor>()> make) {
+    ActorRegistry::instance().add({type, summary, library, std::move(make)});
   }
 };
 
@@ -47,6 +50,9 @@ struct RegisterActor {
 
 #define FEUDALNAV_ACTOR_CONCAT_INNER(a, b) a##b
 #define FEUDALNAV_ACTOR_CONCAT(a, b) FEUDALNAV_ACTOR_CONCAT_INNER(a, b)
+#ifndef FEUDALNAV_ACTOR_LIBRARY
+#define FEUDALNAV_ACTOR_LIBRARY "plugins"
+#endif
 #define FEUDALNAV_REGISTER_ACTOR(CLASS, TYPE, SUMMARY)                                            \
   static ::fn::RegisterActor FEUDALNAV_ACTOR_CONCAT(feudalnav_actor_registration_, __LINE__)( \
-      TYPE, SUMMARY, [] { return std::unique_ptr<::fn::Actor>(new CLASS()); })
+      TYPE, SUMMARY, FEUDALNAV_ACTOR_LIBRARY, [] { return std::unique_ptr<::fn::Actor>(new CLASS()); })
