@@ -1,9 +1,8 @@
 #include "feudalnav/eval/config.hpp"
 
-#include "feudalnav/framework/usage_error.hpp"
 #include "feudalnav/framework/graph.hpp"  // printable()
-
-#include <yaml-cpp/yaml.h>
+#include "feudalnav/framework/usage_error.hpp"
+#include "feudalnav/framework/yaml_reader.hpp"
 
 #include <filesystem>
 #include <set>
@@ -11,32 +10,12 @@
 namespace fn::eval {
 namespace {
 
-/// Collects every problem of one file, each at its place.
-struct Checker {
-  std::string file;
-  std::vector<Diagnostic> problems;
-
-  SourceLocation at(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    return m.is_null() ? SourceLocation(file, 0, 0) : SourceLocation(file, m.line + 1, m.column + 1);
-  }
-  void error(const YAML::Node& n, const std::string& message, const std::string& fix = "") {
-    problems.emplace_back(at(n), message, fix);
-  }
-  /// Unknown keys of a map are errors (a typo must not be silently ignored).
-  void keys(const YAML::Node& map, const std::string& what, const std::set<std::string>& known) {
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) {
-        error(kv.first, "a key in " + what + " is not a name (a list or map used as a key)");
-        continue;
-      }
-      const std::string k = kv.first.as<std::string>();
-      if (known.count(k)) continue;
-      std::string list;
-      for (const auto& x : known) list += (list.empty() ? "" : ", ") + x;
-      error(kv.first, "unknown key '" + k + "' in " + what, "known keys: " + list);
-    }
-  }
+/// Every problem of one file, each at its place (the framework's YAML reading), and the
+/// typed scalars a bench config holds.
+struct Checker : YamlReader {
+  using YamlReader::YamlReader;
+  /// Unknown and repeated keys of a map are errors (a typo must not be silently ignored).
+  void keys(const YAML::Node& map, const std::string& what, const std::set<std::string>& known) { check_keys(map, known, what); }
   bool scalar(const YAML::Node& n, const std::string& key, std::string& out) {
     if (!n.IsScalar()) {
       error(n, "'" + key + "' must be a string");
@@ -89,23 +68,6 @@ std::string graph_name(const std::string& file) {
   return std::filesystem::path(file).stem().string();
 }
 
-ParamValue param_value(Checker& c, const YAML::Node& n, const std::string& key) {
-  ParamValue v;
-  v.where = c.at(n);
-  if (n.IsScalar()) {
-    v.scalar = n.as<std::string>();
-  } else if (n.IsSequence()) {
-    v.is_list = true;
-    for (const auto& item : n) {
-      if (!item.IsScalar()) c.error(item, "'" + key + "': list items must be scalars");
-      else v.list.push_back(item.as<std::string>());
-    }
-  } else {
-    c.error(n, "'" + key + "' must be a value or a list of values");
-  }
-  return v;
-}
-
 void load_graph_entry(Checker& c, const YAML::Node& n, BenchConfig& cfg) {
   BenchGraph g;
   g.where = c.at(n);
@@ -123,16 +85,14 @@ void load_graph_entry(Checker& c, const YAML::Node& n, BenchConfig& cfg) {
       if (!set.IsMap()) {
         c.error(set, "'set' must be a map of ACTOR.PARAM: VALUE");
       } else {
+        c.check_unique_keys(set, "'set'");
         for (const auto& kv : set) {
-          if (!kv.first.IsScalar()) {
-            c.error(kv.first, "a 'set' key is not ACTOR.PARAM (a list or map used as a key)");
-            continue;
-          }
+          if (!kv.first.IsScalar()) continue;  // refused just above
           const std::string key = kv.first.as<std::string>();
           const auto dot = key.find('.');
           if (dot == std::string::npos || dot == 0 || dot + 1 == key.size())
             c.error(kv.first, "'set' key '" + key + "' is not ACTOR.PARAM", "e.g. sim.width: 320");
-          else g.set.emplace_back(key, param_value(c, kv.second, key));
+          else g.set.emplace_back(key, c.param_value(kv.second, "'" + key + "'"));
         }
       }
     }
@@ -164,7 +124,7 @@ void load_graph_entry(Checker& c, const YAML::Node& n, BenchConfig& cfg) {
 }  // namespace
 
 BenchConfig load_bench_config(const std::string& path, int per_category) {
-  Checker c{path, {}};
+  Checker c(path);
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -247,7 +207,7 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
       }
     }
   }
-  if (!c.problems.empty()) throw GraphError(c.problems);
+  if (!c.diagnostics().empty()) throw GraphError(c.diagnostics());
   if (per_category > 0) cfg.per_category = per_category;
   const std::string n = std::to_string(cfg.per_category);
   cfg.episodes_dir = substitute(cfg.episodes_dir, "{n}", n);

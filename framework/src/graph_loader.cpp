@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/yaml_reader.hpp"
 
 namespace fn {
 namespace {
@@ -71,28 +72,14 @@ GraphSpec load_graph_file_in(const std::string& path, std::vector<std::string> c
 class Loader {
  public:
   /// `chain`: the files whose `extends:` led here, outermost first (empty for a graph read directly).
-  explicit Loader(std::string file, std::vector<std::string> chain = {}) : file_(std::move(file)), chain_(std::move(chain)) {}
+  explicit Loader(std::string file, std::vector<std::string> chain = {})
+      : file_(file), chain_(std::move(chain)), reader_(std::move(file)), diags_(reader_.diagnostics()) {}
 
-  SourceLocation at(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    if (m.line < 0) return {file_, 0, 0};
-    return {file_, m.line + 1, m.column + 1};
-  }
-  void error(const YAML::Node& n, std::string msg, std::string fix = "") {
-    diags_.push_back({at(n), std::move(msg), std::move(fix)});
-  }
-
+  // The project's YAML reading (yaml_reader.hpp): places, errors, keys, parameter values.
+  SourceLocation at(const YAML::Node& n) const { return reader_.at(n); }
+  void error(const YAML::Node& n, std::string msg, std::string fix = "") { reader_.error(n, std::move(msg), std::move(fix)); }
   void check_keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) {
-    std::set<std::string> seen;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        error(it->first, "unknown key '" + k + "' in " + what, "use one of: " + list);
-      }
-      if (!seen.insert(k).second) error(it->first, "duplicate key '" + k + "' in " + what, "remove one of them");
-    }
+    reader_.check_keys(map, allowed, what);
   }
 
   bool scalar_int(const YAML::Node& n, int& out, const std::string& what) {
@@ -103,25 +90,6 @@ class Loader {
       error(n, what + " must be an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
       return false;
     }
-  }
-
-  ParamValue param_value(const YAML::Node& n) {
-    ParamValue v;
-    v.where = at(n);
-    if (n.IsSequence()) {
-      v.is_list = true;
-      for (const auto& e : n) {
-        if (!e.IsScalar()) error(e, "parameter lists may hold only scalars");
-        else v.list.push_back(e.Scalar());
-      }
-    } else if (n.IsScalar()) {
-      v.scalar = n.Scalar();
-    } else if (n.IsNull()) {
-      v.scalar = "";
-    } else {
-      error(n, "a parameter must be a scalar or a list", "write e.g. `beta: 0.7` or `size: [96, 128]`");
-    }
-    return v;
   }
 
   ClockSpec clock(const YAML::Node& n) {
@@ -378,20 +346,18 @@ class Loader {
         }
     }
     if (const YAML::Node st = root["set"]) {
-      if (!st.IsMap()) error(st, "set must map ACTOR.PARAM to values", "write set: {mlm.model: models/other.pt}");
-      else
-        for (auto it = st.begin(), seen_end = st.begin(); it != st.end(); seen_end = ++it) {
-          std::string actor, param;
-          const bool repeated = std::any_of(st.begin(), seen_end, [&](const auto& kv) { return kv.first.Scalar() == it->first.Scalar(); });
-          if (repeated) {
-            error(it->first, "duplicate key '" + printable(it->first.Scalar()) + "' in set", "remove one of them");
-            continue;
-          }
-          if (!actor_dot_param(it->first, g, actor, param, "set")) continue;
-          ParamValue v = param_value(it->second);
-          v.where = at(it->first);
-          actor_named(g, actor).params[param] = v;
-        }
+      if (!st.IsMap()) {
+        error(st, "set must map ACTOR.PARAM to values", "write set: {mlm.model: models/other.pt}");
+        return;
+      }
+      reader_.check_unique_keys(st, "set");
+      for (auto it = st.begin(); it != st.end(); ++it) {
+        std::string actor, param;
+        if (!it->first.IsScalar() || !actor_dot_param(it->first, g, actor, param, "set")) continue;
+        ParamValue v = reader_.param_value(it->second, "set " + printable(it->first.Scalar()));
+        v.where = at(it->first);
+        actor_named(g, actor).params[param] = v;
+      }
     }
   }
 
@@ -493,7 +459,7 @@ class Loader {
             for (auto p = ps.begin(); p != ps.end(); ++p) {
               const std::string key = p->first.Scalar();
               if (a.params.count(key)) error(p->first, "duplicate parameter '" + key + "'", "remove one");
-              ParamValue v = param_value(p->second);
+              ParamValue v = reader_.param_value(p->second, "parameter '" + printable(key) + "'");
               v.where = at(p->first);
               a.params[key] = v;
             }
@@ -558,7 +524,8 @@ class Loader {
  private:
   std::string file_;
   std::vector<std::string> chain_;
-  std::vector<Diagnostic> diags_;
+  YamlReader reader_;
+  std::vector<Diagnostic>& diags_;  ///< the reader's
 };
 
 }  // namespace

@@ -42,7 +42,11 @@ expect_config_error names "names.yaml:2:5: error: graph entry names an empty fil
 expect_config_error names "names.yaml:3:5: error: graph name 'nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn...' is 300 characters long, more than 64"
 printf 'name: x\n? [a]\n: 1\ngraphs:\n  - {file: graphs/baselines/oracle.yaml, set: {? {a: 1} : 2}}\n' > "$T/keys.yaml"
 expect_config_error keys "keys.yaml:2:3: error: a key in the benchmark config is not a name"
-expect_config_error keys "keys.yaml:5:50: error: a 'set' key is not ACTOR.PARAM"
+expect_config_error keys "keys.yaml:5:50: error: a key in 'set' is not a name (a list or map used as a key)"
+# Keys are read as graphs read them: a key given twice is refused, not the last one silently kept.
+printf 'seed: 1\nseed: 2\ngraphs:\n  - {file: graphs/baselines/oracle.yaml, set: {sim.width: 160, sim.width: 320}}\n' > "$T/twice.yaml"
+expect_config_error twice "twice.yaml:2:1: error: duplicate key 'seed' in the benchmark config"
+expect_config_error twice "twice.yaml:4:64: error: duplicate key 'sim.width' in 'set'"
 printf 'graphs: [a\n' > "$T/syntax.yaml"
 expect_config_error syntax "syntax.yaml:2:1: error: YAML syntax"
 cat > "$T/param.yaml" <<YAML

@@ -1,8 +1,7 @@
 #include "cli/graph_override.hpp"
 
-#include <sstream>
-
 #include "cli/cli.hpp"
+#include "feudalnav/framework/yaml_reader.hpp"
 
 namespace fn::tools {
 
@@ -22,20 +21,7 @@ void apply_override(GraphSpec& graph, const std::string& setting) {
     throw UsageError("--set expects ACTOR.PARAM=VALUE, got '" + setting + "'");
   const std::string actor = setting.substr(0, dot), key = setting.substr(dot + 1, eq - dot - 1);
   const std::string value = setting.substr(eq + 1);
-  ParamValue v;
-  v.where = SourceLocation("--set " + setting, 0, 0);
-  if (!value.empty() && value.front() == '[' && value.back() == ']') {
-    v.is_list = true;
-    std::stringstream items(value.substr(1, value.size() - 2));
-    for (std::string item; std::getline(items, item, ',');) {
-      item.erase(0, item.find_first_not_of(' '));
-      item.erase(item.find_last_not_of(' ') + 1);
-      if (!item.empty()) v.list.push_back(item);
-    }
-  } else {
-    v.scalar = value;
-  }
-  set_param(graph, actor, key, v, "--set " + setting);
+  set_param(graph, actor, key, param_value_from_text(value, SourceLocation("--set " + setting, 0, 0)), "--set " + setting);
 }
 
 }  // namespace fn::tools
