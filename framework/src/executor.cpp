@@ -37,9 +37,12 @@ struct Executor::Shared {
   std::unique_ptr<CoreGate> gate;  ///< in-process runs: the pipelines share the cores through it
 };
 
+int resolve_threads(int requested) {
+  return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 int Executor::planned_pipelines(const ExecutorOptions& o) {
-  if (o.pipelines > 0) return o.pipelines;
-  return o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  return o.pipelines > 0 ? o.pipelines : resolve_threads(o.threads);
 }
 
 Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
@@ -55,8 +58,8 @@ Executor::Executor(const GraphSpec& graph, ExecutorOptions options)
     }
     if (groups.size() == 1) options_.group.clear();  // nothing to deploy across
   }
-  const int cores = std::max(1u, std::thread::hardware_concurrency());
-  threads_ = options_.threads > 0 ? options_.threads : cores;
+  const int cores = resolve_threads(0);
+  threads_ = resolve_threads(options_.threads);
   int k = planned_pipelines(options_);
   // Deployed runs give each pipeline its own thread: a pipeline may wait on
   // its peer pipeline in another process, and must not hold up the others.

@@ -1,5 +1,7 @@
 #include "cli/cli.hpp"
 
+#include "feudalnav/framework/executor.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <climits>
@@ -112,7 +114,7 @@ CLI::Option* threads(CLI::App& app, int& value) {
   return app.add_option("--threads", value, "worker threads (0 = cores)")->check(integer_in(0, 1024));
 }
 int thread_count(int requested) {
-  return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency()));
+  return resolve_threads(requested);
 }
 CLI::Option* pipelines(CLI::App& app, int& value) {
   return app.add_option("--pipelines", value, "graph instances (0 = threads)")->check(integer_in(0, 4096));

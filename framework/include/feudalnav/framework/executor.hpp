@@ -1,6 +1,6 @@
-// The executor: K pipelines (graph instances) over a pool of N threads,
-// pulling episodes from a shared queue and delivering each result as soon as
-// its episode completes. Read-only resources (resources()) are shared by all
+// The executor: K pipelines (graph instances), each on a thread of its own,
+// sharing N cores through a gate (core_gate.hpp), pulling episodes from a
+// shared queue and delivering each result as soon as its episode completes. Read-only resources (resources()) are shared by all
 // pipelines.
 //
 // In a deployed run (options.group set) each process runs one group, and the
@@ -21,9 +21,12 @@
 
 namespace fn {
 
+/// A count of threads or cores as users give it (`--threads`): 0 or less is this machine's cores.
+int resolve_threads(int requested);
+
 struct ExecutorOptions {
-  int threads = 0;    ///< 0 = the machine's cores
-  int pipelines = 0;  ///< 0 = threads
+  int threads = 0;    ///< cores the pipelines share; 0 = the machine's (resolve_threads)
+  int pipelines = 0;  ///< 0 = as many as cores
   std::string group;  ///< deploy group of this process; "" = the whole graph
   std::string run_id; ///< shared by the processes of one run; "" = graph name
   bool digest = false;
