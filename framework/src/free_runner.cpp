@@ -27,9 +27,7 @@ FreeRunResult run_free(const GraphSpec& graph, Resources& resources, const Episo
   std::vector<Node> nodes;
   std::map<std::string, Actor*> by_name;
   for (const auto& a : graph.actors) {
-    Node n{&a, ActorRegistry::instance().find(a.type)->make(), nullptr, 0};
-    n.actor->set_name(a.name);
-    for (const auto& [k, v] : a.params) n.actor->find_param(k)->assign(v);
+    Node n{&a, instantiate(a), nullptr, 0};
     by_name[a.name] = n.actor.get();
     nodes.push_back(std::move(n));
   }

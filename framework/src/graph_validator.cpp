@@ -84,10 +84,40 @@ std::map<std::string, Taint> ground_truth_taint(const GraphSpec& g,
 
 }  // namespace
 
+std::unique_ptr<Actor> instantiate(const ActorSpec& a, std::vector<Diagnostic>* problems, bool assign_params) {
+  std::vector<Diagnostic> local;
+  std::vector<Diagnostic>& diags = problems ? *problems : local;
+  const std::size_t before = diags.size();
+  auto& registry = ActorRegistry::instance();
+  const ActorClass* cls = registry.find(a.type);
+  if (!cls) {
+    diags.push_back({a.type_where, "unknown actor type '" + a.type + "'", suggest(a.type, registry.types())});
+    if (!problems) throw GraphError(local);
+    return nullptr;
+  }
+  std::unique_ptr<Actor> actor = cls->make();
+  actor->set_name(a.name);
+  if (assign_params)
+    for (const auto& [key, value] : a.params) {
+      ParamBase* p = actor->find_param(key);
+      if (!p) {
+        diags.push_back({value.where, "actor '" + a.name + "' (" + a.type + ") has no parameter '" + key + "'",
+                         suggest(key, names_of(actor->params()))});
+        continue;
+      }
+      if (std::string e = p->assign(value); !e.empty())
+        diags.push_back({value.where, "parameter '" + key + "' of '" + a.name + "': " + e,
+                         std::string(std::string("aeiou").find(p->type_name()[0]) != std::string::npos ? "give an " : "give a ") +
+                             p->type_name() + (p->help().empty() ? "" : ": " + p->help())});
+    }
+  if (!problems && diags.size() > before) throw GraphError(local);
+  return actor;
+}
+
 std::vector<std::string> ground_truth_readers(const GraphSpec& g) {
   std::map<std::string, std::unique_ptr<Actor>> instances;
   for (const auto& a : g.actors)
-    if (const ActorClass* cls = ActorRegistry::instance().find(a.type)) instances[a.name] = cls->make();
+    if (ActorRegistry::instance().find(a.type)) instances[a.name] = instantiate(a, nullptr, false);
   std::vector<std::string> out;
   for (const auto& [actor, t] : ground_truth_taint(g, instances))
     if (!instances.at(actor)->is_privileged_sink()) out.push_back(actor);
@@ -110,24 +140,8 @@ void validate_graph(const GraphSpec& g) {
   // Instantiate each actor once to learn its ports and parameters.
   std::map<std::string, std::unique_ptr<Actor>> instances;
   for (const auto& a : g.actors) {
-    const ActorClass* cls = registry.find(a.type);
-    if (!cls) {
-      diags.push_back({a.type_where, "unknown actor type '" + a.type + "'", suggest(a.type, registry.types())});
-      continue;
-    }
-    std::unique_ptr<Actor> actor = cls->make();
-    for (const auto& [key, value] : a.params) {
-      ParamBase* p = actor->find_param(key);
-      if (!p) {
-        diags.push_back({value.where, "actor '" + a.name + "' (" + a.type + ") has no parameter '" + key + "'",
-                         suggest(key, names_of(actor->params()))});
-        continue;
-      }
-      if (std::string e = p->assign(value); !e.empty())
-        diags.push_back({value.where, "parameter '" + key + "' of '" + a.name + "': " + e,
-                         std::string(std::string("aeiou").find(p->type_name()[0]) != std::string::npos ? "give an " : "give a ") +
-                             p->type_name() + (p->help().empty() ? "" : ": " + p->help())});
-    }
+    std::unique_ptr<Actor> actor = instantiate(a, &diags);
+    if (!actor) continue;
     for (auto* p : actor->params())
       if (p->required() && !a.params.count(p->name()))
         diags.push_back({a.where, "actor '" + a.name + "' needs parameter '" + p->name() + "'",

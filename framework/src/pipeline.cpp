@@ -192,28 +192,19 @@ struct Pipeline::Impl {
   }
 
   void build(Resources& resources) {
-    auto& registry = ActorRegistry::instance();
     for (const auto& a : graph.actors) {
       Node n;
       n.spec = &a;
       n.local = is_local(a.name);
       if (!n.local) distributed = true;
       if (n.local) {
-        const ActorClass* cls = registry.find(a.type);
-        if (!cls) throw std::runtime_error("unknown actor type " + a.type);
-        n.actor = cls->make();
-        n.actor->set_name(a.name);
-        if (options.replay.actors.count(a.name)) {
+        // A stand-in has no parameters: the recording decides what it writes.
+        const bool replayed = options.replay.actors.count(a.name) > 0;
+        n.actor = instantiate(a, nullptr, !replayed);
+        if (replayed) {
           n.actor = make_replay_actor(*n.actor, a.name, options.replay.recording);
           n.replayed = true;
         }
-        // A stand-in has no parameters: the recording decides what it writes.
-        if (!n.replayed)
-          for (const auto& [k, v] : a.params) {
-            ParamBase* p = n.actor->find_param(k);
-            if (!p) throw GraphError({{v.where, "unknown parameter " + k, ""}});
-            if (std::string e = p->assign(v); !e.empty()) throw GraphError({{v.where, e, ""}});
-          }
       }
       node_index[a.name] = int(nodes.size());
       nodes.push_back(std::move(n));
@@ -275,7 +266,7 @@ struct Pipeline::Impl {
         if (prod.local) {
           in.output_index = prod.actor->find_output(c.from.port)->index();
         } else {
-          std::unique_ptr<Actor> probe = ActorRegistry::instance().find(prod.spec->type)->make();
+          std::unique_ptr<Actor> probe = instantiate(*prod.spec, nullptr, false);
           in.output_index = probe->find_output(c.from.port)->index();
         }
         dds_inputs_of[node_index.at(c.to.actor)].push_back(int(dds_inputs.size()));

@@ -31,6 +31,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -123,6 +124,14 @@ std::string identity_name_problem(const std::string& name);
 /// `text` for a message: printable ASCII as it is, anything else as \xNN,
 /// cut to `limit` characters (so a hostile name cannot reorder or hide text).
 std::string printable(const std::string& text, std::size_t limit = 80);
+
+class Actor;
+/// An instance of `spec`'s actor type, named, with the graph's parameters assigned (unless
+/// `assign_params` is false): the one way the validator, the pipeline and the free runner
+/// build an actor. A problem (unknown type or parameter, a bad value) is appended to
+/// `problems`, or thrown as GraphError when `problems` is null; an unknown type gives null.
+std::unique_ptr<Actor> instantiate(const ActorSpec& spec, std::vector<Diagnostic>* problems = nullptr,
+                                   bool assign_params = true);
 
 /// Checks the graph against the registered actor classes; throws GraphError
 /// listing every problem. Loads the graph's plugins first.
