@@ -21,7 +21,7 @@ void apply_override(GraphSpec& graph, const std::string& setting) {
     throw UsageError("--set expects ACTOR.PARAM=VALUE, got '" + setting + "'");
   const std::string actor = setting.substr(0, dot), key = setting.substr(dot + 1, eq - dot - 1);
   const std::string value = setting.substr(eq + 1);
-  set_param(graph, actor, key, param_value_from_text(value, SourceLocation("--set " + setting, 0, 0)), "--set " + setting);
+  set_param(graph, actor, key, param_value_from_text(value, SourceLocation::command_line("--set " + setting)), "--set " + setting);
 }
 
 }  // namespace fn::tools

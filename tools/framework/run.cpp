@@ -156,7 +156,7 @@ int run_run(const std::vector<std::string>& argv) {
       std::cerr << e.what() << "\n";
       // A bad --set value is a mistake on the command line, like any bad option.
       for (const auto& d : e.diagnostics())
-        if (d.where.file.rfind("--set ", 0) == 0) return 2;
+        if (d.where.on_command_line) return 2;
       return 1;
     }
     if (!o.group.empty()) {

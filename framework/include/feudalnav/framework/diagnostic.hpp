@@ -12,9 +12,16 @@ namespace fn {
 struct SourceLocation {
   SourceLocation() = default;
   SourceLocation(std::string f, int l, int c) : file(std::move(f)), line(l), column(c) {}
+  /// A place on the command line (`--set A.P=V`), not in a file: `file` holds the option.
+  static SourceLocation command_line(std::string option) {
+    SourceLocation at(std::move(option), 0, 0);
+    at.on_command_line = true;
+    return at;
+  }
   std::string file;
   int line = 0;
   int column = 0;
+  bool on_command_line = false;  ///< a mistake of the command line (exit 2), not of a file (exit 1)
   std::string str() const;  ///< "file:line:column"
 };
 
