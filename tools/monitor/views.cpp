@@ -34,7 +34,7 @@ std::string actor_of_type(const GraphSpec& g, const std::string& type) {
 
 cv::Mat to_bgr(const fn_Image& img) {
   if (img.encoding != 0 || img.width == 0 || img.height == 0) return {};
-  cv::Mat m(int(img.height), int(img.width), CV_8UC(int(img.channels)), img.data._buffer);
+  cv::Mat m(int(img.height), int(img.width), CV_8UC(int(img.channels)), const_cast<std::uint8_t*>(pixels(img)));
   cv::Mat out;
   if (img.channels == 3) cv::cvtColor(m, out, cv::COLOR_RGB2BGR);
   else if (img.channels == 1) cv::cvtColor(m, out, cv::COLOR_GRAY2BGR);

@@ -55,7 +55,7 @@ class MemoryProxyMapActor : public Actor {
     mpm_->add(Eigen::Map<const Eigen::VectorXf>(f.data(), long(f.size())));
     auto img = make_image(std::uint32_t(*map_width), std::uint32_t(*map_height), 3, 0);
     const std::vector<std::uint8_t> pixels = mpm_->draw();
-    std::copy(pixels.begin(), pixels.end(), img->data._buffer);
+    std::copy(pixels.begin(), pixels.end(), pixels(*img));
     map.write(img);
   }
 

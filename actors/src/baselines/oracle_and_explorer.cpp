@@ -42,7 +42,7 @@ class DepthExplorer : public Actor {
     if (*stop_after >= 0 && count_ > *stop_after) {
       a->code = 0;
     } else if (d && d->encoding == 1 && d->channels == 1) {
-      const auto* z = reinterpret_cast<const float*>(d->data._buffer);
+      const auto* z = depth_values(*d);
       // The nearest depth in a central window a third of the image wide.
       float nearest = 1e9f;
       for (std::uint32_t y = d->height / 3; y < 2 * d->height / 3; ++y)

@@ -117,12 +117,12 @@ class ImageGoalSim : public Actor {
     auto img = make_image(w, h, 3, 0);
     if (with_depth) {
       auto d = make_image(w, h, 1, 1);
-      assets_->renderer->render(pose, img->data._buffer, reinterpret_cast<float*>(d->data._buffer));
+      assets_->renderer->render(pose, pixels(*img), depth_values(*d));
       out.write(img);
       depth.write(d);
     } else {
       scratch_depth_.resize(std::size_t(w) * h);
-      assets_->renderer->render(pose, img->data._buffer, scratch_depth_.data());
+      assets_->renderer->render(pose, pixels(*img), scratch_depth_.data());
       out.write(img);
     }
   }

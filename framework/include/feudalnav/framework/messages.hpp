@@ -16,6 +16,14 @@ std::string validate_actor_done(const void* sample);
 /// Bytes per value of an Image encoding (1 or 4), 0 for an unknown encoding.
 inline std::size_t image_value_size(std::uint8_t encoding) { return encoding == 0 ? 1 : encoding == 1 ? 4 : 0; }
 
+/// An Image's values, row after row (`width * height * channels` of them, each
+/// image_value_size(encoding) bytes), so that actor code never reaches into the
+/// generated sequence fields. `depth_values` reads them as float (encoding 1).
+inline std::uint8_t* pixels(fn_Image& img) { return img.data._buffer; }
+inline const std::uint8_t* pixels(const fn_Image& img) { return img.data._buffer; }
+inline float* depth_values(fn_Image& img) { return reinterpret_cast<float*>(img.data._buffer); }
+inline const float* depth_values(const fn_Image& img) { return reinterpret_cast<const float*>(img.data._buffer); }
+
 /// Allocates an Image with zeroed pixels of the given shape.
 std::shared_ptr<fn_Image> make_image(std::uint32_t width, std::uint32_t height, std::uint32_t channels,
                                      std::uint8_t encoding);
