@@ -54,8 +54,8 @@ class MemoryProxyMapActor : public Actor {
     const std::vector<float> f = net_->run(input_);
     mpm_->add(Eigen::Map<const Eigen::VectorXf>(f.data(), long(f.size())));
     auto img = make_image(std::uint32_t(*map_width), std::uint32_t(*map_height), 3, 0);
-    const std::vector<std::uint8_t> pixels = mpm_->draw();
-    std::copy(pixels.begin(), pixels.end(), pixels(*img));
+    const std::vector<std::uint8_t> drawn = mpm_->draw();
+    std::copy(drawn.begin(), drawn.end(), pixels(*img));
     map.write(img);
   }
 
