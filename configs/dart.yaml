@@ -1,6 +1,6 @@
 # The DART-trained WayNet (graphs/ablations/dart.yaml) on the episodes of
 # configs/learned.yaml: same episodes, same seed, so each episode pairs with the
-# learned table's (bench/results_tables.py). Run it in the learned table's
+# learned table's (`feudalnav results` reads both directories together). Run it in the learned table's
 # shards, e.g. `feudalnav bench configs/dart.yaml --shard 0/10`.
 name: dart
 episodes:

@@ -1,7 +1,7 @@
 # The glimpse rule (graphs/ablations/glimpse.yaml, twin_glimpse.yaml: head for
 # goal matches below beta but with confidence >= 0.3) on the episodes of
 # configs/learned.yaml: same episodes, same seed, so each episode pairs with the
-# learned table's (bench/results_tables.py). Run it in the learned table's
+# learned table's (`feudalnav results` reads both directories together). Run it in the learned table's
 # shards, e.g. `feudalnav bench configs/glimpse.yaml --shard 0/10`.
 name: glimpse
 episodes:

@@ -1,6 +1,6 @@
 # The worker's anti-dithering rules (docs/AGENT.md, "The worker") on the
 # episodes of configs/learned.yaml: same episodes, same seed, so each episode
-# pairs with FeudalNav's in results/learned-100 (bench/results_tables.py).
+# pairs with FeudalNav's in results/learned-100 (`feudalnav results` reads both together).
 # Run it in the learned table's shards, e.g.
 # `feudalnav bench configs/worker_rules.yaml --shard 0/10`.
 name: worker_rules

@@ -15,26 +15,6 @@
 namespace fn::eval {
 namespace fs = std::filesystem;
 
-namespace {
-/// Each episode's house, when the benchmark's episode set is on disk and is the
-/// one the shards ran (same digest); else empty (no bootstrap over houses).
-std::vector<std::string> episode_houses(const BenchManifest& m) {
-  const std::string dir = m.identity.value("episodes", std::string());
-  if (dir.empty() || !has_episode_files(dir)) {
-    std::cerr << "bench: the episode set " << dir << " is not here: the table has no bootstrap over houses\n";
-    return {};
-  }
-  Resources resources;
-  const auto episodes = load_episode_set(resources, dir, m.per_category());
-  if (episode_set_digest(*episodes, m.per_category()) != m.identity.value("episodes_digest", std::string())) {
-    std::cerr << "bench: " << dir << " is another episode set than the shards ran: no bootstrap over houses\n";
-    return {};
-  }
-  std::vector<std::string> out;
-  for (const auto& e : *episodes) out.push_back(e.scene_id);
-  return out;
-}
-}  // namespace
 
 int merge_shards(const std::vector<std::string>& dirs, const std::string& out_arg, const std::vector<std::string>& compare) {
   std::vector<BenchManifest> manifests(dirs.size());

@@ -6,12 +6,14 @@
 #include <sstream>
 
 #include "feudalnav/eval/chart.hpp"
+#include "feudalnav/eval/episodes.hpp"
 #include "feudalnav/eval/table.hpp"
+#include "feudalnav/framework/resources.hpp"
 
 namespace fn::eval {
 
-ReportSummary write_report(const BenchManifest& manifest, const std::vector<BenchRecord>& records,
-                           const std::vector<std::string>& house_of, const std::string& out_dir) {
+BenchTable make_table(const BenchManifest& manifest, const std::vector<BenchRecord>& records,
+                      const std::vector<std::string>& house_of) {
   BenchTable table;
   table.name = manifest.name();
   table.per_category = manifest.per_category();
@@ -29,6 +31,29 @@ ReportSummary write_report(const BenchManifest& manifest, const std::vector<Benc
   for (const auto& [name, file] : manifest.graphs()) names.push_back(name);
   table.statistics = table_statistics(names, records, house_of, manifest.compare, table.bootstrap_resamples,
                                       table.bootstrap_seed);
+  return table;
+}
+
+std::vector<std::string> episode_houses(const BenchManifest& m) {
+  const std::string dir = m.identity.value("episodes", std::string());
+  if (dir.empty() || !has_episode_files(dir)) {
+    std::cerr << "bench: the episode set " << dir << " is not here: the table has no bootstrap over houses\n";
+    return {};
+  }
+  Resources resources;
+  const auto episodes = load_episode_set(resources, dir, m.per_category());
+  if (episode_set_digest(*episodes, m.per_category()) != m.identity.value("episodes_digest", std::string())) {
+    std::cerr << "bench: " << dir << " is another episode set than the results were run on: no bootstrap over houses\n";
+    return {};
+  }
+  std::vector<std::string> out;
+  for (const auto& e : *episodes) out.push_back(e.scene_id);
+  return out;
+}
+
+ReportSummary write_report(const BenchManifest& manifest, const std::vector<BenchRecord>& records,
+                           const std::vector<std::string>& house_of, const std::string& out_dir) {
+  const BenchTable table = make_table(manifest, records, house_of);
   write_table_markdown(table, out_dir + "/table.md");
   write_table_csv(table, out_dir + "/table.csv");
   write_table_json(table, out_dir + "/table.json");

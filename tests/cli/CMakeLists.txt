@@ -16,16 +16,13 @@ add_test(NAME cli.claim_takeover COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claim_
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:feudalnav_claim_copier>)
 set_tests_properties(cli.claim_takeover PROPERTIES LABELS cli TIMEOUT 120 RUN_SERIAL TRUE)
 
-# The scripts behind docs/RESULTS.md's figures, on a results file with known numbers.
-add_test(NAME cli.results_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_scripts.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.results_scripts PROPERTIES LABELS cli TIMEOUT 120)
 
 add_test(NAME cli.security COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.security PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # `feudalnav bench` (bench_common.sh holds their shared helpers).
 if(FEUDALNAV_BUILD_SIM)
-  foreach(script bench_resume bench_shards bench_errors bench_any_graph agent_graphs episode_sets gibson_scene storeys
+  foreach(script results_command bench_resume bench_shards bench_errors bench_any_graph agent_graphs episode_sets gibson_scene storeys
           hostile_files dagger)
     add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
     set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 300)

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# `feudalnav results DIR...` on a bench output directory whose numbers are known by hand: Wilson
+# intervals, exact McNemar p-values and Holm's correction, forward moves as a share of actions;
+# a torn last line (a bench still writing) is skipped; directories of two benchmarks are refused.
+set -euo pipefail
+F=$1; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+mkdir -p "$T/run"
+cat > "$T/run/bench.json" <<'JSON'
+{"identity": {"name": "crafted", "episodes": "nowhere", "episodes_digest": "0", "per_category": 10, "seed": 1,
+  "bootstrap": {"resamples": 2000, "seed": 1},
+  "graphs": [{"name": "feudalnav", "file": "graphs/feudalnav.yaml", "hash": "0", "set": {}},
+             {"name": "feudal_depth_twin", "file": "graphs/baselines/feudal_depth_twin.yaml", "hash": "0", "set": {}}],
+  "files": {}},
+ "shard": {"index": 0, "count": 1}}
+JSON
+python3 - "$T/run/results.jsonl" <<'PY'
+import json, sys
+cats = ["straight_easy", "straight_medium", "straight_hard", "curved_easy", "curved_medium", "curved_hard"]
+with open(sys.argv[1], "w") as f:
+    for e in range(60):  # FeudalNav succeeds on even episodes, the twin on every fourth; 2 m walked in 10 actions
+        for g, s in (("feudalnav", e % 2 == 0), ("feudal_depth_twin", e % 4 == 0)):
+            f.write(json.dumps({"graph": g, "episode": e, "category": cats[e % 6], "seed": e, "status": "ok", "error": "",
+                                "end_reason": "stop", "ticks": 11, "wall_seconds": 0.1, "texts": {"category": cats[e % 6]},
+                                "numbers": {"success": float(s), "spl": 0.5 * s, "actions": 10.0, "path_length": 2.0}}) + "\n")
+    f.write('{"graph": "feudalnav", "epis')
+PY
+check() {  # FILE TEXT: FILE holds the line fragment TEXT
+  grep -qF -- "$2" "$1" || { echo "expected '$2' in:"; cat "$1"; exit 1; }
+}
+"$F" results "$T/run" --compare feudalnav,feudal_depth_twin > "$T/out.txt" 2> "$T/err.txt"
+check "$T/out.txt" "120 of 120 graph episodes finished"
+check "$T/out.txt" "feudalnav             66.7 [49, 81]      33.3 [19, 51]      50.0 [38, 62]"  # Wilson of 20/30, 10/30, 30/60
+# Straight: 10 episodes only FeudalNav solved, none only the twin: p = 2 x 0.5^10; curved 2 x 0.5^5; Holm over 3.
+check "$T/out.txt" "| feudalnav vs feudal_depth_twin, straight | 30 | +33.3 | 10 / 0 | 0.00195 | 0.00391 | feudalnav better |"
+check "$T/out.txt" "| feudalnav vs feudal_depth_twin, curved | 30 | +16.7 | 5 / 0 | 0.0625 | 0.0625 | no difference shown |"
+check "$T/out.txt" "| feudalnav | 80.0 | 80.0 |"  # 2 m / 0.25 m a step / 10 actions
+check "$T/err.txt" "no bootstrap over houses"
+# --out writes the table files of what is finished.
+"$F" results "$T/run" --out "$T/table" > /dev/null 2>&1
+check "$T/table/table.md" "| feudalnav |"
+# Not a bench directory: a usage error; two benchmarks: refused, naming what differs.
+set +e
+"$F" results "$T" > /dev/null 2> "$T/err"; rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "a directory without bench.json gave exit $rc, not 2"; exit 1; }
+check "$T/err" "$T is not a bench output directory"
+mkdir -p "$T/other" && sed 's/"seed": 1,/"seed": 2,/' "$T/run/bench.json" > "$T/other/bench.json" && : > "$T/other/results.jsonl"
+if "$F" results "$T/run" "$T/other" > /dev/null 2> "$T/err"; then echo "read two benchmarks as one"; exit 1; fi
+check "$T/err" "is another benchmark than $T/run (differs in: seed)"
+# A probe benchmark on the same episodes and seed (other graphs) pairs with the table, episode by episode.
+mkdir -p "$T/probe"
+sed -e 's/"crafted"/"probe"/' -e 's/"feudalnav", "file": "graphs\/feudalnav.yaml"/"glimpse", "file": "graphs\/ablations\/glimpse.yaml"/' \
+    -e '/feudal_depth_twin/d' -e 's/"set": {}},$/"set": {}}],/' "$T/run/bench.json" > "$T/probe/bench.json"
+grep '"feudalnav", "episode"' "$T/run/results.jsonl" | sed 's/"graph": "feudalnav"/"graph": "glimpse"/; s/"success": 0.0, "spl": 0.0/"success": 1.0, "spl": 0.5/' > "$T/probe/results.jsonl"
+"$F" results "$T/run" "$T/probe" --compare glimpse,feudalnav > "$T/joined.txt" 2> /dev/null || { cat "$T/probe/bench.json"; exit 1; }
+check "$T/joined.txt" "results: crafted + probe, 2 directories: 180 of 180 graph episodes finished"
+check "$T/joined.txt" "| glimpse vs feudalnav, all | 60 | +50.0 | 30 / 0 |"
+sed -i 's/"hash": "0"/"hash": "1"/; s/"glimpse"/"feudalnav"/; s/ablations\/glimpse/feudalnav/' "$T/probe/bench.json"
+if "$F" results "$T/run" "$T/probe" > /dev/null 2> "$T/err"; then echo "one name for two graphs was accepted"; exit 1; fi
+check "$T/err" "graph 'feudalnav' is another graph than in $T/run"
+echo "cli results: ok"
