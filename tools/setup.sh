@@ -14,9 +14,10 @@ PACKAGES=(
   libwebsocketpp-dev libasio-dev           # the Foxglove WebSocket server and the monitor page
   libtorch-dev libopenblas0-pthread      # libtorch on OpenBLAS, not the reference BLAS
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  graphviz iproute2 python3                # python3: tests that edit files (tests/cli/*.sh), bench/*.py
+  graphviz iproute2 python3                # python3: the Python module, tests that edit files (tests/cli/*.sh)
   openssl                                  # DDS Security files (feudalnav security init)
   libcli11-dev gnuplot-nox                 # command line (tools/cli/cli.hpp); bench charts
+  pybind11-dev                             # the Python module (python/)
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
   nodejs chromium                          # independent clients in tests (tests/js/): MCAP, Foxglove, the page

@@ -1,0 +1,82 @@
+"""FeudalNav from Python: load, check and run agent graphs with the C++ core.
+
+    import feudalnav
+    problems = feudalnav.validate("graphs/feudalnav.yaml")      # [] when the graph is sound
+    graph = feudalnav.Graph.load("graphs/examples/counter_chain.yaml", set={"source.step": 2})
+    results = graph.run(episodes=4, seed=1, threads=2)           # dicts, as results.jsonl holds them
+    rows = feudalnav.read_results("results/main-5/results.jsonl")
+
+Graphs, parameters and results are those of the `feudalnav` command (docs/FRAMEWORK.md): the same
+loader, validator and executor, and every actor type the command has.
+"""
+import json
+
+from ._feudalnav import Diagnostic, _Graph, _validate
+
+__all__ = ["Diagnostic", "Graph", "GraphError", "read_results", "validate"]
+
+
+class GraphError(ValueError):
+    """A graph that cannot run: `diagnostics` lists every problem (file, line, column, message, fix)."""
+
+    def __init__(self, diagnostics):
+        self.diagnostics = list(diagnostics)
+        super().__init__("\n".join(str(d) for d in self.diagnostics))
+
+
+def validate(path, set=None):
+    """The problems of the graph file at `path` (with `set` applied), as `feudalnav validate` prints
+    them: a list of Diagnostic, empty when the graph is sound."""
+    return list(_validate(str(path), set))
+
+
+class Graph:
+    """An agent graph loaded from its YAML file and checked against the actor types."""
+
+    def __init__(self, native):
+        self._native = native
+
+    @staticmethod
+    def load(path, set=None):
+        """Loads and validates the graph at `path`. `set` maps "actor.param" to a value (a number,
+        a string, True/False or a list), as `--set` does. Raises GraphError listing every problem."""
+        problems = validate(path, set)
+        if problems:
+            raise GraphError(problems)
+        return Graph(_Graph.load(str(path), set))
+
+    name = property(lambda self: self._native.name, doc="the graph's name")
+    file = property(lambda self: self._native.file, doc="the file it was read from")
+    mode = property(lambda self: self._native.mode, doc="lockstep or free_running")
+    max_ticks = property(lambda self: self._native.max_ticks, doc="the tick limit of an episode")
+    actors = property(lambda self: self._native.actors, doc="{actor name: actor type}")
+
+    def run(self, episodes=4, seed=1, threads=0, pipelines=0, digest=False):
+        """Runs `episodes` episodes (ids 0..episodes-1, each seeded from `seed`) on `pipelines`
+        graph instances sharing `threads` cores (0: this machine's), and returns their results in
+        episode order: dicts with the fields of `feudalnav run`'s results.jsonl. `digest` adds
+        each channel's digest (equal digests: bit-identical messages). The seed fixes the results,
+        whatever the threads and pipelines."""
+        return self._native.run(int(episodes), int(seed), int(threads), int(pipelines), bool(digest))
+
+    def __repr__(self):
+        return f"<Graph {self.name} from {self.file}: {len(self.actors)} actors>"
+
+
+def read_results(path):
+    """The records of a results.jsonl file (of `feudalnav run` or `feudalnav bench`) as dicts. A
+    last line cut short (a run still writing) is left out; any other unreadable line raises
+    ValueError naming the file and line."""
+    with open(path, encoding="utf-8") as f:
+        lines = f.read().split("\n")
+    records = []
+    for number, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            records.append(json.loads(line))
+        except ValueError as e:
+            if number == len(lines):  # no newline after it: a write cut by a kill
+                continue
+            raise ValueError(f"{path}:{number}: not a result record ({e})") from None
+    return records

@@ -1,0 +1,151 @@
+// feudalnav._feudalnav: the C++ core for Python. Graphs are loaded, checked and
+// run by the same code as the `feudalnav` command (the framework's loader,
+// validator and executor, every registered actor type); results come back as
+// the dicts `feudalnav run` writes to results.jsonl. The GIL is released while
+// episodes run.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "feudalnav/framework/executor.hpp"
+#include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/yaml_reader.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+/// A Python value as a graph parameter: True/False as true/false, a list or tuple as a list,
+/// anything else as its text.
+fn::ParamValue param_value(const std::string& key, const py::handle& value) {
+  const fn::SourceLocation where = fn::SourceLocation::command_line("set " + key);
+  const auto text = [](const py::handle& v) -> std::string {
+    if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+    return py::str(v).cast<std::string>();
+  };
+  fn::ParamValue p;
+  p.where = where;
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    p.is_list = true;
+    for (const auto& item : value) p.list.push_back(text(item));
+  } else {
+    p.scalar = text(value);
+  }
+  return p;
+}
+
+/// `settings` ({"actor.param": value}) over the graph; a key that names no actor is a GraphError
+/// at that key, as `--set` reports it.
+void apply_settings(fn::GraphSpec& g, const py::dict& settings) {
+  std::vector<fn::Diagnostic> problems;
+  for (const auto& [k, v] : settings) {
+    const std::string key = py::str(k).cast<std::string>();
+    const auto dot = key.find('.');
+    const fn::SourceLocation where = fn::SourceLocation::command_line("set " + key);
+    if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) {
+      problems.push_back({where, "'" + fn::printable(key) + "' is not ACTOR.PARAM", "e.g. {\"worker.epsilon\": 0.2}"});
+      continue;
+    }
+    const std::string actor = key.substr(0, dot);
+    auto it = std::find_if(g.actors.begin(), g.actors.end(), [&](const fn::ActorSpec& a) { return a.name == actor; });
+    if (it == g.actors.end()) {
+      problems.push_back({where, "the graph " + g.file + " has no actor '" + fn::printable(actor) + "'"});
+      continue;
+    }
+    it->params[key.substr(dot + 1)] = param_value(key, v);
+  }
+  if (!problems.empty()) throw fn::GraphError(problems);
+}
+
+/// A graph loaded from its file, with `set` applied, and checked against the actor types.
+struct Graph {
+  fn::GraphSpec spec;
+
+  static Graph load(const std::string& path, const py::object& set) {
+    Graph g{fn::load_graph_file(path)};
+    if (!set.is_none()) apply_settings(g.spec, set.cast<py::dict>());
+    fn::validate_graph(g.spec);
+    return g;
+  }
+
+  py::list run(int episodes, std::uint64_t seed, int threads, int pipelines, bool digest) const {
+    if (episodes < 1) throw py::value_error("episodes must be at least 1, got " + std::to_string(episodes));
+    fn::ExecutorOptions o;
+    o.threads = threads;
+    o.pipelines = pipelines;
+    o.digest = digest;
+    o.run_settings = {{"seed", std::to_string(seed)}};
+    std::vector<fn::EpisodeResult> results;
+    {
+      py::gil_scoped_release free;
+      fn::Executor ex(spec, o);
+      results = ex.run(fn::make_episodes(episodes, seed));
+      if (!ex.aborted().empty()) throw std::runtime_error("the run stopped: " + ex.aborted());
+    }
+    const py::object loads = py::module_::import("json").attr("loads");
+    py::list out;
+    for (const auto& r : results) out.append(loads(r.to_json()));
+    return out;
+  }
+};
+
+py::list diagnostics_of(const fn::GraphError& e) {
+  py::list out;
+  for (const auto& d : e.diagnostics()) out.append(d);
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_feudalnav, m) {
+  m.doc() = "FeudalNav's C++ core: graphs loaded, validated and run as the feudalnav command does";
+
+  py::class_<fn::Diagnostic>(m, "Diagnostic", "one problem of a graph: where, what, and how to fix it")
+      .def_property_readonly("file", [](const fn::Diagnostic& d) { return d.where.file; })
+      .def_property_readonly("line", [](const fn::Diagnostic& d) { return d.where.line; })
+      .def_property_readonly("column", [](const fn::Diagnostic& d) { return d.where.column; })
+      .def_readonly("message", &fn::Diagnostic::message)
+      .def_readonly("fix", &fn::Diagnostic::fix)
+      .def("__str__", &fn::Diagnostic::str)
+      .def("__repr__", [](const fn::Diagnostic& d) { return "<Diagnostic " + d.str() + ">"; });
+
+  m.def(
+      "_validate",
+      [](const std::string& path, const py::object& set) {
+        try {
+          Graph::load(path, set);
+        } catch (const fn::GraphError& e) {
+          return diagnostics_of(e);
+        }
+        return py::list();
+      },
+      py::arg("path"), py::arg("set") = py::none());
+
+  py::class_<Graph>(m, "_Graph")
+      .def_static(
+          "load",
+          [](const std::string& path, const py::object& set) {
+            try {
+              return Graph::load(path, set);
+            } catch (const fn::GraphError& e) {
+              throw py::value_error(e.what());
+            }
+          },
+          py::arg("path"), py::arg("set") = py::none())
+      .def_property_readonly("name", [](const Graph& g) { return g.spec.name; })
+      .def_property_readonly("file", [](const Graph& g) { return g.spec.file; })
+      .def_property_readonly("mode", [](const Graph& g) { return g.spec.mode; })
+      .def_property_readonly("max_ticks", [](const Graph& g) { return g.spec.max_ticks; })
+      .def_property_readonly("actors",
+                             [](const Graph& g) {
+                               py::dict out;
+                               for (const auto& a : g.spec.actors) out[py::str(a.name)] = a.type;
+                               return out;
+                             })
+      .def("run", &Graph::run, py::arg("episodes") = 4, py::arg("seed") = 1, py::arg("threads") = 0,
+           py::arg("pipelines") = 0, py::arg("digest") = false);
+}

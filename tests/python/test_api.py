@@ -1,0 +1,102 @@
+"""The Python module against the command line: the same diagnostics as `feudalnav validate`, the
+same results as `feudalnav run` (field for field, digests included), seeds that fix a run whatever
+the threads, a simulator graph end to end, and results files cut short by a kill.
+Run by ctest with PYTHONPATH=build/python, FEUDALNAV=the binary, FEUDALNAV_ROOT=the checkout."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import feudalnav
+
+F = os.environ["FEUDALNAV"]
+ROOT = os.environ["FEUDALNAV_ROOT"]
+COUNTERS = os.path.join(ROOT, "graphs/examples/counter_chain.yaml")
+
+
+def without_times(records):
+    """The records by episode, without what depends on the machine: time and which pipeline ran it."""
+    return sorted(({k: v for k, v in r.items() if k not in ("wall_seconds", "pipeline")} for r in records),
+                  key=lambda r: r["episode"])
+
+
+class ThePythonModule(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def write(self, name, text):
+        path = os.path.join(self.dir, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def test_validate_returns_the_diagnostics_the_command_prints(self):
+        bad = self.write("bad.yaml", "actors:\n  a: {type: Counter, params: {stepp: 2}}\n  b: {type: Accumulator}\n"
+                                     "connect:\n  - a.count -> b.valu\n")
+        problems = feudalnav.validate(bad)
+        cli = subprocess.run([F, "validate", bad], capture_output=True, text=True)
+        self.assertEqual(cli.returncode, 1)
+        self.assertEqual([str(d) for d in problems], cli.stderr.strip().split("\n"))
+        first = problems[0]
+        self.assertEqual((first.file, first.line, first.column), (bad, 2, 31))
+        self.assertIn("has no parameter 'stepp'", first.message)
+        self.assertEqual(first.fix, "did you mean 'step'?")
+        self.assertEqual(feudalnav.validate(COUNTERS), [])
+
+    def test_a_run_gives_what_the_command_writes_to_results_jsonl(self):
+        graph = feudalnav.Graph.load(COUNTERS, set={"source.step": 2.5, "source.jitter": 0.1})
+        self.assertEqual(graph.actors, {"source": "Counter", "fast": "Accumulator", "slow": "Accumulator"})
+        mine = graph.run(episodes=3, seed=7, threads=2, digest=True)
+        out = os.path.join(self.dir, "r.jsonl")
+        subprocess.run([F, "run", COUNTERS, "--episodes", "3", "--seed", "7", "--threads", "2", "--digest",
+                        "--set", "source.step=2.5", "--set", "source.jitter=0.1", "--out", out, "--quiet"],
+                       check=True, capture_output=True)
+        self.assertEqual(without_times(mine), without_times(feudalnav.read_results(out)))
+        self.assertTrue(all(r["digests"] for r in mine))
+
+    def test_a_seed_fixes_the_run_whatever_the_threads_and_pipelines(self):
+        graph = feudalnav.Graph.load(COUNTERS, set={"source.jitter": 0.5})
+        one = graph.run(episodes=6, seed=3, threads=1, digest=True)
+        many = graph.run(episodes=6, seed=3, threads=2, pipelines=3, digest=True)
+        self.assertEqual([r["digests"] for r in one], [r["digests"] for r in many])
+        other = graph.run(episodes=6, seed=4, threads=1, digest=True)
+        self.assertNotEqual([r["digests"] for r in one], [r["digests"] for r in other])
+
+    def test_a_setting_the_graph_cannot_take_is_refused_with_its_place(self):
+        with self.assertRaises(feudalnav.GraphError) as caught:
+            feudalnav.Graph.load(COUNTERS, set={"nosuch.step": 2})
+        self.assertIn("has no actor 'nosuch'", str(caught.exception))
+        with self.assertRaises(feudalnav.GraphError) as caught:
+            feudalnav.Graph.load(COUNTERS, set={"source.step": "fast"})
+        [d] = caught.exception.diagnostics
+        self.assertEqual(d.file, "set source.step")
+        self.assertIn("expected a number", d.message)
+        with self.assertRaises(ValueError):
+            feudalnav.Graph.load(COUNTERS).run(episodes=0)
+
+    def test_the_oracle_reaches_its_goals_in_a_generated_house(self):
+        eps = os.path.join(self.dir, "eps")
+        subprocess.run([F, "gen-episodes", "--scene", "gen:test/0", "--per-category", "1", "--out", eps],
+                       check=True, capture_output=True)
+        oracle = feudalnav.Graph.load(os.path.join(ROOT, "graphs/baselines/oracle.yaml"),
+                                      set={"sim.episodes": eps, "sim.width": 64, "sim.height": 48})
+        results = oracle.run(episodes=3, seed=1, threads=2)
+        self.assertEqual([r["status"] for r in results], ["ok"] * 3)
+        self.assertEqual([r["numbers"]["success"] for r in results], [1.0] * 3)
+
+    def test_a_results_file_cut_short_keeps_its_whole_lines(self):
+        path = self.write("cut.jsonl", json.dumps({"episode": 0, "status": "ok"}) + "\n" + '{"episode": 1, "sta')
+        self.assertEqual(feudalnav.read_results(path), [{"episode": 0, "status": "ok"}])
+        broken = self.write("broken.jsonl", "{not json}\n" + json.dumps({"episode": 1}) + "\n")
+        with self.assertRaisesRegex(ValueError, "broken.jsonl:1: not a result record"):
+            feudalnav.read_results(broken)
+
+
+if __name__ == "__main__":
+    sys.exit(unittest.main(verbosity=1))
