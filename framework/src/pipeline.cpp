@@ -31,27 +31,6 @@ double thread_cpu_seconds() {
 
 namespace {
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", c);
-          o += b;
-        } else {
-          o += c;
-        }
-    }
-  }
-  return o;
-}
-
 using TickKey = std::pair<std::uint64_t, std::uint32_t>;  // (episode, tick)
 
 struct DoneRecord {
@@ -61,44 +40,6 @@ struct DoneRecord {
 };
 
 }  // namespace
-
-std::string EpisodeResult::to_json() const {
-  std::ostringstream o;
-  char num[64];
-  o << "{\"episode\":" << episode.id << ",\"seed\":" << episode.seed << ",\"spec\":\"" << json_escape(episode.spec)
-    << "\",\"pipeline\":" << episode.pipeline << ",\"group\":\"" << json_escape(group) << "\",\"status\":\"" << status
-    << "\",\"error\":\"" << json_escape(error) << "\",\"end_reason\":\"" << json_escape(end_reason)
-    << "\",\"ticks\":" << ticks;
-  o << ",\"numbers\":{";
-  bool first = true;
-  for (const auto& [k, v] : numbers) {
-    std::snprintf(num, sizeof num, "%.17g", v);
-    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":" << num;
-    first = false;
-  }
-  o << "},\"texts\":{";
-  first = true;
-  for (const auto& [k, v] : texts) {
-    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":\"" << json_escape(v) << "\"";
-    first = false;
-  }
-  o << "},\"digests\":{";
-  first = true;
-  for (const auto& [k, v] : digests) {
-    std::snprintf(num, sizeof num, "%016llx", static_cast<unsigned long long>(v));
-    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":\"" << num << "\"";
-    first = false;
-  }
-  o << "},\"messages\":{";
-  first = true;
-  for (const auto& [k, v] : message_counts) {
-    o << (first ? "" : ",") << "\"" << json_escape(k) << "\":" << v;
-    first = false;
-  }
-  std::snprintf(num, sizeof num, "%.4f", wall_seconds);
-  o << "},\"wall_seconds\":" << num << "}";
-  return o.str();
-}
 
 struct Pipeline::Impl {
   const GraphSpec& graph;
@@ -127,7 +68,8 @@ struct Pipeline::Impl {
     std::string producer_group;  ///< the deploy group whose process writes this channel
     const MessageType* type;
     dds_entity_t topic = 0;  ///< its reader is made by open_readers()
-    dds_entity_t reader = 0, readcond = 0;
+    DdsEntity reader;          ///< owned; its read condition goes with it
+    dds_entity_t readcond = 0;
     std::shared_ptr<InputMailbox> mailbox;
     std::map<TickKey, std::shared_ptr<const void>> received;
     std::map<TickKey, std::string> rejected;
@@ -137,7 +79,7 @@ struct Pipeline::Impl {
   std::vector<DdsIn> dds_inputs;
   std::vector<std::vector<int>> dds_inputs_of;  // per node
   struct DdsOut {
-    dds_entity_t writer;
+    DdsEntity writer;
     int expected_readers;
     std::string name;
     /// The deploy groups whose processes read it (none: this process's own reader).
@@ -155,7 +97,10 @@ struct Pipeline::Impl {
   std::map<std::string, std::shared_ptr<InputMailbox>> mailbox_by_channel;
 
   // Lockstep control.
-  dds_entity_t control_writer = 0, control_reader = 0, control_cond = 0, waitset = 0;
+  // Owned here: the control reader and the waitset; the control writer by its dds_outputs entry;
+  // the read condition by its reader. Tap writers live as long as the participant.
+  dds_entity_t control_writer = 0, control_cond = 0;
+  DdsEntity control_reader, waitset;
   bool readers_open = false;
   std::map<int, std::map<std::uint32_t, DoneRecord>> done;  // node -> tick -> record (current episode)
   std::map<std::uint64_t, std::vector<std::shared_ptr<void>>> future_control;  // by episode
@@ -249,7 +194,7 @@ struct Pipeline::Impl {
         dds_entity_t w = dds->writer(topic, c.qos);
         std::vector<std::string> readers;
         if (!cons.local) readers.push_back(graph.group_of(c.to.actor));
-        dds_outputs.push_back({w, 1, topic_name, readers});
+        dds_outputs.push_back({DdsEntity(w), 1, topic_name, readers});
         prod.actor->find_output(c.from.port)->add_sink(
             [this, w, topic_name](const std::shared_ptr<const void>& m) { write(w, m.get(), topic_name); });
       }
@@ -280,7 +225,7 @@ struct Pipeline::Impl {
       std::vector<std::string> others;
       for (const auto& g : graph.groups())
         if (g != options.group) others.push_back(g);
-      dds_outputs.push_back({control_writer, int(others.size()), topic_prefix() + "_control", others});
+      dds_outputs.push_back({DdsEntity(control_writer), int(others.size()), topic_prefix() + "_control", others});
     }
     // A deployed pipeline reads only once its run is agreed (Pipeline::join_run).
     if (options.group.empty()) open_readers();
@@ -325,11 +270,11 @@ struct Pipeline::Impl {
     if (readers_open) return;
     readers_open = true;
     if (!dds || (!distributed && dds_inputs.empty())) return;
-    waitset = dds_create_waitset(dds->participant());
+    waitset.reset(dds_create_waitset(dds->participant()));
     for (auto& in : dds_inputs) {
-      in.reader = dds->reader(in.topic, in.spec->qos);
-      in.readcond = dds_create_readcondition(in.reader, DDS_ANY_STATE);
-      dds_waitset_attach(waitset, in.readcond, 0);
+      in.reader.reset(dds->reader(in.topic, in.spec->qos));
+      in.readcond = dds_create_readcondition(in.reader.get(), DDS_ANY_STATE);
+      dds_waitset_attach(waitset.get(), in.readcond, 0);
     }
     if (distributed) {
       QosSpec q;  // reliable, keep-all
@@ -337,10 +282,10 @@ struct Pipeline::Impl {
       // fill, and a write that then times out has already gone to the other
       // processes, so that writing it again would duplicate it there.
       q.ignore_local = true;
-      control_reader = dds->reader(dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control"), q,
-                                   dds->subscriber("*"));  // every group's records
-      control_cond = dds_create_readcondition(control_reader, DDS_ANY_STATE);
-      dds_waitset_attach(waitset, control_cond, 0);
+      control_reader.reset(dds->reader(dds->topic(message_type<fn_ActorDone>(), topic_prefix() + "_control"), q,
+                                       dds->subscriber("*")));  // every group's records
+      control_cond = dds_create_readcondition(control_reader.get(), DDS_ANY_STATE);
+      dds_waitset_attach(waitset.get(), control_cond, 0);
     }
   }
 
@@ -358,8 +303,8 @@ struct Pipeline::Impl {
 
   void poll() {
     for (auto& in : dds_inputs) {
-      for (auto& s : take_all(in.reader, *in.type)) {
-        if (agreement && !agreement->writes_for(in.producer_group, in.reader, s.publication)) {
+      for (auto& s : take_all(in.reader.get(), *in.type)) {
+        if (agreement && !agreement->writes_for(in.producer_group, in.reader.get(), s.publication)) {
           ++foreign[in.name()];
           continue;
         }
@@ -391,12 +336,12 @@ struct Pipeline::Impl {
       }
     }
     if (control_reader) {
-      for (auto& s : take_all(control_reader, message_type<fn_ActorDone>())) {
+      for (auto& s : take_all(control_reader.get(), message_type<fn_ActorDone>())) {
         if (!s.valid) continue;
         const auto* d = static_cast<const fn_ActorDone*>(s.message.get());
         // A record counts only from the process of the actor's own group.
         if (agreement && (!d->actor || !node_index.count(d->actor) ||
-                          !agreement->writes_for(graph.group_of(d->actor), control_reader, s.publication))) {
+                          !agreement->writes_for(graph.group_of(d->actor), control_reader.get(), s.publication))) {
           ++foreign["control"];
           continue;
         }
@@ -437,7 +382,7 @@ struct Pipeline::Impl {
     const auto start = std::chrono::steady_clock::now();
     poll();
     while (!ready()) {
-      dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(20));
+      dds_waitset_wait(waitset.get(), nullptr, 0, DDS_MSECS(20));
       poll();
       if (agreement) agreement->check_peers();
       if (std::chrono::steady_clock::now() - start > options.peer_timeout)
@@ -716,11 +661,7 @@ Pipeline::~Pipeline() {
       } catch (...) {
       }
     }
-  if (impl_->waitset) dds_delete(impl_->waitset);
-  for (auto& in : impl_->dds_inputs)
-    if (in.reader) dds_delete(in.reader);
-  for (auto& out : impl_->dds_outputs) dds_delete(out.writer);
-  if (impl_->control_reader) dds_delete(impl_->control_reader);
+  // The DDS readers, writers and waitset go with impl_ (DdsEntity).
 }
 
 EpisodeResult Pipeline::run_episode(const EpisodeInfo& episode) {
@@ -738,10 +679,10 @@ void Pipeline::wait_for_readers(std::chrono::milliseconds timeout) {
       // would then be lost.
       bool ready = true;
       if (impl_->agreement && !out.reader_groups.empty()) {
-        for (const auto& g : out.reader_groups) ready = ready && impl_->agreement->matched_by(g, out.writer);
+        for (const auto& g : out.reader_groups) ready = ready && impl_->agreement->matched_by(g, out.writer.get());
       } else {
         dds_publication_matched_status_t st;
-        ready = dds_get_publication_matched_status(out.writer, &st) == DDS_RETCODE_OK &&
+        ready = dds_get_publication_matched_status(out.writer.get(), &st) == DDS_RETCODE_OK &&
                 int(st.current_count) >= out.expected_readers;
       }
       if (ready) break;

@@ -44,6 +44,39 @@ std::string guid_text(const dds_guid_t& guid);
 /// Makes a string safe for a DDS topic name.
 std::string topic_safe(const std::string& s);
 
+/// Owns one DDS entity (a reader, a writer, a condition, a waitset): deletes it, and the
+/// entities below it, when it goes. Move-only; 0 is none.
+class DdsEntity {
+ public:
+  DdsEntity() = default;
+  /// Takes `entity` (a negative return code of a dds_create_* call is kept as none).
+  explicit DdsEntity(dds_entity_t entity) : entity_(entity > 0 ? entity : 0) {}
+  DdsEntity(DdsEntity&& other) noexcept : entity_(other.entity_) { other.entity_ = 0; }
+  DdsEntity& operator=(DdsEntity&& other) noexcept {
+    if (this != &other) reset(other.release());
+    return *this;
+  }
+  DdsEntity(const DdsEntity&) = delete;
+  DdsEntity& operator=(const DdsEntity&) = delete;
+  ~DdsEntity() { reset(); }
+
+  dds_entity_t get() const { return entity_; }
+  explicit operator bool() const { return entity_ > 0; }
+  /// Deletes the entity held, then holds `entity`.
+  void reset(dds_entity_t entity = 0) {
+    if (entity_ > 0) dds_delete(entity_);
+    entity_ = entity > 0 ? entity : 0;
+  }
+  dds_entity_t release() {
+    const dds_entity_t e = entity_;
+    entity_ = 0;
+    return e;
+  }
+
+ private:
+  dds_entity_t entity_ = 0;
+};
+
 /// A process's DDS participant and topics.
 class DdsContext {
  public:
