@@ -104,9 +104,11 @@ void load_graph_entry(Checker& c, const YAML::Node& n, BenchConfig& cfg) {
     c.error(n, "graph entry names an empty file", "give the graph's YAML file: graphs/feudalnav.yaml");
     return;
   }
+  g.file = resolve_beside(g.file, c.file());
   std::error_code ec;
   if (!std::filesystem::is_regular_file(g.file, ec)) {
-    c.error(n, "graph file '" + g.file + "' does not exist", "paths are relative to the directory bench runs in");
+    c.error(n, "graph file '" + g.file + "' does not exist",
+            "a path is taken beside this config when it exists there, else from the directory bench runs in");
     return;
   }
   if (g.name.empty()) g.name = graph_name(g.file);
@@ -210,7 +212,7 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
   if (!c.diagnostics().empty()) throw GraphError(c.diagnostics());
   if (per_category > 0) cfg.per_category = per_category;
   const std::string n = std::to_string(cfg.per_category);
-  cfg.episodes_dir = substitute(cfg.episodes_dir, "{n}", n);
+  cfg.episodes_dir = resolve_beside(substitute(cfg.episodes_dir, "{n}", n), path);
   cfg.episodes_make = substitute(substitute(cfg.episodes_make, "{n}", n), "{dir}", cfg.episodes_dir);
   cfg.out = substitute(cfg.out, "{n}", n);
   return cfg;

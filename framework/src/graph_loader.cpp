@@ -518,10 +518,38 @@ class Loader {
       }
     }
     if (!diags_.empty()) throw GraphError(diags_);
+    resolve_paths(g);
     return g;
   }
 
  private:
+  /// Parameter values written in this file that name a file or directory beside it (or several,
+  /// separated by commas) are made relative to the working directory, so that a graph runs from
+  /// anywhere; a value that names nothing beside the file stays as written. The graph is read
+  /// before the actor types are known, so any value may be a path: a word that is not one names
+  /// no file and stays.
+  void resolve_paths(GraphSpec& g) const {
+    for (ActorSpec& a : g.actors)
+      for (auto& [key, v] : a.params) {
+        if (v.where.file != file_ || v.where.on_command_line) continue;
+        const auto resolve_list = [&](const std::string& text) {
+          if (text.find("://") != std::string::npos) return text;
+          std::string out, part;
+          std::stringstream parts(text);
+          bool first = true;
+          while (std::getline(parts, part, ',')) {
+            out += (first ? "" : ",") + resolve_beside(part, file_);
+            first = false;
+          }
+          return text.empty() || text.back() == ',' ? text : out;
+        };
+        if (v.is_list)
+          for (auto& item : v.list) item = resolve_beside(item, file_);
+        else
+          v.scalar = resolve_list(v.scalar);
+      }
+  }
+
   std::string file_;
   std::vector<std::string> chain_;
   YamlReader reader_;

@@ -1,5 +1,6 @@
 #include "feudalnav/framework/yaml_reader.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 #include "feudalnav/framework/graph.hpp"  // printable()
@@ -62,6 +63,17 @@ ParamValue YamlReader::param_value(const YAML::Node& n, const std::string& what)
     error(n, what + " must be a scalar or a list", "write e.g. `beta: 0.7` or `size: [96, 128]`");
   }
   return v;
+}
+
+std::string resolve_beside(const std::string& path, const std::string& file) {
+  if (path.empty() || file.empty()) return path;
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  if (dir.empty()) return path;  // the file is in the working directory: the same place
+  std::error_code ec;
+  const std::filesystem::path beside = (dir / p).lexically_normal();
+  return std::filesystem::exists(beside, ec) ? beside.string() : path;
 }
 
 ParamValue param_value_from_text(const std::string& text, SourceLocation where) {

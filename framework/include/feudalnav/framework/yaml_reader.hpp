@@ -42,6 +42,11 @@ class YamlReader {
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// A path written in `file` (a graph, a bench config): relative to that file's folder when it
+/// exists there, else as written (relative to the working directory). Absolute paths, paths
+/// that do not exist beside the file, and `file` "" stay as they are.
+std::string resolve_beside(const std::string& path, const std::string& file);
+
 /// A parameter value written on the command line (`--set ACTOR.PARAM=VALUE`): `[a, b]` is a list,
 /// anything else one scalar, as it is.
 ParamValue param_value_from_text(const std::string& text, SourceLocation where);
