@@ -73,7 +73,11 @@ std::string resolve_beside(const std::string& path, const std::string& file) {
   if (dir.empty()) return path;  // the file is in the working directory: the same place
   std::error_code ec;
   const std::filesystem::path beside = (dir / p).lexically_normal();
-  return std::filesystem::exists(beside, ec) ? beside.string() : path;
+  if (!std::filesystem::exists(beside, ec)) return path;
+  // The file beside is the one the working directory names too (the file sits there): keep the
+  // user's words, in messages and in what bench records.
+  if (std::filesystem::exists(p, ec) && std::filesystem::equivalent(beside, p, ec)) return path;
+  return beside.string();
 }
 
 ParamValue param_value_from_text(const std::string& text, SourceLocation where) {
