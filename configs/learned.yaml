@@ -3,7 +3,7 @@
 # ablation, the paper's stop rule, the learning-free twin, behaviour cloning
 # and the other baselines, on 100 NRNS test
 # episodes per category (600 in all) on the 14 generated test houses. Long:
-# 7200 episodes, 11.4 hours of 2 cores. bench/learned_shards.sh runs it in 10
+# 7200 episodes, 11.4 hours of 2 cores. tools/learned_shards.sh runs it in 10
 # shards (45-120 minutes each), kept in git so that it resumes in a new checkout;
 # the finished table is in docs/RESULTS.md and results/learned-100/. --shard
 # splits it over machines (docs/BENCH.md). Comments aside, an edit to this file

@@ -12,7 +12,7 @@
 # The job is long (about 7200 episodes; docs/RESULTS.md gives the rate), so it
 # runs at nice 10 by default: the machine stays usable beside it. A shard with
 # failed episodes does not stop the others; run the script again to retry them.
-# Usage: bench/learned_shards.sh [FIRST (default 0)] [N (default 10)]
+# Usage: tools/learned_shards.sh [FIRST (default 0)] [N (default 10)]
 #   FEUDALNAV=path  the binary, relative to the repository root (default build/tools/feudalnav)
 #   NICE=0          run at normal priority
 set -euo pipefail

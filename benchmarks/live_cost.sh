@@ -7,7 +7,7 @@
 # noise hits all alike. Prints steps/s of each and its ratio to plain, the
 # recording's MB per 1000 steps, the frames/s the client received, and checks
 # that every variant gives the same results.
-#   usage: bench/live_cost.sh [BUILD_DIR] [ROUNDS] [MAX_ACTIONS]
+#   usage: benchmarks/live_cost.sh [BUILD_DIR] [ROUNDS] [MAX_ACTIONS]
 set -euo pipefail
 BUILD=${1:-build}
 ROUNDS=${2:-3}

@@ -5,7 +5,7 @@
 #    framework's share (episode thread CPU minus the actors');
 #  - batched against unbatched inference at K = 1, 2, 4, 8 pipelines on 2 threads;
 #  - the HLM-rate ablation (memory proxy map every k = 1, 2, 4 ticks) on 2 threads.
-# Usage: bench/agent_throughput.sh [EPISODES (default 8)] [ACTIONS per episode (default 100)]
+# Usage: benchmarks/agent_throughput.sh [EPISODES (default 8)] [ACTIONS per episode (default 100)]
 # Figures go to docs/BENCHMARKS.md. Needs python3 to sum the results files.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -7,7 +7,7 @@
 # sign; encrypt), interleaved ROUNDS times in one run so that machine noise
 # hits all alike. Prints frames/s of each and its ratio to the plain run, and
 # checks that every variant gives the same results.
-#   usage: bench/security_cost.sh [BUILD_DIR] [ROUNDS] [EPISODES]
+#   usage: benchmarks/security_cost.sh [BUILD_DIR] [ROUNDS] [EPISODES]
 set -euo pipefail
 BUILD=${1:-build}
 ROUNDS=${2:-3}

@@ -3,14 +3,14 @@
 # processes: FeudalNav's channel (framework_bench BM_DdsFrameTwoProcesses/7)
 # beside Cyclone's own ddsperf at the same payload, interleaved in one run so
 # that machine noise hits both. Prints samples/s of each and the ratio.
-#   usage: bench/dds_vs_ddsperf.sh [BUILD_DIR] [ROUNDS]
+#   usage: benchmarks/dds_vs_ddsperf.sh [BUILD_DIR] [ROUNDS]
 set -euo pipefail
 BUILD=${1:-build}
 ROUNDS=${2:-3}
 SIZE=2150400
 command -v ddsperf >/dev/null || { echo "ddsperf not found (apt-get install cyclonedds-tools)"; exit 1; }
 for r in $(seq 1 "$ROUNDS"); do
-  ours=$("$BUILD/bench/framework_bench" --benchmark_filter='BM_DdsFrameTwoProcesses/7/' --benchmark_format=json 2>/dev/null |
+  ours=$("$BUILD/benchmarks/framework_bench" --benchmark_filter='BM_DdsFrameTwoProcesses/7/' --benchmark_format=json 2>/dev/null |
          python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["frames_per_s"])')
   log=$(mktemp)
   ddsperf -D 8 -k all sub > "$log" 2>&1 &
