@@ -57,9 +57,9 @@ set grid ytics
 plot "$tsv" every ::0::3 using 1:3 with linespoints lw 2 pt 7 title "held-out clicks in cell", \
      "" every ::0::3 using 1:4 with linespoints lw 2 pt 5 title "probe success (60 val episodes)", \
      "" every ::0::3 using 1:5 with linespoints lw 2 pt 9 title "round's data: turn labels", \
-     "" every ::4::4 using 1:3 with points pt 6 ps 2 lc 1 title "round 1 with --takeover 4: in cell", \
-     "" every ::4::4 using 1:4 with points pt 4 ps 2 lc 2 title "... probe success", \
-     "" every ::4::4 using 1:5 with points pt 8 ps 2 lc 3 title "... turn labels"
+     "" every ::4 using 1:3 with linespoints lw 2 dt 2 pt 6 ps 1.5 lc 1 title "with --takeover 4: in cell", \
+     "" every ::4 using 1:4 with linespoints lw 2 dt 2 pt 4 ps 1.5 lc 2 title "... probe success", \
+     "" every ::4 using 1:5 with linespoints lw 2 dt 2 pt 8 ps 1.5 lc 3 title "... turn labels"
 GP
   ;;
 *) sed -n '2,9p' "$0"; exit 2 ;;
