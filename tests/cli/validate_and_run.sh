@@ -13,11 +13,15 @@ connect:
 YAML
 if "$F" validate "$T/bad.yaml" 2> "$T/err"; then echo "bad graph accepted"; exit 1; fi
 grep -q "bad.yaml:5:5: error: 'b' (Accumulator) has no input 'valu' (fix: did you mean 'value'?)" "$T/err" || { cat "$T/err"; exit 1; }
-"$F" graph "$ROOT/graphs/examples/camera_split.yaml" | grep -q "cluster_camera"
+# (Outputs go to files before grep -q reads them: with pipefail, a grep that stops at its first
+# match can make the writer before it die of SIGPIPE and fail the pipe.)
+"$F" graph "$ROOT/graphs/examples/camera_split.yaml" > "$T/dot"
+grep -q "cluster_camera" "$T/dot"
 # --list groups the actor types by library, the framework's demos first; test-only actors are not shipped.
 "$F" validate --list > "$T/list"
 [ "$(grep '^# ' "$T/list" | tr '\n' '|')" = "# framework examples|# simulator|# agent|# baselines|" ] || { grep '^# ' "$T/list"; exit 1; }
-sed -n '/^# agent/,/^# baselines/p' "$T/list" | grep -q "^WayNet: " || { echo "WayNet is not listed under agent"; exit 1; }
+sed -n '/^# agent/,/^# baselines/p' "$T/list" > "$T/agent"
+grep -q "^WayNet: " "$T/agent" || { echo "WayNet is not listed under agent"; exit 1; }
 if grep -qE "^(Faulty|AgentProbe|NeedsModel|Oracle):" "$T/list"; then echo "a test-only actor is in the shipped binary"; exit 1; fi
 if command -v dot > /dev/null; then  # --png: any file name, a missing directory named
   "$F" graph "$ROOT/graphs/examples/camera_split.yaml" --png "$T/it's a graph.png" > /dev/null 2>&1
