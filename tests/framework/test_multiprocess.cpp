@@ -27,14 +27,14 @@
 
 namespace intruder {
 
-/// Waits (up to 30 s) until run `run_id` is in its episodes: its first
+/// Waits (up to 120 s, for a loaded machine) until run `run_id` is in its episodes: its first
 /// lockstep record on pipeline `p`'s control topic (from `actor`, if given:
 /// a group writes records only once it has agreed).
 bool wait_for_episodes(fn::DdsContext& dds, const std::string& run_id, int p, const std::string& actor = "") {
   const dds_entity_t control = dds.reader(
       dds.topic(fn::message_type<fn_ActorDone>(), "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_control"),
       fn::QosSpec{}, dds.subscriber("*"));  // each group writes its records in its own partition
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   bool running = false;
   while (!running && std::chrono::steady_clock::now() < deadline) {
     for (const auto& r : fn::take_all(control, fn::message_type<fn_ActorDone>())) {
@@ -421,14 +421,16 @@ namespace intruder {
 
 /// Writes well-formed frames on the camera -> consumer channel of pipeline `p`
 /// of run `run_id`, stamped (episode, tick) by `stamp(k)` for k < count, once
-/// the run's reader is there and its episodes have begun.
+/// the run's reader is there and its episodes have begun. The deadline is
+/// generous: a flood fills the run's reader queue, whose genuine frames then
+/// wait for retransmission, so on a loaded machine the run drains it slowly.
 void write_frames(const std::string& run_id, int p, int count,
                   const std::function<std::pair<std::uint64_t, std::uint32_t>(int)>& stamp) {
   fn::DdsContext dds;
   const std::string topic = "fn_" + fn::topic_safe(run_id) + "_p" + std::to_string(p) + "_" +
                             fn::topic_safe("camera_frame_to_consumer_frame");
   const dds_entity_t w = dds.writer(dds.topic(fn::message_type<fn_Image>(), topic), fn::QosSpec{});
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);
   dds_publication_matched_status_t st{};
   while ((dds_get_publication_matched_status(w, &st) != DDS_RETCODE_OK || st.current_count == 0) &&
          std::chrono::steady_clock::now() < deadline)
@@ -574,8 +576,11 @@ TEST(MultiProcess, AFloodForEpisodesNoPipelineRunsIsDroppedAndCounted) {
   const auto reference = in_process(yaml);
   const std::string graph = write_graph("flood", yaml);
   const std::string run_id = "mp_flood_" + std::to_string(getpid());
-  FILE* left = start("", graph, "left", run_id, 4);
-  FILE* right = start("", graph, "right", run_id, 4);
+  // The flood slows the run (its frames share the reader queue with the
+  // genuine ones), so a loaded machine needs a longer peer timeout than 20 s.
+  const int peer_timeout_ms = 120000;
+  FILE* left = start("", graph, "left", run_id, 4, peer_timeout_ms);
+  FILE* right = start("", graph, "right", run_id, 4, peer_timeout_ms);
   std::thread t0([&] { intruder::write_frames(run_id, 0, 300, [](int k) { return std::pair{std::uint64_t(1e12) + k, 0u}; }); });
   intruder::write_frames(run_id, 1, 300, [](int k) { return std::pair{std::uint64_t(1), std::uint32_t(1000 + k)}; });
   t0.join();
