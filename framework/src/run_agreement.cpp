@@ -217,6 +217,7 @@ void RunAgreement::publish_claim() {
   claim.run_id = const_cast<char*>(run_id_.c_str());
   claim.group = const_cast<char*>(group_.c_str());
   claim.settings = const_cast<char*>(settings_text_.c_str());
+  claim.refusal = const_cast<char*>(refusal_.c_str());
   std::vector<std::uint64_t> heard;
   for (const auto& [group, nonce] : heard_) heard.push_back(nonce);
   claim.heard._length = claim.heard._maximum = std::uint32_t(heard.size());
@@ -292,6 +293,12 @@ void RunAgreement::watch_claims() {
     if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE && c->run_id && run_id_ == c->run_id)
       if (const auto writer = writer_participant(infos[i].publication_handle); writer && *writer != bound_of(*c))
         refusal = claim_conflict(c->group ? c->group : "", bound_of(*c), infos[i].publication_handle);
+    // An agreed peer that was refused after all (it saw a twin of a group
+    // after this process had settled): its last claim says why.
+    if (infos[i].valid_data && c->refusal && *c->refusal && c->group && c->run_id && run_id_ == c->run_id)
+      if (const auto it = heard_.find(c->group); it != heard_.end() && it->second == c->nonce && c->group != group_ &&
+                                                 writer_participant(infos[i].publication_handle) == bound_of(*c))
+        peer_refused_.emplace(c->group, c->refusal);
   }
   if (n > 0) dds_return_loan(reader_, samples.data(), n);
   if (!refusal.empty()) throw PeerLost("the run stops: " + refusal);
@@ -365,6 +372,15 @@ void RunAgreement::read_claims() {
     }
     if (refusal.empty() && theirs.size() != settings_.size())
       refusal = who + " of run '" + run_id_ + "' compares other settings than this process (another version of feudalnav?)";
+    // A process of another group that was refused (alive while it lingers, or
+    // gone), unless this process has heard another one for that group: the run
+    // cannot start as begun, so this process says why instead of waiting for a
+    // group that will not come.
+    if (refusal.empty() && c->refusal && *c->refusal && group != group_ &&
+        (!heard_.count(group) || heard_[group] == c->nonce) &&
+        writer_participant(infos[i].publication_handle) == bound_of(*c))
+      refusal = "the process for deploy group '" + group + "' of run '" + run_id_ + "' (participant " +
+                guid_text(bound_of(*c)) + ") was refused: " + c->refusal;
     if (refusal.empty() && alive && !heard_.count(group)) {
       // Who the group is: the participant that made this claim, which is its writer's (claim_conflict).
       if (writer_participant(infos[i].publication_handle)) {
@@ -417,6 +433,9 @@ void RunAgreement::check_peers() {
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!peer_refused_.empty())
+    throw PeerLost("the process of peer group '" + peer_refused_.begin()->first + "' of run '" + run_id_ +
+                   "' was refused after this process had agreed with it: " + peer_refused_.begin()->second);
   const auto now = std::chrono::steady_clock::now();
   for (const auto& [group, is_alive] : alive) {
     if (is_alive) {
@@ -504,7 +523,14 @@ void RunAgreement::agree(std::chrono::milliseconds timeout) {
   for (;;) {
     try {
       read_claims();
-    } catch (const RunRefused&) {
+    } catch (const RunRefused& e) {
+      // Say why in the claim, so that the processes that heard it refuse too,
+      // naming the reason, rather than wait for or lose this group.
+      refusal_ = e.what();
+      try {
+        publish_claim();
+      } catch (const std::runtime_error&) {  // the refusal itself is what matters
+      }
       linger_for_peers();
       throw;
     }

@@ -359,6 +359,58 @@ TEST(MultiProcess, AnOutsiderClaimingAGroupFirstIsRefusedNamingIt) {
   EXPECT_EQ(out_r.find("waited"), std::string::npos) << out_r;
 }
 
+// Two runs started at the same moment with one run id and one seed (four
+// processes, two a group) must not both run, and must never pair across runs:
+// at most one process a group ends its episodes, and then it is a genuine run
+// (results equal to one process's). Every other process is refused by the
+// agreement, naming the claim it clashed with, never by a peer timeout. The run
+// lasts several seconds, so a run that had already ended cannot explain two
+// successes.
+TEST(MultiProcess, TwoRunsStartedTogetherWithOneIdNeverBothRun) {
+  std::string yaml = kGraph;
+  yaml.replace(yaml.find("max_ticks: 30"), 13, "max_ticks: 1500");
+  yaml.replace(yaml.find("end_at: 20"), 10, "end_at: -1");
+  const auto reference = in_process(yaml);
+  const std::string graph = write_graph("twice", yaml);
+  const std::string run_id = "mp_twice_" + std::to_string(getpid());
+  FILE* procs[4] = {start("", graph, "left", run_id, 4, 20000), start("", graph, "right", run_id, 4, 20000),
+                    start("", graph, "left", run_id, 4, 20000), start("", graph, "right", run_id, 4, 20000)};
+  std::string out[4];
+  int status[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 4; ++i) out[i] = finish(procs[i], &status[i]);
+  const int left_ok = (status[0] == 0) + (status[2] == 0), right_ok = (status[1] == 0) + (status[3] == 0);
+  const std::string all = out[0] + "\n---\n" + out[1] + "\n---\n" + out[2] + "\n---\n" + out[3];
+  EXPECT_LE(left_ok, 1) << "two processes ran group left:\n" << all;
+  EXPECT_LE(right_ok, 1) << "two processes ran group right:\n" << all;
+  EXPECT_EQ(left_ok, right_ok) << "a group ran without a partner:\n" << all;
+  Fingerprint fp;
+  for (int i = 0; i < 4; ++i) {
+    if (status[i] == 0) {
+      add_lines(fp, out[i]);
+      continue;
+    }
+    // Refused for a twin's claim, or for a peer's refusal; or, when the refused
+    // processes left before this one had discovered them (discovery is slow on
+    // a loaded machine), its wait for the group ends, naming it. Never a run
+    // begun and then lost (a peer "gone", an actor waited for).
+    const bool clash = out[i].find("another process already runs deploy group") != std::string::npos ||
+                       out[i].find("both claim deploy group") != std::string::npos ||
+                       out[i].find("two processes run deploy group") != std::string::npos ||
+                       out[i].find(") was refused: ") != std::string::npos ||
+                       out[i].find("was refused after this process had agreed with it") != std::string::npos ||
+                       out[i].find("no process for deploy group(s)") != std::string::npos;
+    EXPECT_TRUE(clash) << "process " << i << " was not refused for the other run's claim:\n" << out[i];
+    EXPECT_EQ(out[i].find("has gone"), std::string::npos) << "process " << i << " lost a peer:\n" << out[i];
+    EXPECT_EQ(out[i].find("waited"), std::string::npos) << "process " << i << " timed out in a tick:\n" << out[i];
+  }
+  if (left_ok == 1) {
+    EXPECT_EQ(fp, reference);
+  }
+  std::printf("%d of 2 runs ran; the other processes were refused\n", left_ok);
+  for (int i = 0; i < 4; ++i)
+    if (status[i] != 0) std::printf("process %d: %s", i, out[i].substr(out[i].find("error:")).c_str());
+}
+
 // 300 claims an outsider wrote under the run's id (for other run ids inside,
 // so the run reads past them) fill the announce readers' limits, and DDS drops
 // claims past them: the processes say so, instead of reporting a group that

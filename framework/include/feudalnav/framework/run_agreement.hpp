@@ -98,7 +98,8 @@ class RunAgreement {
   static constexpr std::chrono::milliseconds kLease{3000};
 
  private:
-  /// Writes this process's claim, listing the nonces it has heard.
+  /// Writes this process's claim, listing the nonces it has heard (and
+  /// refusal_, once refused).
   void publish_claim();
   /// Reads every claim so far into heard_ and acked_, and writes this claim
   /// again when heard_ grew; throws RunRefused on a conflict.
@@ -125,6 +126,7 @@ class RunAgreement {
   std::vector<std::string> groups_;
   RunSettings settings_;
   std::string settings_text_;
+  std::string refusal_;  ///< why this process was refused, once it was; written into its claim
   std::uint64_t nonce_;
   std::int32_t writer_ = 0, reader_ = 0;  // dds_entity_t
   std::array<unsigned char, 16> self_{};  ///< this process's participant GUID
@@ -142,6 +144,9 @@ class RunAgreement {
   std::mutex mutex_;  ///< guards writer_group_ and gone_since_, for the pipelines' threads
   std::map<std::pair<std::int32_t, std::uint64_t>, std::string> writer_group_;  ///< (reader, writer) -> group, "" if none
   std::map<std::string, std::chrono::steady_clock::time_point> gone_since_;
+  /// Agreed groups whose process was refused after all (its claim says why),
+  /// found by watch_claims; check_peers reports them at once.
+  std::map<std::string, std::string> peer_refused_;
   /// Writers on the announce topic that DDS reports alive (true) or not (false),
   /// set from DDS's liveliness-changed listener; its own lock, never held over a DDS call.
   std::mutex liveliness_mutex_;
