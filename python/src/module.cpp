@@ -13,6 +13,7 @@
 
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/graph_settings.hpp"
 #include "feudalnav/framework/yaml_reader.hpp"
 
 namespace py = pybind11;
@@ -44,19 +45,8 @@ void apply_settings(fn::GraphSpec& g, const py::dict& settings) {
   std::vector<fn::Diagnostic> problems;
   for (const auto& [k, v] : settings) {
     const std::string key = py::str(k).cast<std::string>();
-    const auto dot = key.find('.');
-    const fn::SourceLocation where = fn::SourceLocation::command_line("set " + key);
-    if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) {
-      problems.push_back({where, "'" + fn::printable(key) + "' is not ACTOR.PARAM", "e.g. {\"worker.epsilon\": 0.2}"});
-      continue;
-    }
-    const std::string actor = key.substr(0, dot);
-    auto it = std::find_if(g.actors.begin(), g.actors.end(), [&](const fn::ActorSpec& a) { return a.name == actor; });
-    if (it == g.actors.end()) {
-      problems.push_back({where, "the graph " + g.file + " has no actor '" + fn::printable(actor) + "'"});
-      continue;
-    }
-    it->params[key.substr(dot + 1)] = param_value(key, v);
+    if (const std::string why = fn::set_actor_param(g, key, param_value(key, v)); !why.empty())
+      problems.push_back({fn::SourceLocation::command_line("set " + key), why, "e.g. {\"worker.epsilon\": 0.2}"});
   }
   if (!problems.empty()) throw fn::GraphError(problems);
 }

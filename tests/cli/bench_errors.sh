@@ -62,7 +62,7 @@ graphs:
   - {file: graphs/baselines/oracle.yaml, set: {simulator.width: 3}}
   - graphs/examples/counter_chain.yaml
 YAML
-expect_config_error actors "actors.yaml:3:65: error: 'set' names actor 'simulator', which graphs/baselines/oracle.yaml does not have"
+expect_config_error actors "actors.yaml:3:65: error: 'set' simulator.width: the graph graphs/baselines/oracle.yaml has no actor 'simulator'"
 expect_config_error actors "actors.yaml:4:5: error: graph graphs/examples/counter_chain.yaml has no ImageGoalSim actor"
 cat > "$T/many.yaml" <<YAML
 episodes: {dir: $T/ep, per_category: 5}

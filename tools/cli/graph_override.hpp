@@ -1,5 +1,5 @@
-// Parameter overrides applied to a loaded graph before validation (`run --set`,
-// a bench config's `set:`), so that the validator checks them like any value.
+// `--set ACTOR.PARAM=VALUE` on the command line: the framework's
+// apply_setting (graph_settings.hpp), whose refusals are usage errors here.
 #pragma once
 
 #include <string>
@@ -8,11 +8,8 @@
 
 namespace fn::tools {
 
-/// Sets `actor`.`param` = `value`; throws UsageError when the graph has no such actor.
-void set_param(GraphSpec& graph, const std::string& actor, const std::string& param, const ParamValue& value,
-               const std::string& what);
-
-/// Applies "ACTOR.PARAM=VALUE" (a list as "[a, b]"); throws UsageError when malformed.
+/// Applies "ACTOR.PARAM=VALUE" (a list as "[a, b]"); throws UsageError when
+/// malformed or naming an actor the graph does not have.
 void apply_override(GraphSpec& graph, const std::string& setting);
 
 }  // namespace fn::tools

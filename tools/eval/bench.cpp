@@ -25,7 +25,7 @@
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
 #include "feudalnav/framework/executor.hpp"
-#include "cli/graph_override.hpp"
+#include "feudalnav/framework/graph_settings.hpp"
 
 namespace fn::tools {
 namespace {
@@ -64,13 +64,9 @@ ActorSpec& actor_of_type(GraphSpec& g, const BenchGraph& entry, const std::strin
 /// or videos are wanted.
 GraphSpec load_bench_graph(const BenchGraph& entry, const std::string& episodes, int draw_below) {
   GraphSpec g = load_graph_file(entry.file);
-  for (const auto& [key, value] : entry.set) {
-    const auto dot = key.find('.');
-    if (!g.find_actor(key.substr(0, dot)))
-      throw GraphError({{value.where, "'set' names actor '" + key.substr(0, dot) + "', which " + entry.file + " does not have",
-                         "name one of the graph's actors"}});
-    set_param(g, key.substr(0, dot), key.substr(dot + 1), value, key);
-  }
+  for (const auto& [key, value] : entry.set)
+    if (const std::string why = set_actor_param(g, key, value); !why.empty())
+      throw GraphError({{value.where, "'set' " + key + ": " + why, "name one of the graph's actors"}});
   ActorSpec& sim = actor_of_type(g, entry, "ImageGoalSim", "bench runs NRNS episodes through the simulator");
   ParamValue ep;
   ep.scalar = episodes;

@@ -26,13 +26,16 @@
 namespace fn::tools {
 namespace {
 
+/// The command's options. What the executor takes is bound straight into
+/// `exec`; the rest is the command's own.
 struct RunOptions {
-  std::string graph, episodes_file, group, run_id, security, out = "results.jsonl", record, replay, replace;
-  int episodes = 4, threads = 0, pipelines = 0, domain = 0;
+  ExecutorOptions exec;
+  std::string graph, episodes_file, out = "results.jsonl", replace;
+  int episodes = 4;
   std::uint64_t seed = 1;
   double peer_timeout = 30, duration = 5;
   std::vector<std::string> sets;
-  bool digest = false, tap = false, quiet = false, profile = false;
+  bool quiet = false;
   std::string foxglove, monitor;  ///< [HOST:]PORT to serve a live view on
 };
 
@@ -119,23 +122,23 @@ int run_run(const std::vector<std::string>& argv) {
   cli::episodes(*app, o.episodes);
   app->add_option("--episodes-file", o.episodes_file, "one episode spec per line (overrides --episodes)");
   cli::seed(*app, o.seed);
-  cli::threads(*app, o.threads);
-  cli::pipelines(*app, o.pipelines);
-  app->add_option("--group", o.group, "deploy group to run in this process");
-  app->add_option("--run-id", o.run_id, "shared by the processes of one run (default: graph name)");
-  app->add_option("--security", o.security,
+  cli::threads(*app, o.exec.threads);
+  cli::pipelines(*app, o.exec.pipelines);
+  app->add_option("--group", o.exec.group, "deploy group to run in this process");
+  app->add_option("--run-id", o.exec.run_id, "shared by the processes of one run (default: graph name)");
+  app->add_option("--security", o.exec.security_dir,
                   "DDS Security directory (from `feudalnav security init`) for a deployed run; overrides the "
                   "graph's `security:` key");
   cli::out(*app, o.out, "results file (JSON lines)");
-  app->add_option("--record", o.record, "record every channel of the run to this MCAP file (read by Foxglove, the mcap CLI, ROS 2 tools, --replay)");
-  app->add_option("--replay", o.replay, "replay this recording (MCAP, or the FNREC1 format of earlier versions) in place of the --replace actors");
+  app->add_option("--record", o.exec.record_path, "record every channel of the run to this MCAP file (read by Foxglove, the mcap CLI, ROS 2 tools, --replay)");
+  app->add_option("--replay", o.exec.replay_path, "replay this recording (MCAP, or the FNREC1 format of earlier versions) in place of the --replace actors");
   app->add_option("--replace", o.replace, "comma-separated actors to stand in for with --replay");
   cli::number(*app, "--peer-timeout", o.peer_timeout, "seconds to wait for peer processes");
   cli::number(*app, "--duration", o.duration, "free-running: seconds to run");
-  cli::domain(*app, o.domain);
+  cli::domain(*app, o.exec.dds_domain);
   cli::sets(*app, o.sets);
-  app->add_flag("--digest", o.digest, "add per-channel digests of all messages (bit-identity checks)");
-  app->add_flag("--profile", o.profile, "report each actor's CPU seconds per episode (cpu_seconds.<actor>) and the whole episode's (cpu_seconds.episode)");
+  app->add_flag("--digest", o.exec.digest, "add per-channel digests of all messages (bit-identity checks)");
+  app->add_flag("--profile", o.exec.profile, "report each actor's CPU seconds per episode (cpu_seconds.<actor>) and the whole episode's (cpu_seconds.episode)");
   app->add_option("--foxglove", o.foxglove,
                   "serve the run live to Foxglove (WebSocket protocol) on [HOST:]PORT; HOST defaults to localhost")
       ->type_name("[HOST:]PORT");
@@ -144,7 +147,7 @@ int run_run(const std::vector<std::string>& argv) {
                   "serve the monitor page (observation, waypoint, goal, map, top-down, success) on [HOST:]PORT")
       ->type_name("[HOST:]PORT");
 #endif
-  app->add_flag("--tap", o.tap, "publish every channel for `feudalnav tap` (written only while a tap listens)");
+  app->add_flag("--tap", o.exec.taps, "publish every channel for `feudalnav tap` (written only while a tap listens)");
   cli::quiet(*app, o.quiet);
   return cli::run("run", *app, argv, [&] {
     GraphSpec g;
@@ -159,12 +162,12 @@ int run_run(const std::vector<std::string>& argv) {
         if (d.where.on_command_line) return 2;
       return 1;
     }
-    if (!o.group.empty()) {
+    if (!o.exec.group.empty()) {
       const std::vector<std::string> groups = g.groups();
-      if (std::find(groups.begin(), groups.end(), o.group) == groups.end()) {
+      if (std::find(groups.begin(), groups.end(), o.exec.group) == groups.end()) {
         std::string list;
         for (const auto& name : groups) list += (list.empty() ? "" : ", ") + name;
-        throw UsageError("--group " + o.group + ": " + o.graph + " has no such deploy group (it has: " + list + ")");
+        throw UsageError("--group " + o.exec.group + ": " + o.graph + " has no such deploy group (it has: " + list + ")");
       }
     }
     if (g.mode != "free_running" && app->count("--duration"))
@@ -188,23 +191,12 @@ int run_run(const std::vector<std::string>& argv) {
       if (r.status != "ok") std::cerr << "failed: " << r.error << "\n";
       return r.status == "ok" ? 0 : 1;
     }
-    ExecutorOptions eo;
-    eo.threads = o.threads;
-    eo.pipelines = o.pipelines;
-    eo.group = o.group;
-    eo.run_id = o.run_id;
-    eo.digest = o.digest;
-    eo.profile = o.profile;
-    eo.taps = o.tap;
-    eo.record_path = o.record;
-    eo.replay_path = o.replay;
+    ExecutorOptions& eo = o.exec;
     std::stringstream names(o.replace);
     for (std::string a; std::getline(names, a, ',');)
       if (!a.empty()) eo.replay_actors.push_back(a);
     if (eo.replay_actors.empty() != eo.replay_path.empty()) throw UsageError("--replay and --replace go together");
     eo.run_settings = {{"seed", std::to_string(o.seed)}};
-    eo.dds_domain = o.domain;
-    eo.security_dir = o.security;
     eo.peer_timeout = std::chrono::milliseconds(int(o.peer_timeout * 1000));
     const std::vector<EpisodeInfo> episodes = episodes_from(o);
     if (!eo.group.empty()) warn_small_socket_buffers();
