@@ -34,6 +34,10 @@
 #include "feudalnav/framework/actor.hpp"
 #include "feudalnav/framework/graph.hpp"
 
+// Cyclone's types, declared here so this header does not need <dds/dds.h>.
+struct dds_liveliness_changed_status;
+struct dds_builtintopic_guid;
+
 namespace fn {
 
 class DdsContext;  // dds_transport.hpp
@@ -88,7 +92,7 @@ class RunAgreement {
 
   /// After agree(): the group whose process is `participant`, or "".
   /// Thread-safe.
-  std::string group_of_participant(const struct dds_builtintopic_guid& participant);
+  std::string group_of_participant(const ::dds_builtintopic_guid& participant);
 
   /// After agree(): whether a reader of the process that runs `group` matches
   /// `writer` (a dds_entity_t of this process). Thread-safe.
@@ -158,7 +162,7 @@ class RunAgreement {
   std::mutex admitted_mutex_;  ///< guards admitted_ and flooded_
   std::set<std::uint64_t> admitted_;
   std::uint64_t flooded_ = 0;
-  static void on_liveliness_changed(std::int32_t reader, const struct dds_liveliness_changed_status status, void* self);
+  static void on_liveliness_changed(std::int32_t reader, const ::dds_liveliness_changed_status status, void* self);
 };
 
 }  // namespace fn
