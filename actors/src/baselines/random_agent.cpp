@@ -3,6 +3,7 @@
 // every agent must clear.
 #include <random>
 
+#include "feudalnav/actors/agent/worker_grid.hpp"
 #include "feudalnav/actors/nav_messages.hpp"
 #include "feudalnav/framework/registry.hpp"
 
@@ -18,8 +19,9 @@ class RandomAgent : public Actor {
   void fire(FireContext& ctx) override {
     auto a = action.make();
     const bool stop = std::bernoulli_distribution(*stop_probability)(ctx.rng());
-    const int move = std::uniform_int_distribution<int>(1, 3)(ctx.rng());
-    a->code = std::uint8_t(stop ? 0 : move);
+    // One of forward, left, right, alike (the codes are consecutive).
+    const int move = std::uniform_int_distribution<int>(agent::kForward, agent::kTurnRight)(ctx.rng());
+    a->code = stop ? std::uint8_t(agent::kStop) : std::uint8_t(move);
     action.write(a);
   }
 };
