@@ -23,6 +23,10 @@ std::string topic_safe(const std::string& s) {
   return out;
 }
 
+std::string tap_topic(const std::string& run, const std::string& actor, const std::string& port) {
+  return "fn_tap_" + topic_safe(run) + "_" + topic_safe(actor) + "_" + topic_safe(port);
+}
+
 std::string guid_text(const dds_guid_t& guid) {
   std::string out;
   char b[3];

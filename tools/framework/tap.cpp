@@ -82,7 +82,7 @@ int run_tap(const std::vector<std::string>& argv) {
     q.reliable = false;
     q.keep_all = false;
     q.history_depth = 1;
-    const std::string topic = "fn_tap_" + topic_safe(run_id) + "_" + topic_safe(a->name) + "_" + topic_safe(out->name());
+    const std::string topic = tap_topic(run_id, a->name, out->name());
     const dds_entity_t reader = dds.reader(dds.topic(type, topic), q);
     if (!save.empty()) std::filesystem::create_directories(save);
     std::cerr << "tapping " << channel << " (" << type.name << ") of run '" << run_id << "'; Ctrl-C to stop\n";

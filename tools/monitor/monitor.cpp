@@ -72,8 +72,7 @@ int run_monitor(const std::vector<std::string>& argv) {
       const auto& wanted = views.channels();
       if (std::find(wanted.begin(), wanted.end(), s.channel) == wanted.end()) continue;
       const auto dot = s.channel.find('.');
-      const std::string topic = "fn_tap_" + topic_safe(run_id) + "_" + topic_safe(s.channel.substr(0, dot)) + "_" +
-                                topic_safe(s.channel.substr(dot + 1));
+      const std::string topic = tap_topic(run_id, s.channel.substr(0, dot), s.channel.substr(dot + 1));
       taps.push_back({s.channel, s.type, dds.reader(dds.topic(*s.type, topic), q)});
     }
     std::cerr << "monitor: reading " << taps.size() << " tap topics of run '" << run_id

@@ -44,6 +44,9 @@ std::string guid_text(const dds_guid_t& guid);
 /// Makes a string safe for a DDS topic name.
 std::string topic_safe(const std::string& s);
 
+/// The tap topic of output `actor`.`port` in run `run`: fn_tap_<run>_<actor>_<port>.
+std::string tap_topic(const std::string& run, const std::string& actor, const std::string& port);
+
 /// Owns one DDS entity (a reader, a writer, a condition, a waitset): deletes it, and the
 /// entities below it, when it goes. Move-only; 0 is none.
 class DdsEntity {
