@@ -21,7 +21,7 @@
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
 #include "feudalnav/sim/scene_io.hpp"
-#include "vision/hamming_knn.hpp"
+#include "feudalnav/actors/vision/hamming_knn.hpp"
 #include "feudalnav/actors/vision/keypoints.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "vision/hamming_knn.hpp"
+#include "feudalnav/actors/vision/hamming_knn.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "hamming_knn.hpp"
+#include "feudalnav/actors/vision/hamming_knn.hpp"
 
 #include <climits>
 #include <cstdint>

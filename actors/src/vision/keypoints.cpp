@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "feudalnav/actors/vision/cv_image.hpp"
-#include "hamming_knn.hpp"
+#include "feudalnav/actors/vision/hamming_knn.hpp"
 
 namespace fn::vision {
 
