@@ -532,21 +532,22 @@ class Loader {
     for (ActorSpec& a : g.actors)
       for (auto& [key, v] : a.params) {
         if (v.where.file != file_ || v.where.on_command_line) continue;
-        const auto resolve_list = [&](const std::string& text) {
-          if (text.find("://") != std::string::npos) return text;
-          std::string out, part;
-          std::stringstream parts(text);
-          bool first = true;
-          while (std::getline(parts, part, ',')) {
-            out += (first ? "" : ",") + resolve_beside(part, file_);
-            first = false;
+        // Each comma-separated part on its own (an episode list names several
+        // directories); anything that is not a file beside the graph stays.
+        const auto resolve_parts = [&](const std::string& text) {
+          std::string out;
+          for (std::size_t start = 0;;) {
+            const std::size_t comma = text.find(',', start);
+            out += resolve_beside(text.substr(start, comma == std::string::npos ? comma : comma - start), file_);
+            if (comma == std::string::npos) return out;
+            out += ',';
+            start = comma + 1;
           }
-          return text.empty() || text.back() == ',' ? text : out;
         };
         if (v.is_list)
           for (auto& item : v.list) item = resolve_beside(item, file_);
         else
-          v.scalar = resolve_list(v.scalar);
+          v.scalar = resolve_parts(v.scalar);
       }
   }
 
