@@ -17,6 +17,11 @@ option(FEUDALNAV_BUILD_TOOLS "Build the feudalnav command line" ON)
 option(FEUDALNAV_BUILD_BENCHMARKS "Build the benchmarks (benchmarks/)" ON)
 option(FEUDALNAV_FUZZ "Build the libFuzzer targets (tests/fuzz/; clang only) with ASan + UBSan" OFF)
 option(FEUDALNAV_BUILD_PYTHON "Build the Python module (python/; needs pybind11-dev)" ON)
+# The module is for Debian's python3 (with python3-pandas, python3-torch), not one a PATH puts
+# first (pyenv, a venv): pass -DPython3_EXECUTABLE=... for another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for and tested with")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -8,7 +8,7 @@ pybind11_add_module(feudalnav_python MODULE NO_EXTRAS src/module.cpp)
 set_target_properties(feudalnav_python PROPERTIES OUTPUT_NAME _feudalnav
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/feudalnav)
 # Every actor type a graph may name: the simulator's, the agent's, the framework's examples.
-target_link_libraries(feudalnav_python PRIVATE feudalnav_framework feudalnav_example_actors feudalnav_actors)
+target_link_libraries(feudalnav_python PRIVATE feudalnav_framework feudalnav_example_actors feudalnav_actors feudalnav_eval)
 # The pure-Python part, copied beside the module at build time.
 file(GLOB FEUDALNAV_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/feudalnav/*.py)
 foreach(py ${FEUDALNAV_PYTHON_FILES})

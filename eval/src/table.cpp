@@ -56,7 +56,10 @@ Interval wilson_interval(int successes, int n) {
   const double denom = 1 + z2 / n;
   const double centre = (p + z2 / (2.0 * n)) / denom;
   const double half = kZ95 * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / denom;
-  return {100 * p, 100 * std::max(0.0, centre - half), 100 * std::min(1.0, centre + half)};
+  // At 0 or n successes the bound is exactly 0 or 1; rounding must not put it beyond the estimate.
+  const double low = successes == 0 ? 0.0 : std::min(p, std::max(0.0, centre - half));
+  const double high = successes == n ? 1.0 : std::max(p, std::min(1.0, centre + half));
+  return {100 * p, 100 * low, 100 * high};
 }
 
 Interval bootstrap_interval(const std::vector<double>& values, int resamples, std::uint64_t seed) {

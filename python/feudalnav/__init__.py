@@ -5,15 +5,17 @@
     graph = feudalnav.Graph.load("graphs/examples/counter_chain.yaml", set={"source.step": 2})
     results = graph.run(episodes=4, seed=1, threads=2)           # dicts, as results.jsonl holds them
     rows = feudalnav.read_results("results/main-5/results.jsonl")
+    table = feudalnav.bench("configs/main.yaml")                 # the table's rows; table.frame() in pandas
 
 Graphs, parameters and results are those of the `feudalnav` command (docs/FRAMEWORK.md): the same
 loader, validator and executor, and every actor type the command has.
 """
 import json
+import os
 
-from ._feudalnav import Diagnostic, _Graph, _validate
+from ._feudalnav import Diagnostic, _Graph, _bench, _validate
 
-__all__ = ["Diagnostic", "Graph", "GraphError", "read_results", "validate"]
+__all__ = ["BenchTable", "Diagnostic", "Graph", "GraphError", "bench", "read_results", "validate"]
 
 
 class GraphError(ValueError):
@@ -80,3 +82,46 @@ def read_results(path):
                 continue
             raise ValueError(f"{path}:{number}: not a result record ({e})") from None
     return records
+
+
+class BenchTable(list):
+    """A benchmark's table as records, one per graph and column of the paper's table (the
+    categories, "straight", "curved" and "all"): graph, column, episodes, failed, success and SPL
+    in %, each with its 95 % interval (success_low/high: Wilson; spl_low/high: bootstrap). `out`
+    is the output directory, `status` the command's exit status (1 when an episode, a drawing or
+    the chart failed), `summary` the whole table.json."""
+
+    def __init__(self, summary, out, status):
+        super().__init__()
+        self.summary, self.out, self.status = summary, out, status
+        for g in summary.get("graphs", []):
+            for column, c in g["columns"].items():
+                self.append({"graph": g["name"], "column": column, "episodes": c["episodes"],
+                             "failed": c["failed"], "success": c.get("success"),
+                             "success_low": (c.get("success_ci") or [None, None])[0],
+                             "success_high": (c.get("success_ci") or [None, None])[1],
+                             "spl": c.get("spl"), "spl_low": (c.get("spl_ci") or [None, None])[0],
+                             "spl_high": (c.get("spl_ci") or [None, None])[1]})
+
+    def frame(self):
+        """The records as a pandas DataFrame (Debian: python3-pandas)."""
+        try:
+            import pandas
+        except ImportError:
+            raise ImportError("BenchTable.frame() needs pandas (Debian: apt-get install python3-pandas); "
+                              "the table is also this list of dicts") from None
+        return pandas.DataFrame(list(self))
+
+
+def bench(config, shard=None, out=None, threads=None, per_category=None, quiet=True):
+    """Runs (or resumes) the benchmark `config` as `feudalnav bench CONFIG` does, and returns its
+    table as a BenchTable. Every finished episode is in OUT/results.jsonl as it completes, so an
+    interrupted call resumes where it stopped. `shard` is "I/N" (one shard of a cluster job),
+    `out` replaces the config's output directory, `threads` and `per_category` its values. Raises
+    GraphError-like ValueError for a malformed config or graph, RuntimeError when OUT holds
+    another benchmark."""
+    status, directory = _bench(str(config), shard or "", str(out or ""), -1 if threads is None else int(threads),
+                               0 if per_category is None else int(per_category), bool(quiet))
+    with open(os.path.join(directory, "table.json"), encoding="utf-8") as f:
+        summary = json.load(f)
+    return BenchTable(summary, directory, status)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "feudalnav/eval/run.hpp"
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/graph.hpp"
 #include "feudalnav/framework/graph_settings.hpp"
@@ -114,6 +115,29 @@ PYBIND11_MODULE(_feudalnav, m) {
         return py::list();
       },
       py::arg("path"), py::arg("set") = py::none());
+
+  m.def(
+      "_bench",
+      [](const std::string& config, const std::string& shard, const std::string& out, int threads, int per_category,
+         bool quiet) {
+        fn::eval::BenchRunOptions o;
+        o.config = config;
+        o.shard = shard;
+        o.out = out;
+        o.threads = threads;
+        o.per_category = per_category;
+        o.quiet = quiet;
+        fn::eval::BenchRun r;
+        try {
+          py::gil_scoped_release free;
+          r = fn::eval::run_benchmark(o);
+        } catch (const fn::GraphError& e) {
+          throw py::value_error(e.what());
+        }
+        return py::make_tuple(r.status, r.out);
+      },
+      py::arg("config"), py::arg("shard") = "", py::arg("out") = "", py::arg("threads") = -1,
+      py::arg("per_category") = 0, py::arg("quiet") = true);
 
   py::class_<Graph>(m, "_Graph")
       .def_static(

@@ -33,6 +33,12 @@ TEST(BenchTable, WilsonMatchesPublishedValues) {
   EXPECT_NEAR(d.lo, 0.61, 0.01);
   EXPECT_NEAR(d.hi, 17.18, 0.01);
   EXPECT_EQ(wilson_interval(0, 0).value, 0.0);  // an empty cell, not NaN
+  // No success, or all: the bound at that end is exactly the estimate, for any n (rounding once
+  // put 0 of 6's lower bound at 2.8e-15 %, above its 0 %).
+  for (int n = 1; n <= 100; ++n) {
+    EXPECT_EQ(wilson_interval(0, n).lo, 0.0) << n;
+    EXPECT_EQ(wilson_interval(n, n).hi, 100.0) << n;
+  }
 }
 
 TEST(BenchTable, BootstrapIsSeededAndBracketsTheMean) {

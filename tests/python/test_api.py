@@ -90,6 +90,51 @@ class ThePythonModule(unittest.TestCase):
         self.assertEqual([r["status"] for r in results], ["ok"] * 3)
         self.assertEqual([r["numbers"]["success"] for r in results], [1.0] * 3)
 
+    def bench_config(self, out):
+        eps = os.path.join(self.dir, "eps")
+        if not os.path.isdir(eps):
+            subprocess.run([F, "gen-episodes", "--scene", "gen:test/0", "--per-category", "1", "--out", eps],
+                           check=True, capture_output=True)
+        return self.write(out + ".yaml", f"""name: tiny
+episodes: {{dir: {eps}, per_category: 1}}
+seed: 1
+threads: 2
+out: {os.path.join(self.dir, out)}
+graphs:
+  - {{file: {os.path.join(ROOT, "graphs/baselines/oracle.yaml")}, name: oracle, set: {{sim.width: 64, sim.height: 48}}}}
+  - {{file: {os.path.join(ROOT, "graphs/baselines/random.yaml")}, name: random, set: {{sim.width: 64, sim.height: 48}}}}
+maps: {{episodes: 0, videos: 0}}
+intervals: {{bootstrap: 200, seed: 1}}
+""")
+
+    def test_bench_gives_the_table_the_command_writes(self):
+        table = feudalnav.bench(self.bench_config("py"))
+        subprocess.run([F, "bench", self.bench_config("cli"), "--quiet"], check=True, capture_output=True)
+        with open(os.path.join(self.dir, "cli", "table.csv")) as a, open(os.path.join(table.out, "table.csv")) as b:
+            self.assertEqual(a.read(), b.read())
+        self.assertEqual(table.status, 0)
+        rows = {(r["graph"], r["column"]): r for r in table}
+        self.assertEqual(len(rows), 2 * 9)  # 2 graphs x (6 categories, straight, curved, all)
+        self.assertEqual((rows["oracle", "all"]["episodes"], rows["oracle", "all"]["success"]), (6, 100.0))
+        self.assertLessEqual(rows["random", "all"]["success_low"], rows["random", "all"]["success"])
+        # Run again: every episode is on disk, so nothing runs and the table is the same.
+        again = feudalnav.bench(self.bench_config("py"))
+        self.assertEqual(list(again), list(table))
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            with self.assertRaisesRegex(ImportError, "python3-pandas"):
+                table.frame()
+        else:
+            frame = table.frame()
+            self.assertEqual(len(frame), len(table))
+            self.assertEqual(frame.set_index(["graph", "column"]).loc[("oracle", "all"), "success"], 100.0)
+
+    def test_bench_refuses_a_malformed_config_with_its_place(self):
+        bad = self.write("bad.yaml", "name: x\nepisodes: {dir: nowhere, per_category: 1}\ngraphs: []\nwhat: 1\n")
+        with self.assertRaisesRegex(ValueError, "bad.yaml:4"):
+            feudalnav.bench(bad)
+
     def test_a_results_file_cut_short_keeps_its_whole_lines(self):
         path = self.write("cut.jsonl", json.dumps({"episode": 0, "status": "ok"}) + "\n" + '{"episode": 1, "sta')
         self.assertEqual(feudalnav.read_results(path), [{"episode": 0, "status": "ok"}])
