@@ -18,7 +18,7 @@ PACKAGES=(
   openssl                                  # DDS Security files (feudalnav security init)
   libcli11-dev gnuplot-nox                 # command line (tools/cli/cli.hpp); bench charts
   pybind11-dev python3-dev                 # the Python module (python/)
-  python3-pandas                           # feudalnav.bench(...).frame() (python/)
+  python3-numpy python3-pandas             # recordings as arrays, feudalnav.bench(...).frame() (python/)
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
   nodejs chromium                          # independent clients in tests (tests/js/): MCAP, Foxglove, the page

@@ -6,16 +6,19 @@
     results = graph.run(episodes=4, seed=1, threads=2)           # dicts, as results.jsonl holds them
     rows = feudalnav.read_results("results/main-5/results.jsonl")
     table = feudalnav.bench("configs/main.yaml")                 # the table's rows; table.frame() in pandas
+    for channel, stamp, message in feudalnav.read_recording("run.mcap"): ...  # images as NumPy arrays
 
 Graphs, parameters and results are those of the `feudalnav` command (docs/FRAMEWORK.md): the same
 loader, validator and executor, and every actor type the command has.
 """
+import collections
 import json
 import os
 
-from ._feudalnav import Diagnostic, _Graph, _bench, _validate
+from ._feudalnav import Diagnostic, _Graph, _bench, _read_recording, _validate
 
-__all__ = ["BenchTable", "Diagnostic", "Graph", "GraphError", "bench", "read_results", "validate"]
+__all__ = ["BenchTable", "Diagnostic", "Graph", "GraphError", "Message", "Recorded", "bench", "read_recording",
+           "read_results", "validate"]
 
 
 class GraphError(ValueError):
@@ -125,3 +128,23 @@ def bench(config, shard=None, out=None, threads=None, per_category=None, quiet=T
     with open(os.path.join(directory, "table.json"), encoding="utf-8") as f:
         summary = json.load(f)
     return BenchTable(summary, directory, status)
+
+
+Recorded = collections.namedtuple("Recorded", "channel stamp message")
+Recorded.__doc__ = """One recorded message: its channel ("actor.port"), its stamp (episode, tick), and the message:
+a NumPy array for an image, a Message otherwise."""
+Message = collections.namedtuple("Message", "type summary cdr")
+Message.__doc__ = """A recorded message that is not an image: its IDL type ("fn::Action"), the one-line summary
+`feudalnav tap` prints, and its bytes as XCDR2 (what DDS carries; the schema is in framework/idl/)."""
+
+
+def read_recording(path):
+    """The messages of a recording (`feudalnav run --record`, `bench --record`; MCAP, or the
+    FNREC1 format of earlier versions), in the order they were written, as Recorded tuples
+    (channel, (episode, tick), message). An image (fn::Image) is a read-only NumPy array of
+    height x width x channels, uint8 or float32 (depth), over the recording's own pixels; any
+    other message is a Message. Raises RuntimeError naming the file and the first problem."""
+    out = []
+    for channel, episode, tick, type_name, summary, image, cdr in _read_recording(str(path)):
+        out.append(Recorded(channel, (episode, tick), image if image is not None else Message(type_name, summary, cdr)))
+    return out

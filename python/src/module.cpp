@@ -3,6 +3,7 @@
 // validator and executor, every registered actor type); results come back as
 // the dicts `feudalnav run` writes to results.jsonl. The GIL is released while
 // episodes run.
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -12,9 +13,11 @@
 #include <vector>
 
 #include "feudalnav/eval/run.hpp"
+#include "feudalnav/framework/cdr.hpp"
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/graph.hpp"
 #include "feudalnav/framework/graph_settings.hpp"
+#include "feudalnav/framework/recorder.hpp"
 #include "feudalnav/framework/yaml_reader.hpp"
 
 namespace py = pybind11;
@@ -84,6 +87,25 @@ struct Graph {
   }
 };
 
+/// A recorded image as a NumPy array over the message's own pixels (height x width x channels,
+/// uint8 or float32), which the array keeps alive; None for any other message.
+py::object image_array(const fn::RecordedMessage& r) {
+  int w = 0, h = 0, c = 0, encoding = 0;
+  const std::uint8_t* data = nullptr;
+  if (!r.type->as_image(r.message.get(), w, h, c, encoding, data) || !data) return py::none();
+  auto* keep = new std::shared_ptr<const void>(r.message);
+  const py::capsule owner(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
+  const std::vector<py::ssize_t> shape = {h, w, c};
+  if (encoding == 1) {
+    py::array_t<float> a(shape, reinterpret_cast<const float*>(data), owner);
+    a.attr("setflags")(py::arg("write") = false);  // a recording is read-only, and shared
+    return std::move(a);
+  }
+  py::array_t<std::uint8_t> a(shape, data, owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return std::move(a);
+}
+
 py::list diagnostics_of(const fn::GraphError& e) {
   py::list out;
   for (const auto& d : e.diagnostics()) out.append(d);
@@ -138,6 +160,25 @@ PYBIND11_MODULE(_feudalnav, m) {
       },
       py::arg("config"), py::arg("shard") = "", py::arg("out") = "", py::arg("threads") = -1,
       py::arg("per_category") = 0, py::arg("quiet") = true);
+
+  m.def(
+      "_read_recording",
+      [](const std::string& path) {
+        std::vector<fn::RecordedMessage> messages;
+        {
+          py::gil_scoped_release free;
+          messages = fn::read_recording(path);
+        }
+        py::list out;
+        for (const auto& r : messages) {
+          const fn_Stamp& st = fn::stamp_of(r.message.get());
+          const std::vector<std::uint8_t> cdr = fn::to_cdr(*r.type, r.message.get());
+          out.append(py::make_tuple(r.channel, st.episode, st.tick, r.type->name, r.type->summary(r.message.get()),
+                                    image_array(r), py::bytes(reinterpret_cast<const char*>(cdr.data()), cdr.size())));
+        }
+        return out;
+      },
+      py::arg("path"));
 
   py::class_<Graph>(m, "_Graph")
       .def_static(

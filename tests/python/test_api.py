@@ -2,6 +2,7 @@
 same results as `feudalnav run` (field for field, digests included), seeds that fix a run whatever
 the threads, a simulator graph end to end, and results files cut short by a kill.
 Run by ctest with PYTHONPATH=build/python, FEUDALNAV=the binary, FEUDALNAV_ROOT=the checkout."""
+import collections
 import json
 import os
 import subprocess
@@ -134,6 +135,33 @@ intervals: {{bootstrap: 200, seed: 1}}
         bad = self.write("bad.yaml", "name: x\nepisodes: {dir: nowhere, per_category: 1}\ngraphs: []\nwhat: 1\n")
         with self.assertRaisesRegex(ValueError, "bad.yaml:4"):
             feudalnav.bench(bad)
+
+    def test_a_recording_reads_back_with_its_images_as_arrays(self):
+        mcap, results = os.path.join(self.dir, "run.mcap"), os.path.join(self.dir, "r.jsonl")
+        subprocess.run([F, "run", os.path.join(ROOT, "graphs/examples/camera_split.yaml"), "--episodes", "2",
+                        "--set", "camera.width=64", "--set", "camera.height=48", "--record", mcap, "--out", results,
+                        "--quiet"], check=True, capture_output=True)
+        recorded = feudalnav.read_recording(mcap)
+        by_episode = {r["episode"]: r for r in feudalnav.read_results(results)}
+        counts = collections.Counter((m.channel, m.stamp[0]) for m in recorded)
+        for episode, r in by_episode.items():
+            for channel, n in r["messages"].items():
+                self.assertEqual(counts[channel, episode], n, (channel, episode))
+        frames = [m for m in recorded if m.channel == "camera.frame"]
+        first = frames[0].message
+        self.assertEqual((first.shape, str(first.dtype), first.flags.writeable), ((48, 64, 4), "uint8", False))
+        # The sink's checksum over each frame's first byte, recomputed from the arrays.
+        for episode, r in by_episode.items():
+            checksum = 0
+            for m in sorted((m for m in frames if m.stamp[0] == episode), key=lambda m: m.stamp[1]):
+                checksum = (checksum * 31 + int(m.message[0, 0, 0])) % 2**64  # the sink's uint64
+            self.assertEqual(checksum % 1000003, r["numbers"]["consumer.checksum"])
+        count = next(m for m in recorded if m.channel == "counter.count").message
+        self.assertIsInstance(count, feudalnav.Message)
+        self.assertTrue(count.type.startswith("fn::") and len(count.cdr) > 0, count)
+        broken = self.write("broken.mcap", "not a recording")
+        with self.assertRaisesRegex(RuntimeError, "broken.mcap"):
+            feudalnav.read_recording(broken)
 
     def test_a_results_file_cut_short_keeps_its_whole_lines(self):
         path = self.write("cut.jsonl", json.dumps({"episode": 0, "status": "ok"}) + "\n" + '{"episode": 1, "sta')
