@@ -1,5 +1,7 @@
-// `feudalnav render SCENE`: one RGB-D view (and optionally a top-down map) to PNG.
+// `feudalnav render SCENE`: one RGB-D view (and optionally a top-down map) to
+// PNG, or many views of one scene (--poses FILE) with the scene loaded once.
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -52,8 +54,54 @@ Eigen::Vector3f parse_vec3(const std::string& s, const char* what) {
   return v;
 }
 
+/// One view of a --poses file.
+struct NamedPose {
+  fn::sim::Pose pose;
+  std::string name;
+};
+
+/// A --poses file: one view a line, "x,y,z yaw_degrees [name]" (# starts a comment); views without
+/// a name are numbered by their line order (000, 001, ...). Errors name the file and line.
+std::vector<NamedPose> read_poses(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open poses file " + path);
+  std::vector<NamedPose> out;
+  int line_number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::stringstream words(line);
+    std::string xyz, name, extra;
+    double yaw = 0;
+    if (!(words >> xyz)) continue;  // blank or comment
+    const auto fail = [&](const std::string& why) {
+      throw fn::tools::UsageError(path + ":" + std::to_string(line_number) + ": " + why +
+                                  " (a line is 'x,y,z yaw_degrees [name]')");
+    };
+    if (!(words >> yaw) || !std::isfinite(yaw)) fail("no yaw in degrees after the position");
+    words >> name;
+    if (words >> extra) fail("'" + extra + "' after the name");
+    for (const char c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+        fail("the name '" + name + "' is not letters, digits, '_', '-' and '.' (it names files)");
+    NamedPose p;
+    try {
+      p.pose.position = parse_vec3(xyz, "poses");
+    } catch (const fn::tools::UsageError&) {
+      fail("'" + xyz + "' is not x,y,z");
+    }
+    p.pose.yaw = static_cast<float>(yaw * 3.14159265358979 / 180.0);
+    char number[16];
+    std::snprintf(number, sizeof number, "%03zu", out.size());
+    p.name = name.empty() ? number : name;
+    out.push_back(p);
+  }
+  if (out.empty()) throw fn::tools::UsageError(path + ": no poses (one 'x,y,z yaw_degrees [name]' a line)");
+  return out;
+}
+
 int run_render(const std::vector<std::string>& argv) {
-  std::string scene_spec, position, prefix = "view";
+  std::string scene_spec, position, prefix = "view", poses_file;
   int room = -1;
   double yaw = std::numeric_limits<double>::quiet_NaN(), floor_level = 0;
   bool depth16 = false, topdown = false;
@@ -70,6 +118,9 @@ int run_render(const std::vector<std::string>& argv) {
                            "and the simulator do; `topdown --levels` lists them).");
   app->add_option("SCENE", scene_spec, "scene spec")->required();
   app->add_option("--position", position, "agent floor position x,y,z (Habitat frame, metres)");
+  app->add_option("--poses", poses_file,
+                  "render many views with the scene loaded once: a file of 'x,y,z yaw_degrees [name]' lines, "
+                  "each to PREFIX_NAME_rgb.png and PREFIX_NAME_depth.png (NAME: 000, 001, ... when not given)");
   auto* room_opt = cli::integer(*app, "--room", room, "stand at a free spot near this room's centre (generated houses)");
   room_opt->default_str("");
   auto* floor_opt = cli::number(*app, "--floor-level", floor_level,
@@ -91,9 +142,40 @@ int run_render(const std::vector<std::string>& argv) {
     cam.max_depth = static_cast<float>(max_depth);
     if (cam.width <= 0 || cam.height <= 0 || cam.width > 8192 || cam.height > 8192)
       throw fn::tools::UsageError("--width/--height must be in 1..8192");
+    std::vector<NamedPose> poses;
+    if (!poses_file.empty()) {
+      for (const char* single : {"--position", "--room", "--floor-level", "--yaw"})
+        if (app->get_option(single)->count() > 0)
+          throw fn::tools::UsageError(std::string("--poses gives every view's position and yaw: not with ") + single);
+      poses = read_poses(poses_file);
+    }
     auto scene = fn::sim::load_scene(scene_spec);
     auto rs = std::make_shared<fn::sim::RayScene>(scene);
     const fn::sim::FloorGrids grids(rs);
+    const fn::sim::Renderer renderer(rs, cam);
+    // One view to PREFIX_rgb.png, PREFIX_depth.png (and PREFIX_topdown.png).
+    const auto write_view = [&](const fn::sim::Pose& pose, const std::string& out) {
+      const fn::sim::RgbdFrame f = renderer.render(pose);
+      fn::sim::write_png(out + "_rgb.png", fn::sim::frame_rgb(f));
+      if (depth16) fn::sim::write_depth_png16(out + "_depth.png", f);
+      else fn::sim::write_png(out + "_depth.png", fn::sim::colorize_depth(f, cam.max_depth));
+      std::cout << "pose " << pose.position.x() << "," << pose.position.y() << "," << pose.position.z() << " yaw "
+                << pose.yaw * 180.0 / 3.14159265358979 << " deg\nwrote " << out << "_rgb.png, " << out << "_depth.png";
+      if (topdown) {
+        const fn::sim::NavGrid& grid = grids.at(pose.position.y());
+        fn::sim::TopDownOverlay ov;
+        ov.has_start = true;
+        ov.start = pose.position;
+        ov.start_yaw = pose.yaw;
+        fn::sim::write_png(out + "_topdown.png", fn::sim::draw_topdown_map(grid, ov));
+        std::cout << ", " << out << "_topdown.png";
+      }
+      std::cout << "\n";
+    };
+    if (!poses.empty()) {
+      for (const NamedPose& p : poses) write_view(p.pose, prefix + "_" + p.name);
+      return 0;
+    }
     fn::sim::Pose pose;
     if (!position.empty() && floor_opt->count() > 0) throw fn::tools::UsageError("give --position or --floor-level, not both");
     if (floor_opt->count() > 0) {
@@ -121,23 +203,7 @@ int run_render(const std::vector<std::string>& argv) {
     }
     pose.yaw = yaw_opt->count() > 0 ? static_cast<float>(yaw * 3.14159265358979 / 180.0)
                                : fn::sim::most_open_yaw(*rs, pose.position);
-    const fn::sim::Renderer renderer(rs, cam);
-    const fn::sim::RgbdFrame f = renderer.render(pose);
-    fn::sim::write_png(prefix + "_rgb.png", fn::sim::frame_rgb(f));
-    if (depth16) fn::sim::write_depth_png16(prefix + "_depth.png", f);
-    else fn::sim::write_png(prefix + "_depth.png", fn::sim::colorize_depth(f, cam.max_depth));
-    std::cout << "pose " << pose.position.x() << "," << pose.position.y() << "," << pose.position.z() << " yaw "
-              << pose.yaw * 180.0 / 3.14159265358979 << " deg\nwrote " << prefix << "_rgb.png, " << prefix << "_depth.png";
-    if (topdown) {
-      const fn::sim::NavGrid& grid = grids.at(pose.position.y());
-      fn::sim::TopDownOverlay ov;
-      ov.has_start = true;
-      ov.start = pose.position;
-      ov.start_yaw = pose.yaw;
-      fn::sim::write_png(prefix + "_topdown.png", fn::sim::draw_topdown_map(grid, ov));
-      std::cout << ", " << prefix << "_topdown.png";
-    }
-    std::cout << "\n";
+    write_view(pose, prefix);
     return 0;
   });
 }
