@@ -198,6 +198,8 @@ Scene occupancy_map_scene(const OccupancyMap& map, const OccupancyMapOptions& op
   ceil.secondary = {0.82f, 0.82f, 0.8f};
   ceil.pattern_scale = 3.0f;
   if (!opt.floor_image.empty()) {
+    // Like a mesh's textures: a regular file of bounded size (a pipe would block the load).
+    check_regular_file(opt.floor_image, kMaxTextureFileBytes, "floor image");
     cv::Mat img = cv::imread(opt.floor_image, cv::IMREAD_COLOR);
     if (img.empty()) fail(opt.floor_image, "cannot read floor image");
     Texture t;

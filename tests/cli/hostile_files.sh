@@ -167,6 +167,14 @@ PY
 expect_error "a cluster centre past the last frame" "centre frame 100000000 is not a frame of that cluster" \
   "$F" cluster "$T/centre" --threads 1
 
+# --- a ROS map's floor image --------------------------------------------------
+cp "$ROOT/tests/sim/data/small_map.pgm" "$T/"
+sed 's/^image: .*/image: small_map.pgm/' "$ROOT/tests/sim/data/small_map.yaml" > "$T/fifo_floor.yaml"
+echo "floor_image: floor.png" >> "$T/fifo_floor.yaml"
+mkfifo "$T/floor.png"
+expect_error "a FIFO as a map's floor image" "floor.png: not a regular file (a floor image is read from a file" \
+  timeout 60 "$F" topdown "$T/fifo_floor.yaml" --out "$T/floor_top.png"
+
 # --- training records ----------------------------------------------------------
 mkdir "$T/models"
 echo '{"kind": "waynet", "val": {"click_error_mean_px": 10}}' > "$T/models/a.pt.json"
