@@ -42,7 +42,7 @@ constexpr float kMinFloorLevelArea = 2.0f;
 std::vector<FloorLevel> find_floor_levels(const RayScene& scene, const NavGridConfig& config = {});
 
 /// The levels that get episodes by default: the indoor ones, or the lowest level
-/// when none is indoor (a scene without ceilings, such as a ROS map's).
+/// when none is indoor (a scene without ceilings, such as an open terrain mesh).
 std::vector<FloorLevel> default_floors(const std::vector<FloorLevel>& levels);
 
 /// The grid configuration for the storey nearest height y: `base` unchanged (the

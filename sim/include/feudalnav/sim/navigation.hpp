@@ -14,7 +14,7 @@
 // given, the walkable surface nearest that height within `floor_band` of it
 // (one storey of a multi-storey scene; floors.hpp finds the storeys). Islands are the 4-connected components of
 // navigable cells, with Habitat's island radius (largest distance from the
-// island's centroid to any of its cells).
+// island's centroid to the outermost corner of its cells).
 // A built NavGrid is immutable; its const methods may be called from any
 // number of threads (sample_navigable uses only the caller's generator).
 #pragma once

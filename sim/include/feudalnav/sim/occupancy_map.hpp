@@ -31,7 +31,7 @@ struct OccupancyMap {
 struct OccupancyMapOptions {
   float wall_height = 2.5f;
   float ceiling_height = 2.5f;  ///< <= 0: no ceiling
-  /// Optional image (PNG/JPEG) stretched over the map's floor, e.g. the map
+  /// Optional image (any format OpenCV reads) stretched over the map's floor, e.g. the map
   /// image itself or a floor plan; empty = procedural floor.
   std::string floor_image;
 };
