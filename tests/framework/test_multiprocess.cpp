@@ -363,7 +363,9 @@ TEST(MultiProcess, AnOutsiderClaimingAGroupFirstIsRefusedNamingIt) {
 // processes, two a group) must not both run, and must never pair across runs:
 // at most one process a group ends its episodes, and then it is a genuine run
 // (results equal to one process's). Every other process is refused by the
-// agreement, naming the claim it clashed with, never by a peer timeout. The run
+// agreement, naming the claim it clashed with (or, when its refused twins left
+// before it discovered them, its wait for their group ends), never by a peer
+// lost after the run began. The run
 // lasts several seconds, so a run that had already ended cannot explain two
 // successes.
 TEST(MultiProcess, TwoRunsStartedTogetherWithOneIdNeverBothRun) {
