@@ -89,4 +89,10 @@ void register_nav_messages() {
   message_type<fn_Waypoint>();
 }
 
+namespace {
+// Known by name from the start in every program that links the actors: a Python actor's ports
+// name their types before any C++ actor has used them.
+const bool nav_messages_registered = (register_nav_messages(), true);
+}  // namespace
+
 }  // namespace fn

@@ -84,14 +84,29 @@ std::map<std::string, Taint> ground_truth_taint(const GraphSpec& g,
 
 }  // namespace
 
+/// How to mend a family's type that could not be made.
+static std::string family_fix(const std::string& type) {
+  const ActorFamily* f = ActorRegistry::instance().family_of(type);
+  return f ? f->summary : "";
+}
+
 std::unique_ptr<Actor> instantiate(const ActorSpec& a, std::vector<Diagnostic>* problems, bool assign_params) {
   std::vector<Diagnostic> local;
   std::vector<Diagnostic>& diags = problems ? *problems : local;
   const std::size_t before = diags.size();
   auto& registry = ActorRegistry::instance();
-  const ActorClass* cls = registry.find(a.type);
+  const ActorClass* cls = nullptr;
+  try {
+    cls = registry.resolve(a.type, a.type_where.file);
+  } catch (const std::exception& e) {  // a family's type that cannot be made: its own words
+    diags.push_back({a.type_where, "actor '" + a.name + "': " + e.what(), family_fix(a.type)});
+    if (!problems) throw GraphError(local);
+    return nullptr;
+  }
   if (!cls) {
-    diags.push_back({a.type_where, "unknown actor type '" + a.type + "'", suggest(a.type, registry.types())});
+    diags.push_back({a.type_where, "unknown actor type '" + a.type + "'",
+                     a.type.rfind("python:", 0) == 0 ? "this feudalnav was built without Python actors (cmake -DFEUDALNAV_BUILD_PYTHON=ON, needs pybind11-dev)"
+                                                     : suggest(a.type, registry.types())});
     if (!problems) throw GraphError(local);
     return nullptr;
   }
@@ -117,7 +132,7 @@ std::unique_ptr<Actor> instantiate(const ActorSpec& a, std::vector<Diagnostic>* 
 std::vector<std::string> ground_truth_readers(const GraphSpec& g) {
   std::map<std::string, std::unique_ptr<Actor>> instances;
   for (const auto& a : g.actors)
-    if (ActorRegistry::instance().find(a.type)) instances[a.name] = instantiate(a, nullptr, false);
+    if (ActorRegistry::instance().resolve(a.type, a.type_where.file)) instances[a.name] = instantiate(a, nullptr, false);
   std::vector<std::string> out;
   for (const auto& [actor, t] : ground_truth_taint(g, instances))
     if (!instances.at(actor)->is_privileged_sink()) out.push_back(actor);

@@ -14,14 +14,44 @@ ActorRegistry& ActorRegistry::instance() {
   return r;
 }
 
-void ActorRegistry::add(ActorClass c) { classes_[c.type] = std::move(c); }
+void ActorRegistry::add(ActorClass c) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  classes_[c.type] = std::move(c);
+}
+
+void ActorRegistry::add_family(ActorFamily f) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  families_.push_back(std::move(f));
+}
 
 const ActorClass* ActorRegistry::find(const std::string& type) const {
-  auto it = classes_.find(type);
-  return it == classes_.end() ? nullptr : &it->second;
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  if (auto it = classes_.find(type); it != classes_.end()) return &it->second;
+  if (auto it = made_.find(type); it != made_.end()) return &it->second;
+  return nullptr;
+}
+
+const ActorFamily* ActorRegistry::family_of(const std::string& type) const {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  for (const auto& f : families_)
+    if (type.compare(0, f.prefix.size(), f.prefix) == 0) return &f;
+  return nullptr;
+}
+
+const ActorClass* ActorRegistry::resolve(const std::string& type, const std::string& graph_file) {
+  // Held while the family makes the class: two pipelines naming the same new type make it once.
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  if (const ActorClass* c = find(type)) return c;
+  const ActorFamily* f = family_of(type);
+  if (!f) return nullptr;
+  ActorClass made = f->resolve(type, graph_file);
+  made.type = type;
+  if (made.library.empty()) made.library = f->library;
+  return &made_.emplace(type, std::move(made)).first->second;
 }
 
 std::vector<std::string> ActorRegistry::types() const {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   std::vector<std::string> out;
   for (const auto& [k, v] : classes_) out.push_back(k);
   return out;

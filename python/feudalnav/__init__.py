@@ -9,13 +9,25 @@
     for channel, stamp, message in feudalnav.read_recording("run.mcap"): ...  # images as NumPy arrays
 
 Graphs, parameters and results are those of the `feudalnav` command (docs/FRAMEWORK.md): the same
-loader, validator and executor, and every actor type the command has.
+loader, validator and executor, and every actor type the command has. Actors written in Python are
+declared with feudalnav.actor (`type: python:module.Class` in a graph).
 """
 import collections
+import importlib
 import json
 import os
 
-from ._feudalnav import Diagnostic, _Graph, _bench, _read_recording, _validate
+
+def _native():
+    # Imported on first use, not with the package: the feudalnav command's own interpreter imports
+    # feudalnav.actor for Python actors, and must not load a second copy of the C++ core.
+    return importlib.import_module("._feudalnav", __name__)
+
+
+def __getattr__(name):
+    if name == "Diagnostic":
+        return _native().Diagnostic
+    raise AttributeError(f"module 'feudalnav' has no attribute '{name}'")
 
 __all__ = ["BenchTable", "Diagnostic", "Graph", "GraphError", "Message", "Recorded", "bench", "read_recording",
            "read_results", "validate"]
@@ -32,7 +44,7 @@ class GraphError(ValueError):
 def validate(path, set=None):
     """The problems of the graph file at `path` (with `set` applied), as `feudalnav validate` prints
     them: a list of Diagnostic, empty when the graph is sound."""
-    return list(_validate(str(path), set))
+    return list(_native()._validate(str(path), set))
 
 
 class Graph:
@@ -48,7 +60,7 @@ class Graph:
         problems = validate(path, set)
         if problems:
             raise GraphError(problems)
-        return Graph(_Graph.load(str(path), set))
+        return Graph(_native()._Graph.load(str(path), set))
 
     name = property(lambda self: self._native.name, doc="the graph's name")
     file = property(lambda self: self._native.file, doc="the file it was read from")
@@ -123,7 +135,7 @@ def bench(config, shard=None, out=None, threads=None, per_category=None, quiet=T
     `out` replaces the config's output directory, `threads` and `per_category` its values. Raises
     GraphError-like ValueError for a malformed config or graph, RuntimeError when OUT holds
     another benchmark."""
-    status, directory = _bench(str(config), shard or "", str(out or ""), -1 if threads is None else int(threads),
+    status, directory = _native()._bench(str(config), shard or "", str(out or ""), -1 if threads is None else int(threads),
                                0 if per_category is None else int(per_category), bool(quiet))
     with open(os.path.join(directory, "table.json"), encoding="utf-8") as f:
         summary = json.load(f)
@@ -145,6 +157,6 @@ def read_recording(path):
     height x width x channels, uint8 or float32 (depth), over the recording's own pixels; any
     other message is a Message. Raises RuntimeError naming the file and the first problem."""
     out = []
-    for channel, episode, tick, type_name, summary, image, cdr in _read_recording(str(path)):
+    for channel, episode, tick, type_name, summary, image, cdr in _native()._read_recording(str(path)):
         out.append(Recorded(channel, (episode, tick), image if image is not None else Message(type_name, summary, cdr)))
     return out

@@ -87,6 +87,8 @@ class InputBase : public PortBase {
   /// Moves the queue into the view the actor sees during its firing.
   void begin_firing();
   std::shared_ptr<const void> latest_erased() const;
+  /// The messages received since the actor last fired, oldest first (untyped: Input<T>::received()).
+  const std::vector<std::shared_ptr<const void>>& received_erased() const { return view_; }
 
  protected:
   std::shared_ptr<InputMailbox> mailbox_;
