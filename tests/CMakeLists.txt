@@ -67,9 +67,11 @@ endif()
 # The Python module (python/) against the command line.
 if(TARGET feudalnav_python AND TARGET feudalnav)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
-  add_test(NAME python.api COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_api.py)
-  set_tests_properties(python.api PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FEUDALNAV=$<TARGET_FILE:feudalnav>;FEUDALNAV_ROOT=${PROJECT_SOURCE_DIR}")
+  foreach(name api actors)
+    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FEUDALNAV=$<TARGET_FILE:feudalnav>;FEUDALNAV_ROOT=${PROJECT_SOURCE_DIR}")
+  endforeach()
 endif()
 
 # CLI tests (scripts run against the built binary) are registered in cli/.

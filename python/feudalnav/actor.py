@@ -140,11 +140,13 @@ class Episode:
 
 
 class Context:
-    """Handed to fire(): `tick`, `episode`, `rng` (a NumPy Generator seeded per episode and actor),
-    end_episode(reason) and report(key, value) (a number or text in the episode's results)."""
+    """Handed to fire(): `tick`, `episode`, `name` (the actor's, in the graph), `rng` (a NumPy
+    Generator seeded per episode and actor), end_episode(reason) and report(key, value) (a number or
+    text in the episode's results)."""
 
     def __init__(self, host):
         self._host, self.tick, self.episode, self._rng = host, 0, None, None
+        self.name = host["name"]
 
     @property
     def rng(self):

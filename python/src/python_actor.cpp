@@ -69,9 +69,18 @@ std::string python_error(const py::error_already_set& e) {
 }
 
 /// What a Python class declares, read once when its type is first named.
+/// Plain C++ values only: actors are made on pipeline threads, without the GIL.
 struct ParamDecl {
   std::string name, kind, help;  // kind: double, int, bool, string, list<double|int|string>
-  py::object default_value;      // None when required
+  bool required = false;
+  // The default, in the member of its kind.
+  double number = 0;
+  std::int64_t integer = 0;
+  bool flag = false;
+  std::string text;
+  std::vector<double> numbers;
+  std::vector<std::int64_t> integers;
+  std::vector<std::string> texts;
   bool has_range = false;
   double min = 0, max = 0;
   std::vector<std::string> choices;
@@ -90,37 +99,31 @@ struct ClassDecl {
 };
 
 template <class T>
-T cast_or(const py::handle& o, T fallback) {
-  return o.is_none() ? fallback : o.cast<T>();
+std::unique_ptr<ParamBase> typed_param(Actor* owner, const ParamDecl& d, const T& default_value,
+                                       const std::optional<Range>& range) {
+  if (d.required) return std::make_unique<Param<T>>(owner, d.name, Required{}, d.help, range);
+  return std::make_unique<Param<T>>(owner, d.name, default_value, d.help, range);
+}
+
+template <class E>
+std::unique_ptr<ParamBase> list_param(Actor* owner, const ParamDecl& d, const std::vector<E>& default_value) {
+  if (d.required) return std::make_unique<Param<std::vector<E>>>(owner, d.name, Required{}, d.help);
+  return std::make_unique<Param<std::vector<E>>>(owner, d.name, default_value, d.help);
 }
 
 std::unique_ptr<ParamBase> make_param(Actor* owner, const ParamDecl& d) {
-  const bool required = d.default_value.is_none();
   const std::optional<Range> range = d.has_range ? std::optional<Range>(Range{d.min, d.max}) : std::nullopt;
-  if (d.kind == "double")
-    return required ? std::make_unique<Param<double>>(owner, d.name, Required{}, d.help, range)
-                    : std::make_unique<Param<double>>(owner, d.name, d.default_value.cast<double>(), d.help, range);
-  if (d.kind == "int")
-    return required ? std::make_unique<Param<std::int64_t>>(owner, d.name, Required{}, d.help, range)
-                    : std::make_unique<Param<std::int64_t>>(owner, d.name, d.default_value.cast<std::int64_t>(), d.help, range);
-  if (d.kind == "bool")
-    return required ? std::make_unique<Param<bool>>(owner, d.name, Required{}, d.help)
-                    : std::make_unique<Param<bool>>(owner, d.name, d.default_value.cast<bool>(), d.help);
+  if (d.kind == "double") return typed_param(owner, d, d.number, range);
+  if (d.kind == "int") return typed_param(owner, d, d.integer, range);
+  if (d.kind == "bool") return typed_param(owner, d, d.flag, std::nullopt);
   if (d.kind == "string") {
-    if (required) return std::make_unique<Param<std::string>>(owner, d.name, Required{}, d.help);
-    if (!d.choices.empty())
-      return std::make_unique<Param<std::string>>(owner, d.name, d.default_value.cast<std::string>(), d.help, OneOf{d.choices});
-    return std::make_unique<Param<std::string>>(owner, d.name, d.default_value.cast<std::string>(), d.help);
+    if (!d.required && !d.choices.empty())
+      return std::make_unique<Param<std::string>>(owner, d.name, d.text, d.help, OneOf{d.choices});
+    return typed_param(owner, d, d.text, std::nullopt);
   }
-  if (d.kind == "list<double>")
-    return required ? std::make_unique<Param<std::vector<double>>>(owner, d.name, Required{}, d.help)
-                    : std::make_unique<Param<std::vector<double>>>(owner, d.name, d.default_value.cast<std::vector<double>>(), d.help);
-  if (d.kind == "list<int>")
-    return required ? std::make_unique<Param<std::vector<std::int64_t>>>(owner, d.name, Required{}, d.help)
-                    : std::make_unique<Param<std::vector<std::int64_t>>>(owner, d.name, d.default_value.cast<std::vector<std::int64_t>>(), d.help);
-  if (d.kind == "list<string>")
-    return required ? std::make_unique<Param<std::vector<std::string>>>(owner, d.name, Required{}, d.help)
-                    : std::make_unique<Param<std::vector<std::string>>>(owner, d.name, d.default_value.cast<std::vector<std::string>>(), d.help);
+  if (d.kind == "list<double>") return list_param(owner, d, d.numbers);
+  if (d.kind == "list<int>") return list_param(owner, d, d.integers);
+  if (d.kind == "list<string>") return list_param(owner, d, d.texts);
   throw std::logic_error("parameter kind " + d.kind);  // feudalnav.actor.Param refuses any other
 }
 
@@ -247,6 +250,7 @@ class PythonActor : public Actor {
   py::dict host() {
     py::dict h;
     h["schema"] = idl_schema_text();
+    h["name"] = name();
     h["inputs"] = [&] {
       py::list l;
       for (const auto& p : decl_->inputs) l.append(py::make_tuple(p.name, p.type->name));
@@ -343,7 +347,18 @@ ActorClass resolve_python_type(const std::string& type, const std::string& graph
       p.name = t["name"].cast<std::string>();
       p.kind = t["kind"].cast<std::string>();
       p.help = t["help"].cast<std::string>();
-      p.default_value = t["default"];
+      const py::object v = t["default"];
+      p.required = v.is_none();
+      if (!p.required) {
+        if (p.kind == "double") p.number = v.cast<double>();
+        else if (p.kind == "int") p.integer = v.cast<std::int64_t>();
+        else if (p.kind == "bool") p.flag = v.cast<bool>();
+        else if (p.kind == "string") p.text = v.cast<std::string>();
+        else if (p.kind == "list<double>") p.numbers = v.cast<std::vector<double>>();
+        else if (p.kind == "list<int>") p.integers = v.cast<std::vector<std::int64_t>>();
+        else if (p.kind == "list<string>") p.texts = v.cast<std::vector<std::string>>();
+        else throw std::runtime_error(type + ": parameter '" + p.name + "' has kind " + p.kind);
+      }
       if (!t["range"].is_none()) {
         const auto r = t["range"].cast<std::pair<double, double>>();
         p.has_range = true, p.min = r.first, p.max = r.second;
