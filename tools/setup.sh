@@ -19,6 +19,7 @@ PACKAGES=(
   libcli11-dev gnuplot-nox                 # command line (tools/cli/cli.hpp); bench charts
   pybind11-dev python3-dev                 # the Python module (python/)
   python3-numpy python3-pandas             # recordings as arrays, feudalnav.bench(...).frame() (python/)
+  python3-torch python3-opencv             # the PyTorch WayNet actor (graphs/examples/python/)
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
   nodejs chromium                          # independent clients in tests (tests/js/): MCAP, Foxglove, the page

@@ -68,6 +68,27 @@ std::string python_error(const py::error_already_set& e) {
   }
 }
 
+/// The Python exception being handled, on one line: what it says and where it was raised (for
+/// a diagnostic, which is one line).
+std::string python_error_line(const py::error_already_set& e) {
+  try {
+    const py::module_ tb = py::module_::import("traceback");
+    std::string what = py::str("").attr("join")(tb.attr("format_exception_only")(e.type(), e.value())).cast<std::string>();
+    while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
+    for (auto& c : what)
+      if (c == '\n') c = ' ';
+    const py::list frames = tb.attr("extract_tb")(e.trace());
+    if (!frames.empty()) {
+      const py::object last = frames[frames.size() - 1];
+      what += " (" + py::str(last.attr("filename")).cast<std::string>() + ":" +
+              py::str(last.attr("lineno")).cast<std::string>() + ")";
+    }
+    return what;
+  } catch (...) {
+    return e.what();
+  }
+}
+
 /// What a Python class declares, read once when its type is first named.
 /// Plain C++ values only: actors are made on pipeline threads, without the GIL.
 struct ParamDecl {
@@ -318,7 +339,7 @@ ActorClass resolve_python_type(const std::string& type, const std::string& graph
       mod = py::module_::import(module.c_str());
     } catch (py::error_already_set& e) {
       throw std::runtime_error("cannot import module '" + module + "' (searched " +
-                               (dir.empty() ? std::string() : dir + " and ") + "PYTHONPATH):\n" + python_error(e));
+                               (dir.empty() ? std::string() : dir + " and ") + "PYTHONPATH): " + python_error_line(e));
     }
     if (!py::hasattr(mod, cls_name.c_str()))
       throw std::runtime_error("module '" + module + "' (" + py::str(mod.attr("__file__")).cast<std::string>() +
@@ -367,7 +388,7 @@ ActorClass resolve_python_type(const std::string& type, const std::string& graph
       decl->params.push_back(std::move(p));
     }
   } catch (py::error_already_set& e) {
-    throw std::runtime_error(type + ": " + python_error(e));
+    throw std::runtime_error(type + ": " + python_error_line(e));
   }
   // Never freed: the registry outlives a Python caller's interpreter, which must not see a
   // reference dropped after its finalisation.

@@ -19,6 +19,8 @@ F = os.environ["FEUDALNAV"]
 ROOT = os.environ["FEUDALNAV_ROOT"]
 TWIN = os.path.join(ROOT, "graphs/baselines/feudal_depth_twin.yaml")
 TWIN_NUMPY = os.path.join(ROOT, "graphs/examples/python/twin_numpy.yaml")
+WAYNET_RGBD = os.path.join(ROOT, "graphs/ablations/waynet_rgbd.yaml")
+WAYNET_TORCH = os.path.join(ROOT, "graphs/examples/python/waynet_rgbd_torch.yaml")
 
 ACTORS = '''
 import numpy as np
@@ -113,6 +115,22 @@ class PythonActors(unittest.TestCase):
             self.assertEqual(a["digests"], b["digests"], f"episode {a['episode']}")  # every channel's bytes
             self.assertEqual(a["numbers"]["actions"], b["numbers"]["actions"])
         self.assertGreater(sum(r["numbers"]["actions"] for r in mine), 6 * 10)  # the episodes did walk
+
+    def test_pytorch_runs_the_bundled_waynet_as_the_cpp_actor_does(self):
+        # The model path in the graph is relative to the checkout, as the command's are.
+        small = {"sim.episodes": self.eps, "sim.width": 160, "sim.height": 120}
+        here = os.getcwd()
+        os.chdir(ROOT)
+        try:
+            cpp = feudalnav.Graph.load(WAYNET_RGBD, set=small).run(episodes=6, seed=1, threads=2, digest=True)
+            torch = feudalnav.Graph.load(WAYNET_TORCH, set=small)
+            self.assertEqual(torch.actors["mlm"], "python:torch_waynet.TorchWayNet")
+            mine = torch.run(episodes=6, seed=1, threads=2, pipelines=2, digest=True)
+        finally:
+            os.chdir(here)
+        self.assertEqual([r["status"] for r in mine], ["ok"] * 6, [r["error"] for r in mine])
+        for a, b in zip(without_times(cpp), without_times(mine)):
+            self.assertEqual(a["digests"], b["digests"], f"episode {a['episode']}")
 
     def test_a_python_actor_is_validated_at_the_graphs_lines(self):
         bad = self.graph("bad.yaml", """\
