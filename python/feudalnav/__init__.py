@@ -7,6 +7,7 @@
     rows = feudalnav.read_results("results/main-5/results.jsonl")
     table = feudalnav.bench("configs/main.yaml")                 # the table's rows; table.frame() in pandas
     for channel, stamp, message in feudalnav.read_recording("run.mcap"): ...  # images as NumPy arrays
+    env = feudalnav.ImageGoalEnv(episodes="data/episodes/test-5-of-100")  # reset() / step(), Gymnasium-shaped
 
 Graphs, parameters and results are those of the `feudalnav` command (docs/FRAMEWORK.md): the same
 loader, validator and executor, and every actor type the command has. Actors written in Python are
@@ -27,10 +28,13 @@ def _native():
 def __getattr__(name):
     if name == "Diagnostic":
         return _native().Diagnostic
+    if name in ("ImageGoalEnv", "VectorEnv"):
+        from . import env
+        return getattr(env, name)
     raise AttributeError(f"module 'feudalnav' has no attribute '{name}'")
 
-__all__ = ["BenchTable", "Diagnostic", "Graph", "GraphError", "Message", "Recorded", "bench", "read_recording",
-           "read_results", "validate"]
+__all__ = ["BenchTable", "Diagnostic", "Graph", "GraphError", "ImageGoalEnv", "Message", "Recorded", "VectorEnv",
+           "bench", "read_recording", "read_results", "validate"]
 
 
 class GraphError(ValueError):
@@ -68,13 +72,15 @@ class Graph:
     max_ticks = property(lambda self: self._native.max_ticks, doc="the tick limit of an episode")
     actors = property(lambda self: self._native.actors, doc="{actor name: actor type}")
 
-    def run(self, episodes=4, seed=1, threads=0, pipelines=0, digest=False):
-        """Runs `episodes` episodes (ids 0..episodes-1, each seeded from `seed`) on `pipelines`
-        graph instances sharing `threads` cores (0: this machine's), and returns their results in
-        episode order: dicts with the fields of `feudalnav run`'s results.jsonl. `digest` adds
-        each channel's digest (equal digests: bit-identical messages). The seed fixes the results,
+    def run(self, episodes=4, seed=1, threads=0, pipelines=0, digest=False, ids=None, on_result=None):
+        """Runs `episodes` episodes (ids 0..episodes-1, or the ids in `ids`, each seeded from `seed`
+        and its id) on `pipelines` graph instances sharing `threads` cores (0: this machine's), and
+        returns their results in episode order: dicts with the fields of `feudalnav run`'s
+        results.jsonl. `digest` adds each channel's digest (equal digests: bit-identical messages).
+        `on_result(record)` is called as each episode completes. The seed fixes the results,
         whatever the threads and pipelines."""
-        return self._native.run(int(episodes), int(seed), int(threads), int(pipelines), bool(digest))
+        return self._native.run(int(episodes), int(seed), int(threads), int(pipelines), bool(digest),
+                                None if ids is None else [int(i) for i in ids], on_result)
 
     def __repr__(self):
         return f"<Graph {self.name} from {self.file}: {len(self.actors)} actors>"

@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -66,21 +67,43 @@ struct Graph {
     return g;
   }
 
-  py::list run(int episodes, std::uint64_t seed, int threads, int pipelines, bool digest) const {
-    if (episodes < 1) throw py::value_error("episodes must be at least 1, got " + std::to_string(episodes));
+  /// `ids`: the episode ids to run (default 0..episodes-1), each seeded from (seed, id) as always;
+  /// `on_result(record)` is called as each episode completes, from the thread that ran it.
+  py::list run(int episodes, std::uint64_t seed, int threads, int pipelines, bool digest, const py::object& ids,
+               const py::object& on_result) const {
+    std::vector<fn::EpisodeInfo> plan;
+    if (ids.is_none()) {
+      if (episodes < 1) throw py::value_error("episodes must be at least 1, got " + std::to_string(episodes));
+      plan = fn::make_episodes(episodes, seed);
+    } else {
+      for (const auto& id : ids) plan.push_back(fn::make_episodes(1, seed, id.cast<std::uint64_t>()).front());
+      if (plan.empty()) throw py::value_error("ids names no episode");
+    }
     fn::ExecutorOptions o;
     o.threads = threads;
     o.pipelines = pipelines;
     o.digest = digest;
     o.run_settings = {{"seed", std::to_string(seed)}};
+    const py::object loads = py::module_::import("json").attr("loads");
+    std::function<void(const fn::EpisodeResult&)> each;
+    std::string callback_error;  // a raising callback must not unwind through the executor
+    if (!on_result.is_none())
+      each = [&](const fn::EpisodeResult& r) {
+        py::gil_scoped_acquire gil;
+        try {
+          on_result(loads(r.to_json()));
+        } catch (py::error_already_set& e) {
+          if (callback_error.empty()) callback_error = e.what();
+        }
+      };
     std::vector<fn::EpisodeResult> results;
     {
       py::gil_scoped_release free;
       fn::Executor ex(spec, o);
-      results = ex.run(fn::make_episodes(episodes, seed));
+      results = ex.run(plan, each);
       if (!ex.aborted().empty()) throw std::runtime_error("the run stopped: " + ex.aborted());
     }
-    const py::object loads = py::module_::import("json").attr("loads");
+    if (!callback_error.empty()) throw std::runtime_error("on_result raised: " + callback_error);
     py::list out;
     for (const auto& r : results) out.append(loads(r.to_json()));
     return out;
@@ -202,5 +225,6 @@ PYBIND11_MODULE(_feudalnav, m) {
                                return out;
                              })
       .def("run", &Graph::run, py::arg("episodes") = 4, py::arg("seed") = 1, py::arg("threads") = 0,
-           py::arg("pipelines") = 0, py::arg("digest") = false);
+           py::arg("pipelines") = 0, py::arg("digest") = false, py::arg("ids") = py::none(),
+           py::arg("on_result") = py::none());
 }
