@@ -68,7 +68,8 @@ endif()
 if(TARGET feudalnav_python AND TARGET feudalnav)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
   foreach(name api actors env)
-    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FEUDALNAV=$<TARGET_FILE:feudalnav>;FEUDALNAV_ROOT=${PROJECT_SOURCE_DIR}")
   endforeach()

@@ -20,6 +20,7 @@ PACKAGES=(
   pybind11-dev python3-dev                 # the Python module (python/)
   python3-numpy python3-pandas             # recordings as arrays, feudalnav.bench(...).frame() (python/)
   python3-torch python3-opencv             # the PyTorch WayNet actor (graphs/examples/python/)
+  python3-pytest                           # runs tests/python/ under ctest
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
   nodejs chromium                          # independent clients in tests (tests/js/): MCAP, Foxglove, the page
