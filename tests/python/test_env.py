@@ -77,6 +77,18 @@ class TheEnvironment(unittest.TestCase):
         finally:
             vec.close()
 
+    def test_episodes_from_a_split_are_made_once_as_bench_makes_them(self):
+        here = os.getcwd()
+        os.chdir(self.tmp.name)
+        try:
+            with feudalnav.ImageGoalEnv(split="val", per_category=1, width=64, height=48) as env:
+                self.assertEqual((env.episodes, env.count), (os.path.join("data", "episodes", "val-1"), 6))
+                obs, info = env.reset()
+                self.assertEqual(obs["goal"].shape, (48, 64, 3))
+            self.assertTrue(os.path.exists(os.path.join("data", "episodes", "val-1", "straight_easy.json.gz")))
+        finally:
+            os.chdir(here)
+
     def test_misuse_is_refused_with_a_reason(self):
         with feudalnav.ImageGoalEnv(episodes=self.eps, width=64, height=48) as env:
             with self.assertRaisesRegex(RuntimeError, "reset"):
