@@ -20,6 +20,17 @@ n_a=$(for f in sets/a/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"'
 n_b=$(for f in sets/b/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"' | wc -l)
 [ "$n_a" -eq 12 ] || { echo "set a has $n_a episodes, not 12"; exit 1; }
 
+# A scene with nothing to walk on (one wall, no floor): an error naming it, and no files.
+printf 'v 0 0 0\nv 1 0 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4\n' > maps/wall.obj
+if "$F" gen-episodes --scene maps/wall.obj --per-category 1 --out sets/none > out 2> err; then
+  echo "gen-episodes made a set from a wall"; cat out err; exit 1
+fi
+grep -q "no episode could be made from maps/wall.obj: no cell is navigable" err || { cat err; exit 1; }
+[ ! -e sets/none ] || { echo "gen-episodes wrote sets/none"; ls -R sets/none; exit 1; }
+# The small map holds no hard episode (its rooms are under 5 m apart): a warning per short category.
+"$F" gen-episodes --scene maps/small_map.yaml --per-category 1 --out sets/short > /dev/null 2> err || { cat err; exit 1; }
+grep -q "gen-episodes: warning: straight_hard has 0 of the 1 episodes asked for" err || { cat err; exit 1; }
+
 # From another directory, both sets at once: every episode runs, and the oracle reaches every goal.
 cd "$T/elsewhere"
 total=$((n_a + n_b))

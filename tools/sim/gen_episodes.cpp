@@ -164,9 +164,8 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
     grid_cfg.cell_size = static_cast<float>(cell);
     const std::filesystem::path out = !out_arg.empty() ? std::filesystem::path(out_arg)
                                                        : std::filesystem::path("data/episodes") / split;
-    std::filesystem::create_directories(out);
-
     std::array<std::vector<fn::sim::Episode>, 6> by_cat;
+    std::size_t navigable_cells = 0;  // over every scene and storey: 0 means nothing to walk on
     std::array<int, 6> remaining;
     remaining.fill(per_category);
     const auto t0 = std::chrono::steady_clock::now();
@@ -184,6 +183,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       for (std::size_t f = 0; f < storeys.size(); ++f) {
         const auto tg = std::chrono::steady_clock::now();
         const fn::sim::NavGrid& grid = grids.at(storeys[f]);
+        navigable_cells += grid.navigable_cell_count();
         const double grid_s = (f == 0 ? load_s : 0.0) + seconds_since(tg);  // printed as load+grid
         // The scene's quota, shared over its storeys; what one cannot give goes to the next.
         const int storeys_left = static_cast<int>(storeys.size() - f);
@@ -230,6 +230,25 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "thinned the %d-per-category set to %d per category, spread over its houses\n", per_category,
                    wanted);
     }
+    // Nothing made is an error, not a set of empty files that a bench would run as "0 episodes".
+    std::size_t made = 0;
+    for (const auto& v : by_cat) made += v.size();
+    if (made == 0) {
+      std::string scenes;
+      for (const auto& spec : specs) scenes += (scenes.empty() ? "" : ", ") + spec;
+      throw std::runtime_error(
+          "no episode could be made from " + scenes + ": " +
+          (navigable_cells == 0 ? std::string("no cell is navigable (is the floor there, in metres, with +Y up? "
+                                              "`feudalnav topdown SCENE` shows what the grid sees)")
+                                : std::to_string(navigable_cells) + " navigable cells, but no start and goal at the " +
+                                      protocol_name + " protocol's distances (a larger scene, or --protocol)") +
+          "; nothing was written");
+    }
+    for (const auto& c : fn::sim::all_categories())
+      if (const auto n = by_cat[static_cast<std::size_t>(c.index())].size(); int(n) < wanted)
+        std::fprintf(stderr, "gen-episodes: warning: %s has %zu of the %d episodes asked for: the scenes hold no more\n",
+                     c.name().c_str(), n, wanted);
+    std::filesystem::create_directories(out);
     std::cout << "category        episodes  file\n";
     std::size_t total = 0;
     for (const auto& c : fn::sim::all_categories()) {
