@@ -48,6 +48,9 @@ int run_validate(const std::vector<std::string>& argv) {
                       << (p->required() ? " (required)" : " = " + p->default_text()) << "  " << p->help() << "\n";
         }
       }
+      // Families are open-ended: one line each on how to name their types.
+      for (const auto& f : reg.families())
+        std::cout << "\n# " << f.library << "\n" << f.prefix << "...: " << f.summary << "\n";
       return 0;
     }
     if (graph.empty()) throw UsageError("missing argument GRAPH (see --help)");
