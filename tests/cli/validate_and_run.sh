@@ -19,7 +19,14 @@ grep -q "bad.yaml:5:5: error: 'b' (Accumulator) has no input 'valu' (fix: did yo
 grep -q "cluster_camera" "$T/dot"
 # --list groups the actor types by library, the framework's demos first; test-only actors are not shipped.
 "$F" validate --list > "$T/list"
-[ "$(grep '^# ' "$T/list" | tr '\n' '|')" = "# framework examples|# simulator|# agent|# baselines|" ] || { grep '^# ' "$T/list"; exit 1; }
+# A build with Python actors (FEUDALNAV_BUILD_PYTHON) lists their family last, by how to name one.
+headers=$(grep '^# ' "$T/list" | tr '\n' '|')
+case "$headers" in
+  "# framework examples|# simulator|# agent|# baselines|") ;;
+  "# framework examples|# simulator|# agent|# baselines|# python|")
+    grep -q '^python:\.\.\.: python:module.Class names a class' "$T/list" || { tail -3 "$T/list"; exit 1; } ;;
+  *) grep '^# ' "$T/list"; exit 1 ;;
+esac
 sed -n '/^# agent/,/^# baselines/p' "$T/list" > "$T/agent"
 grep -q "^WayNet: " "$T/agent" || { echo "WayNet is not listed under agent"; exit 1; }
 if grep -qE "^(Faulty|AgentProbe|NeedsModel|Oracle):" "$T/list"; then echo "a test-only actor is in the shipped binary"; exit 1; fi
