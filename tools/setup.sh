@@ -21,6 +21,7 @@ PACKAGES=(
   python3-numpy python3-pandas             # recordings as arrays, feudalnav.bench(...).frame() (python/)
   python3-torch python3-opencv             # the PyTorch WayNet actor (graphs/examples/python/)
   python3-pytest                           # runs tests/python/ under ctest
+  slurm-wlm munge                          # the one-node Slurm cluster of tests/cli/slurm_cluster.sh
   xvfb xdotool                             # the teleop window test (a virtual display, synthetic clicks)
   clang libclang-rt-14-dev                 # the libFuzzer targets (tests/fuzz/, docs/FUZZING.md)
   nodejs chromium                          # independent clients in tests (tests/js/): MCAP, Foxglove, the page

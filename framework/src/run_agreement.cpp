@@ -327,10 +327,27 @@ void RunAgreement::read_claims() {
     const auto writer = writer_participant(infos[i].publication_handle);
     if (c->group && writer && *writer != bound_of(*c)) refusal = claim_conflict(c->group, bound_of(*c), infos[i].publication_handle);
   }
+  // Whether a claim's nonce is listed by a live process of another group than this one's.
+  const auto heard_by_a_peer = [&](std::uint64_t nonce) {
+    for (int k = 0; k < n; ++k) {
+      const auto* d = static_cast<const fn_RunAnnounce*>(samples[k]);
+      if (!infos[k].valid_data || infos[k].instance_state != DDS_IST_ALIVE || !d->run_id || run_id_ != d->run_id ||
+          !d->group || group_ == d->group)
+        continue;
+      for (std::uint32_t j = 0; j < d->heard._length && j < 64; ++j)
+        if (d->heard._buffer[j] == nonce) return true;
+    }
+    return false;
+  };
+  // Listed by every other group's process, this process is the run's for its group: a twin that
+  // none of them has heard came later (it refuses itself on seeing this claim). On a loaded
+  // machine a peer can start its episodes while this process still waits out its settling time.
+  const bool agreed_by_every_peer = groups_.size() > 1 && acked_.size() + 1 == groups_.size();
   for (int i = 0; i < n && refusal.empty(); ++i) {
     const auto* c = static_cast<const fn_RunAnnounce*>(samples[i]);
     if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE && c->nonce != nonce_ && c->run_id &&
-        c->group && run_id_ == c->run_id && group_ == c->group) {
+        c->group && run_id_ == c->run_id && group_ == c->group &&
+        !(agreed_by_every_peer && !heard_by_a_peer(c->nonce))) {
       refusal = "another process already runs deploy group '" + group_ + "' of run '" + run_id_ + "' (participant " +
                 guid_text(bound_of(*c)) + "; this process is participant " + guid_text(self_) +
                 "): two runs with the same --run-id are never mixed; give this run its own --run-id";

@@ -29,6 +29,12 @@ if(FEUDALNAV_BUILD_SIM)
   endforeach()
 endif()
 
+# A one-node Slurm cluster started by the test (slurm-wlm, munge): tools/slurm/ end to end.
+if(FEUDALNAV_BUILD_SIM)
+  add_test(NAME cli.slurm_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.slurm_cluster PROPERTIES LABELS cli TIMEOUT 600)
+endif()
+
 # Watching runs: MCAP read by an independent reader (node; skipped without it).
 if(FEUDALNAV_BUILD_SIM)
   add_test(NAME cli.mcap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mcap.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
