@@ -91,7 +91,7 @@ NavGridConfig floor_config(const std::vector<FloorLevel>& levels, float y, const
   for (std::size_t k = 1; k < levels.size(); ++k)
     if (std::abs(levels[k].y - y) < std::abs(levels[nearest].y - y)) nearest = k;
   const auto indoor = std::count_if(levels.begin(), levels.end(), [](const FloorLevel& l) { return l.indoor(); });
-  if (indoor <= 1 && nearest == 0) return cfg;
+  if (indoor <= 1 && nearest == 0 && !base.band_every_storey) return cfg;
   cfg.floor_level = levels[nearest].y;
   return cfg;
 }

@@ -40,4 +40,43 @@ n=$(($(wc -l <<< "$hb") / 2))
 
 "$F" render "$scene" --floor-level 2.8 --width 64 --height 48 --out up > render.txt 2> err || { cat err; exit 1; }
 grep -q '^pose [^,]*,2.8,' render.txt || { echo "render did not stand upstairs:"; cat render.txt; exit 1; }
-echo "two storeys: $n episodes on their floors, oracle $n/$n; $(head -1 render.txt)"
+# The walking surface only (--floor-band 0.2): a mesh without Floor names stands on every level
+# surface, so a 0.8 m plateau is floor by default; with the band it is left out, and every
+# episode starts and ends on the ground (the oracle, told the same band, reaches every goal).
+cat > plateau.obj <<'OBJ'
+v 0 0 0
+v 6 0 0
+v 6 0 6
+v 0 0 6
+f 1 4 3 2
+v 2 0 2
+v 4 0 2
+v 4 0 4
+v 2 0 4
+v 2 0.8 2
+v 4 0.8 2
+v 4 0.8 4
+v 2 0.8 4
+f 9 12 11 10
+f 5 6 10 9
+f 6 7 11 10
+f 7 8 12 11
+f 8 5 9 12
+OBJ
+"$F" topdown plateau.obj --out p-default.png > top1.txt 2>&1 || { cat top1.txt; exit 1; }
+"$F" topdown plateau.obj --out p-band.png --floor-band 0.2 > top2.txt 2>&1 || { cat top2.txt; exit 1; }
+grep -q "navigable, 2 islands" top1.txt && grep -q "navigable, 1 island " top2.txt \
+  || { echo "the band did not leave the plateau out:"; cat top1.txt top2.txt; exit 1; }
+"$F" gen-episodes --scene plateau.obj --per-category 3 --floor-band 0.2 --out flat > /dev/null 2> gen.err || { cat gen.err; exit 1; }
+high=$(/usr/bin/python3 -c '
+import gzip, json, sys
+for name in sys.argv[1:]:
+    for e in json.load(gzip.open(name, "rt"))["episodes"]:
+        for p in (e["start_position"], e["goals"][0]["position"]):
+            if p[1] > 0.1: print(name, e["episode_id"], p)' flat/*.json.gz)
+[ -z "$high" ] || { echo "episodes on the plateau: $high"; exit 1; }
+m=$(for f in flat/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"' | wc -l)
+"$F" run "$ROOT/graphs/baselines/oracle.yaml" --set sim.episodes=flat --set sim.floor_band=0.2 --set sim.width=64 \
+  --set sim.height=48 --episodes "$m" --out flat.jsonl --quiet > /dev/null 2>&1 || { cat flat.jsonl; exit 1; }
+[ "$(grep -c '"success":1' flat.jsonl)" -eq "$m" ] || { echo "the oracle missed a goal on the walking surface"; cat flat.jsonl; exit 1; }
+echo "two storeys: $n episodes on their floors, oracle $n/$n; $(head -1 render.txt); the walking surface only: $m episodes on the ground"

@@ -184,3 +184,34 @@ TEST(Floors, TablesBedsAndRugsBelongToTheFloorAndStartsAreOnIt) {
     EXPECT_LT(e.goal_position.y(), 0.05f) << "episode " << e.episode_id;
   }
 }
+
+TEST(Floors, ANarrowFloorBandKeepsTheWalkingSurfaceOnly) {
+  Built b = build(furnished_room());
+  NavGridConfig walking;
+  walking.floor_band = 0.2f;
+  walking.band_every_storey = true;
+  const auto levels = find_floor_levels(*b.rays);
+  const NavGridConfig cfg = floor_config(levels, levels.front().y, walking);
+  ASSERT_TRUE(cfg.floor_level) << "the band applies on a one-storey scene too";
+  const NavGrid w = NavGrid::build(*b.rays, cfg);
+  // The bed top is left out; the floor and the rug on it (1 cm) are kept, cell for cell.
+  EXPECT_TRUE(b.grid.is_navigable(6.0f, 3.8f));
+  EXPECT_FALSE(w.is_navigable(6.0f, 3.8f));
+  EXPECT_TRUE(w.is_navigable(2.0f, 4.75f));
+  EXPECT_NEAR(w.floor_height(2.0f, 4.75f), 0.01f, 1e-3f);
+  std::size_t kept = 0, lost_on_floor = 0;
+  for (int j = 0; j < b.grid.height(); ++j)
+    for (int i = 0; i < b.grid.width(); ++i) {
+      const bool before = b.grid.state(i, j) == CellState::Navigable, after = w.state(i, j) == CellState::Navigable;
+      const bool on_floor = b.grid.cell_center(i, j).y() < 0.2f;
+      if (before && after) ++kept;
+      if (before && !after && on_floor) ++lost_on_floor;
+      EXPECT_FALSE(after && !before) << "cell " << i << ", " << j << " became navigable";
+      if (after) {
+        EXPECT_LT(w.cell_center(i, j).y(), 0.2f) << "cell " << i << ", " << j;
+      }
+    }
+  EXPECT_EQ(lost_on_floor, 0u);
+  EXPECT_LT(w.navigable_cell_count(), b.grid.navigable_cell_count());
+  EXPECT_EQ(kept, w.navigable_cell_count());
+}

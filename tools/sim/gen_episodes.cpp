@@ -97,7 +97,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
   std::vector<std::string> scenes;
   int per_category = 1000, houses = 0, max_paths = 20000;
   long long seed = 0;
-  double cell = 0.05;
+  double cell = 0.05, floor_band = 0;
   namespace cli = fn::tools::cli;
   auto app = cli::make_app(
       "gen-episodes",
@@ -125,6 +125,11 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
   cli::integer(*app, "--max-paths", max_paths, "start/goal paths tried per house at most");
   cli::number(*app, "--cell", cell, "navigation grid cell size, metres")->check(cli::number_in(0, 1, true));
   app->add_option("--floor", floor_arg, "storeys that get episodes: floors, all, lowest, or a height in metres");
+  app->add_option("--floor-band", floor_band,
+                  "stand only on surfaces within this height of each storey's floor, metres (0.2: the walking surface "
+                  "only, without furniture tops and raised terraces; run the episodes with sim.floor_band the same). "
+                  "Default: the storey's surfaces within 1 m, and on a one-storey scene the lowest surface with head room")
+      ->check(CLI::Range(0.01, 10.0));
   int spread_from = 0;
   cli::integer(*app, "--spread-from", spread_from,
                "a set of fewer than N per category is made as the N-per-category set and thinned evenly, so that a "
@@ -162,6 +167,7 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
     if (spread_from > per_category) per_category = spread_from;
     fn::sim::NavGridConfig grid_cfg;
     grid_cfg.cell_size = static_cast<float>(cell);
+    if (floor_band > 0) grid_cfg.floor_band = static_cast<float>(floor_band), grid_cfg.band_every_storey = true;
     const std::filesystem::path out = !out_arg.empty() ? std::filesystem::path(out_arg)
                                                        : std::filesystem::path("data/episodes") / split;
     std::array<std::vector<fn::sim::Episode>, 6> by_cat;

@@ -22,7 +22,7 @@ namespace {
 
 int run_topdown(const std::vector<std::string>& argv) {
   std::string scene_arg, out = "topdown.png", episodes, episode_id = "0", video;
-  double ppm_arg = 40, cell = 0.05, radius = 0.1, floor_level = 0;
+  double ppm_arg = 40, cell = 0.05, radius = 0.1, floor_level = 0, floor_band = 0;
   bool list_levels = false;
   namespace cli = fn::tools::cli;
   auto app = cli::make_app("topdown",
@@ -40,6 +40,10 @@ int run_topdown(const std::vector<std::string>& argv) {
   cli::number(*app, "--radius", radius, "agent radius, metres");
   auto* floor_opt = cli::number(*app, "--floor-level", floor_level, "draw the storey nearest this height, metres");
   floor_opt->default_str("the lowest, or the episode's");
+  cli::number(*app, "--floor-band", floor_band,
+              "stand only on surfaces within this height of the storey's floor, metres (0.2: the walking surface only, "
+              "as gen-episodes --floor-band)")
+      ->check(cli::number_in(0, 10, true));
   app->add_flag("--levels", list_levels,
                 "print the levels where an agent can stand (height, area, indoor share, the drawn grid's cells there); "
                 "the map is drawn only when --out is given too");
@@ -75,6 +79,7 @@ int run_topdown(const std::vector<std::string>& argv) {
     fn::sim::NavGridConfig cfg;
     cfg.cell_size = static_cast<float>(cell);
     cfg.agent_radius = static_cast<float>(radius);
+    if (floor_band > 0) cfg.floor_band = static_cast<float>(floor_band), cfg.band_every_storey = true;
     const fn::sim::FloorGrids grids(rays, cfg);
     const auto& levels = grids.levels();
     if (ep && floor_opt->count() > 0) throw fn::tools::UsageError("--floor-level and --episodes: the episode decides the storey");

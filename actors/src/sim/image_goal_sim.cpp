@@ -33,6 +33,9 @@ class ImageGoalSim : public Actor {
   Param<std::string> collision{this, "collision", "slide", "slide (Habitat default) or stop", OneOf{{"slide", "stop"}}};
   Param<double> noise_forward{this, "noise_forward", 0.0, "actuation noise std of move_forward, metres", Range{0, 1}};
   Param<double> noise_turn{this, "noise_turn", 0.0, "actuation noise std of turns, degrees", Range{0, 45}};
+  Param<double> floor_band{this, "floor_band", 0.0,
+                           "stand only on surfaces this near each storey's floor, metres (0.2: the walking surface only, "
+                           "as gen-episodes --floor-band; 0: the default rule)", Range{0, 10}};
 
   Input<fn_Action> action{this, "action"};
   Output<fn_Image> rgb{this, "rgb"};
@@ -69,7 +72,7 @@ class ImageGoalSim : public Actor {
       index = std::size_t(i);
     }
     episode_ = &(*list_)[index];
-    assets_ = scene_assets(*resources_, sim::scene_spec_for(episode_->scene_id), camera_);
+    assets_ = scene_assets(*resources_, sim::scene_spec_for(episode_->scene_id), camera_, *floor_band);
     grid_ = &assets_->grid_at(episode_->start_position.y());
     field_ = std::make_unique<sim::GeodesicField>(*grid_, episode_->goal_position);
     if (!std::isfinite(field_->distance(episode_->start_position)))

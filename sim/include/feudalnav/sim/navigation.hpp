@@ -39,6 +39,11 @@ struct NavGridConfig {
   /// With floor_level: only surfaces within this height of it are stood on, so that
   /// other storeys are left out (they are at least agent_height + a slab away).
   float floor_band = 1.0f;
+  /// Apply floor_band on a single-storey scene too, where floor_level is otherwise left unset and
+  /// each column's lowest walkable surface with head room is stood on (floors.hpp, floor_config).
+  /// With a band of 0.2 m (the max climb) only the walking surface is kept: furniture tops and
+  /// raised terraces are left out (`--floor-band`, ImageGoalSim's `floor_band`).
+  bool band_every_storey = false;
 };
 
 /// What a cell is, for maps and statistics.
