@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "feudalnav/framework/graph.hpp"
+#include "feudalnav/framework/registry.hpp"
 #include "feudalnav/framework/yaml_reader.hpp"
 
 namespace fn {
@@ -100,6 +101,7 @@ class Loader {
       return c;
     }
     check_keys(n, {"every", "offset", "on", "hz"}, "clock");
+    c.written = true;
     if (n["every"] && scalar_int(n["every"], c.every, "clock.every") && c.every < 1)
       error(n["every"], "clock.every must be >= 1, got " + std::to_string(c.every));
     if (n["offset"] && scalar_int(n["offset"], c.offset, "clock.offset") && (c.offset < 0 || c.offset >= std::max(c.every, 1)))
@@ -587,7 +589,24 @@ std::string printable(const std::string& text, std::size_t limit) {
   return out;
 }
 
-GraphSpec load_graph_file(const std::string& path) { return load_graph_file_in(path, {}); }
+GraphSpec load_graph_file(const std::string& path) {
+  GraphSpec g = load_graph_file_in(path, {});
+  // An actor without `clock:` fires on its type's own clock when the type declares one (a Python
+  // class may). A type that cannot be made is left to the validator, which says why.
+  for (auto& a : g.actors) {
+    if (a.clock.written) continue;
+    const ActorClass* cls = nullptr;
+    try {
+      cls = ActorRegistry::instance().resolve(a.type, a.type_where.file);
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (!cls || !cls->clock) continue;
+    a.clock.every = cls->clock->every, a.clock.offset = cls->clock->offset;
+    a.clock.on = cls->clock->on, a.clock.hz = cls->clock->hz;
+  }
+  return g;
+}
 
 namespace {
 GraphSpec load_graph_file_in(const std::string& path, std::vector<std::string> chain) {

@@ -19,8 +19,8 @@ A graph names the class as `python:module.Class`; the module is found beside the
 PYTHONPATH. Ports and parameters are declared as class attributes, with the message types' IDL names
 and the parameter types of C++ actors (double, int, bool, string, lists of them), so the validator
 checks a Python actor like any other, at the graph's file:line: wiring, message types, unknown or
-missing parameters and their ranges, and the privileged-channel audit (`agent = True`). The clock is
-the graph's (`clock: {every: 2}`), as for every actor.
+missing parameters and their ranges, and the privileged-channel audit (`agent = True`). A class may
+declare its clock (`clock = {"every": 2}`), which a graph's `clock:` replaces.
 
 At run time each pipeline makes one instance; after its parameters are set (as attributes: `self.row`)
 the framework calls configure(), then per episode reset(episode) and fire(ctx) on the actor's clock,
@@ -111,10 +111,13 @@ class Param:
 
 class Actor:
     """Base of a Python actor (see the module's help). Class attributes: `agent = True` for a part
-    of the agent, `privileged_sink = True` for a judge that may read ground truth."""
+    of the agent, `privileged_sink = True` for a judge that may read ground truth, `clock` the
+    clock it fires on when the graph gives it none ({"every": 2}, {"on": "depth"}; default: every
+    tick)."""
 
     agent = False
     privileged_sink = False
+    clock = None
 
     def configure(self):
         pass
@@ -212,6 +215,24 @@ def _declared(cls, kind):
     return out
 
 
+def _clock(cls, type_name):
+    """The class's own clock ({"every": 2}, {"on": "depth"}, {"hz": 10}), checked as a graph's is."""
+    clock = getattr(cls, "clock", None)
+    if clock is None:
+        return None
+    if not isinstance(clock, dict) or set(clock) - {"every", "offset", "on", "hz"}:
+        raise TypeError(f"{type_name}.clock is a dict of every, offset, on and hz, e.g. {{'every': 2}}; got {clock!r}")
+    every, offset = clock.get("every", 1), clock.get("offset", 0)
+    if not isinstance(every, int) or every < 1 or not isinstance(offset, int) or not 0 <= offset < every:
+        raise TypeError(f"{type_name}.clock: every is an int >= 1 and offset one in [0, every); got {clock!r}")
+    if "on" in clock and ("every" in clock or not isinstance(clock["on"], str)):
+        raise TypeError(f"{type_name}.clock: `on` names an input, without `every`; got {clock!r}")
+    hz = float(clock.get("hz", 0))
+    if "hz" in clock and not 1e-3 <= hz <= 1e4:
+        raise TypeError(f"{type_name}.clock: hz is in [0.001, 10000]; got {clock!r}")
+    return {"every": every, "offset": offset, "on": clock.get("on", ""), "hz": hz}
+
+
 def _declarations(cls, type_name):
     """What `cls` declares, as plain values for the C++ side (called when a graph names it)."""
     if not isinstance(cls, type):
@@ -223,6 +244,7 @@ def _declarations(cls, type_name):
         "summary": doc[0] if doc else f"Python actor {cls.__module__}.{cls.__qualname__}",
         "agent": bool(getattr(cls, "agent", False)),
         "privileged_sink": bool(getattr(cls, "privileged_sink", False)),
+        "clock": _clock(cls, type_name),
         "inputs": [(n, p.type, p.optional) for n, p in _declared(cls, Input)],
         "outputs": [(n, p.type, p.privileged) for n, p in _declared(cls, Output)],
         "params": [{"name": n, "kind": p.kind, "help": p.help, "default": p.default, "range": p.range,

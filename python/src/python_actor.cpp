@@ -117,6 +117,7 @@ struct ClassDecl {
   std::vector<PortDecl> inputs, outputs;
   std::vector<ParamDecl> params;
   bool agent = false, privileged_sink = false;
+  std::optional<DefaultClock> clock;
 };
 
 template <class T>
@@ -350,6 +351,11 @@ ActorClass resolve_python_type(const std::string& type, const std::string& graph
     summary = d["summary"].cast<std::string>();
     decl->agent = d["agent"].cast<bool>();
     decl->privileged_sink = d["privileged_sink"].cast<bool>();
+    if (!d["clock"].is_none()) {
+      const py::dict c = d["clock"];
+      decl->clock = DefaultClock{c["every"].cast<int>(), c["offset"].cast<int>(), c["on"].cast<std::string>(),
+                                 c["hz"].cast<double>()};
+    }
     const auto ports = [&](const char* key, std::vector<PortDecl>& out) {
       for (const auto& item : d[key]) {
         const auto t = item.cast<py::tuple>();
@@ -393,7 +399,8 @@ ActorClass resolve_python_type(const std::string& type, const std::string& graph
   // Never freed: the registry outlives a Python caller's interpreter, which must not see a
   // reference dropped after its finalisation.
   std::shared_ptr<const ClassDecl> shared(new ClassDecl(std::move(*decl)), [](const ClassDecl*) {});
-  return ActorClass{type, summary, "python", [shared] { return std::unique_ptr<Actor>(new PythonActor(shared)); }};
+  return ActorClass{type, summary, "python", [shared] { return std::unique_ptr<Actor>(new PythonActor(shared)); },
+                    shared->clock};
 }
 
 const bool registered = [] {

@@ -47,6 +47,21 @@ class Noise(Actor):
         self.total += ctx.rng.random()
         ctx.report("noise", self.total)
 
+class Ticks(Actor):
+    """reports the ticks it fired on; its own clock is every 3 ticks from tick 1"""
+    clock = {"every": 3, "offset": 1}
+    value = Input("fn::Scalar")
+    def reset(self, episode):
+        self.ticks = []
+    def fire(self, ctx):
+        self.ticks.append(ctx.tick)
+        ctx.report(ctx.name + ".ticks", ",".join(map(str, self.ticks)))
+
+class BadClock(Actor):
+    clock = {"every": 0}
+    def fire(self, ctx):
+        pass
+
 class Needs(Actor):
     """a parameter without default"""
     value = Input("fn::Scalar")
@@ -212,6 +227,27 @@ class PythonActors(unittest.TestCase):
         noise = [r["numbers"]["noise"] for r in one]
         self.assertEqual(len(set(noise)), 6)  # each episode its own stream
         self.assertNotEqual(noise, [r["numbers"]["noise"] for r in other])
+
+    def test_a_class_declares_its_clock_and_the_graph_may_replace_it(self):
+        g = self.graph("ticks.yaml", """\
+            max_ticks: 8
+            actors:
+              source: {type: Counter}
+              own:    {type: "python:my_actors.Ticks"}
+              graphs: {type: "python:my_actors.Ticks", clock: {every: 2}}
+            connect:
+              - source.count -> [own.value, graphs.value]
+            """)
+        texts = feudalnav.Graph.load(g).run(episodes=1, seed=1, threads=1)[0]["texts"]
+        self.assertEqual(texts["own.ticks"], "1,4,7")
+        self.assertEqual(texts["graphs.ticks"], "0,2,4,6")
+        bad = self.graph("badclock.yaml", """\
+            actors:
+              x: {type: "python:my_actors.BadClock"}
+            """)
+        problems = feudalnav.validate(bad)
+        self.assertTrue(any(d.line == 2 and "BadClock.clock: every is an int >= 1" in d.message for d in problems),
+                        "\n".join(str(d) for d in problems))
 
     def test_images_reach_python_without_a_copy_and_read_only(self):
         g = self.graph("frames.yaml", """\

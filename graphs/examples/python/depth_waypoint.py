@@ -18,6 +18,7 @@ class DepthWaypoint(Actor):
     """agent (mid level, learning-free, NumPy): waypoint at the deepest free column, goal override"""
 
     agent = True
+    clock = {"every": 2}  # t = 2 worker actions per waypoint, as the twin's graph clocks the C++ actor
     clearance = Param(0.75, "metres below which the deepest column means turn", range=(0, 100))
     steer_confidence = Param(0.0, "also head for goal matches this confident, below beta (0 = only seen goals)",
                              range=(0, 1))

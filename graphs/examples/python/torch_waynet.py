@@ -75,6 +75,7 @@ class TorchWayNet(Actor):
     """agent (mid level, PyTorch): WayNet from a FeudalNav weight file, goal override"""
 
     agent = True
+    clock = {"every": 2}  # t = 2 worker actions per waypoint, as graphs/feudalnav.yaml clocks WayNet
     model = Param(type=str, required=True, help="WayNet weight file (kind waynet, variant rgb or rgbd)")
     steer_confidence = Param(0.0, "also head for goal matches this confident, below beta (0 = only seen goals)",
                              range=(0, 1))

@@ -5,4 +5,4 @@
 extends: ../../baselines/feudal_depth_twin.yaml
 name: twin_numpy
 actors:
-  mlm: {type: "python:depth_waypoint.DepthWaypoint", clock: {every: 2}}
+  mlm: {type: "python:depth_waypoint.DepthWaypoint"}  # its class declares clock every 2

@@ -51,6 +51,7 @@ struct ClockSpec {
   std::string on;
   double hz = 0.0;
   SourceLocation where;
+  bool written = false;  ///< false: the actor type's own clock applies, if it declares one (ActorClass::clock)
 };
 
 /// DDS QoS of a channel.

@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,21 @@
 
 namespace fn {
 
+/// A clock a type declares for itself (as graph files write one: every/offset, on, hz).
+struct DefaultClock {
+  int every = 1;
+  int offset = 0;
+  std::string on;
+  double hz = 0;
+};
+
 struct ActorClass {
   std::string type;
   std::string summary;
   std::string library;  ///< which library registered it (FEUDALNAV_ACTOR_LIBRARY), for listings
   std::function<std::unique_ptr<Actor>()> make;
+  /// The clock of an actor whose graph gives it none (load_graph_file applies it); unset: every tick.
+  std::optional<DefaultClock> clock;
 };
 
 /// Actor types named by a prefix and made on first use (see above).
@@ -70,7 +81,7 @@ class ActorRegistry {
 
 struct RegisterActor {
   RegisterActor(const char* type, const char* summary, const char* library, std::function<std::unique_ptr<Actor>()> make) {
-    ActorRegistry::instance().add({type, summary, library, std::move(make)});
+    ActorRegistry::instance().add({type, summary, library, std::move(make), std::nullopt});
   }
 };
 
