@@ -7,6 +7,12 @@ find_package(ZLIB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+# Recast (Debian's librecast-dev, no CMake package): the heightfield of WalkableSurface::Recast.
+find_path(RECAST_INCLUDE_DIR recastnavigation/Recast.h)
+find_library(RECAST_LIBRARY Recast)
+if(NOT RECAST_INCLUDE_DIR OR NOT RECAST_LIBRARY)
+  message(FATAL_ERROR "Recast not found: install Debian's librecast-dev (tools/setup.sh does)")
+endif()
 
 file(GLOB FEUDALNAV_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(feudalnav_sim ${FEUDALNAV_SIM_SOURCES})
@@ -15,5 +21,5 @@ target_include_directories(feudalnav_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(feudalnav_sim
   PUBLIC Eigen3::Eigen
-  PRIVATE embree ${OpenCV_LIBS} assimp::assimp ZLIB::ZLIB yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-target_include_directories(feudalnav_sim PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PRIVATE embree ${OpenCV_LIBS} assimp::assimp ZLIB::ZLIB yaml-cpp nlohmann_json::nlohmann_json Threads::Threads ${RECAST_LIBRARY})
+target_include_directories(feudalnav_sim PRIVATE ${OpenCV_INCLUDE_DIRS} ${RECAST_INCLUDE_DIR})

@@ -9,7 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libopencv-dev
   cyclonedds-dev cyclonedds-tools          # libddsc, idlc, ddsperf
-  libembree-dev libassimp-dev
+  libembree-dev libassimp-dev librecast-dev  # librecast-dev: Recast's heightfield (--walkable recast)
   libyaml-cpp-dev nlohmann-json3-dev zlib1g-dev libzstd-dev   # zstd + CRC-32: MCAP recordings
   libwebsocketpp-dev libasio-dev           # the Foxglove WebSocket server and the monitor page
   libtorch-dev libopenblas0-pthread      # libtorch on OpenBLAS, not the reference BLAS

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "feudalnav/sim/raycast.hpp"
 #include "nav_columns.hpp"
+#include "recast_columns.hpp"
 
 namespace fn::sim {
 
@@ -27,22 +30,44 @@ std::vector<FloorLevel> find_floor_levels(const RayScene& rays, const NavGridCon
   const int bins = static_cast<int>(std::ceil((hi.y() - lo.y()) / kBin)) + 3;
   const float y0 = lo.y() - kBin;
   std::vector<double> area(static_cast<std::size_t>(bins), 0.0), covered(area), sum_y(area);
-  const detail::ColumnProbe probe(rays, cfg);
-  std::vector<detail::ColumnHit> hits;
-  const double cell_area = static_cast<double>(step) * step;
-  for (float z = lo.z() + 0.5f * step; z < hi.z(); z += step)
-    for (float x = lo.x() + 0.5f * step; x < hi.x(); x += step) {
-      probe.hits(x, z, hits);
-      for (const detail::ColumnHit& h : hits) {
-        if (!h.walkable || probe.head_blocked(hits, h.y)) continue;
-        const float stand = probe.stand_on(hits, h.y);
-        if (stand != h.y) continue;  // a rug on this floor: counted once, at the rug
-        const int b = std::clamp(static_cast<int>((stand - y0) / kBin), 0, bins - 1);
-        area[static_cast<std::size_t>(b)] += cell_area;
-        sum_y[static_cast<std::size_t>(b)] += cell_area * stand;
-        if (detail::ColumnProbe::covered(hits, stand, cfg.agent_height)) covered[static_cast<std::size_t>(b)] += cell_area;
+  auto count = [&](float stand, double cell_area, bool is_covered) {
+    const int b = std::clamp(static_cast<int>((stand - y0) / kBin), 0, bins - 1);
+    area[static_cast<std::size_t>(b)] += cell_area;
+    sum_y[static_cast<std::size_t>(b)] += cell_area * stand;
+    if (is_covered) covered[static_cast<std::size_t>(b)] += cell_area;
+  };
+  if (cfg.surface == WalkableSurface::Recast) {
+    // Every heightfield column, at the grid's own cells: the walkable span tops.
+    const float cs = cfg.cell_size;
+    const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / cs)) + 1;
+    const int h = static_cast<int>(std::ceil((hi.z() - lo.z()) / cs)) + 1;
+    if (static_cast<double>(w) * h > 64e6)
+      throw std::runtime_error("scene '" + rays.scene().name + "' spans " + std::to_string(hi.x() - lo.x()) + " x " +
+                               std::to_string(hi.z() - lo.z()) + " m: more than 64M cells of " + std::to_string(cs) +
+                               " m (a corrupt or mis-scaled scene, or use a larger cell size)");
+    const detail::RecastColumns columns(rays, cfg, Eigen::Vector2f(lo.x(), lo.z()), w, h);
+    std::vector<detail::SpanSurface> spans;
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        columns.surfaces(i, j, spans);
+        for (const detail::SpanSurface& s : spans)
+          if (s.walkable) count(s.y, static_cast<double>(cs) * cs, s.covered);
       }
-    }
+  } else {
+    const detail::ColumnProbe probe(rays, cfg);
+    std::vector<detail::ColumnHit> hits;
+    const double cell_area = static_cast<double>(step) * step;
+    for (float z = lo.z() + 0.5f * step; z < hi.z(); z += step)
+      for (float x = lo.x() + 0.5f * step; x < hi.x(); x += step) {
+        probe.hits(x, z, hits);
+        for (const detail::ColumnHit& h : hits) {
+          if (!h.walkable || probe.head_blocked(hits, h.y)) continue;
+          const float stand = probe.stand_on(hits, h.y);
+          if (stand != h.y) continue;  // a rug on this floor: counted once, at the rug
+          count(stand, cell_area, detail::ColumnProbe::covered(hits, stand, cfg.agent_height));
+        }
+      }
+  }
   std::vector<char> alive(static_cast<std::size_t>(bins), 1);
   const int window = static_cast<int>(std::lround(kLevelWindow / kBin));
   std::vector<FloorLevel> levels;

@@ -12,6 +12,7 @@
 
 #include "feudalnav/sim/raycast.hpp"
 #include "nav_columns.hpp"
+#include "recast_columns.hpp"
 
 namespace fn::sim {
 
@@ -34,8 +35,46 @@ std::optional<float> main_floor_height(const std::vector<CellState>& states, con
   return lowest;
 }
 
+/// Recast's steps 1 and 2: the walking surface of each column from the heightfield's span tops,
+/// chosen by the same rule as the rays' (the lowest walkable one, or the nearest floor_level
+/// within floor_band); a column with spans but none to stand on is blocked (a wall, a cabinet).
+void mark_surfaces_by_recast(const RayScene& rays, const NavGridConfig& cfg, Eigen::Vector2f origin, int width,
+                             int height, std::vector<CellState>& states, std::vector<float>& floor_y) {
+  const detail::RecastColumns columns(rays, cfg, origin, width, height);
+  std::vector<detail::SpanSurface> spans;
+  auto nearer = [&](float a, float b) {
+    return cfg.floor_level ? std::abs(a - *cfg.floor_level) < std::abs(b - *cfg.floor_level) : a < b;
+  };
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i) {
+      columns.surfaces(i, j, spans);
+      if (spans.empty()) continue;
+      int best = -1, any = 0;
+      for (int k = 0; k < static_cast<int>(spans.size()); ++k) {
+        const float y = spans[static_cast<std::size_t>(k)].y;
+        if (nearer(y, spans[static_cast<std::size_t>(any)].y)) any = k;
+        const bool in_band = !cfg.floor_level || std::abs(y - *cfg.floor_level) <= cfg.floor_band;
+        if (spans[static_cast<std::size_t>(k)].walkable && in_band &&
+            (best < 0 || nearer(y, spans[static_cast<std::size_t>(best)].y)))
+          best = k;
+      }
+      const std::size_t idx = static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i);
+      floor_y[idx] = spans[static_cast<std::size_t>(best >= 0 ? best : any)].y;
+      states[idx] = best >= 0 ? CellState::NearObstacle : CellState::Blocked;
+    }
+}
+
 }  // namespace
 
+const char* walkable_surface_name(WalkableSurface surface) {
+  return surface == WalkableSurface::Recast ? "recast" : "rays";
+}
+
+WalkableSurface parse_walkable_surface(const std::string& name) {
+  if (name == "rays") return WalkableSurface::Rays;
+  if (name == "recast") return WalkableSurface::Recast;
+  throw std::invalid_argument("walkable surface '" + name + "': expected rays or recast");
+}
 
 Eigen::Vector2i NavGrid::cell_of(float x, float z) const {
   return {static_cast<int>(std::floor((x - origin_.x()) / cell_)), static_cast<int>(std::floor((z - origin_.y()) / cell_))};
@@ -216,6 +255,69 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
   g.states_.assign(n, CellState::Void);
   g.floor_y_.assign(n, 0.0f);
 
+  if (cfg.surface == WalkableSurface::Recast)
+    mark_surfaces_by_recast(rays, cfg, g.origin_, g.width_, g.height_, g.states_, g.floor_y_);
+  else
+    g.mark_surfaces_by_rays(rays);
+
+  // 3. Ledges, as Recast's filterLedgeSpans: a cell with a drop of more than max_climb to a
+  //    neighbour is blocked (the top of a step, a table top's rim). The cell at the foot of
+  //    the drop stays: the blocked rim above it keeps it at the clearance distance, as a wall
+  //    would. Blocking both made every raised surface a cell wider.
+  std::vector<char> ledge(n, 0);
+  for (int j = 0; j < g.height_; ++j)
+    for (int i = 0; i < g.width_; ++i) {
+      const std::size_t a = static_cast<std::size_t>(g.index(i, j));
+      if (g.states_[a] == CellState::Void) continue;
+      const int ni[2] = {i + 1, i}, nj[2] = {j, j + 1};
+      for (int q = 0; q < 2; ++q) {
+        if (!g.in_bounds(ni[q], nj[q])) continue;
+        const std::size_t b = static_cast<std::size_t>(g.index(ni[q], nj[q]));
+        if (g.states_[b] == CellState::Void) continue;
+        const float rise = g.floor_y_[b] - g.floor_y_[a];
+        if (rise > cfg.max_climb) ledge[b] = 1;
+        if (-rise > cfg.max_climb) ledge[a] = 1;
+      }
+    }
+  for (std::size_t k = 0; k < n; ++k)
+    if (ledge[k]) g.states_[k] = CellState::Blocked;
+
+  // 4. Clearance: exact Euclidean distance from each free cell to the nearest blocked or void cell.
+  cv::Mat free_mask(g.height_, g.width_, CV_8UC1);
+  for (int j = 0; j < g.height_; ++j)
+    for (int i = 0; i < g.width_; ++i)
+      free_mask.at<unsigned char>(j, i) = g.states_[static_cast<std::size_t>(g.index(i, j))] == CellState::NearObstacle ? 1 : 0;
+  cv::Mat dist;
+  cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const float need = (cfg.agent_radius + 0.5f * cs) / cs - 1e-3f;
+  for (int j = 0; j < g.height_; ++j)
+    for (int i = 0; i < g.width_; ++i) {
+      const std::size_t idx = static_cast<std::size_t>(g.index(i, j));
+      if (g.states_[idx] == CellState::NearObstacle && dist.at<float>(j, i) >= need) g.states_[idx] = CellState::Navigable;
+    }
+  g.compute_islands();
+  if (cfg.surface == WalkableSurface::Recast && cfg.recast_min_region > 1) {
+    // Habitat's navmesh drops regions under region_min_size^2 cells (rcBuildRegions): bits of
+    // floor behind furniture, or on top of it, that no episode should start on.
+    bool dropped = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      const int isl = g.island_[k];
+      if (isl >= 0 && g.island_cells_[static_cast<std::size_t>(isl)] < static_cast<std::size_t>(cfg.recast_min_region)) {
+        g.states_[k] = CellState::NearObstacle;
+        dropped = true;
+      }
+    }
+    if (dropped) g.compute_islands();
+  }
+  return g;
+}
+
+// Steps 1 and 2 with Embree rays.
+void NavGrid::mark_surfaces_by_rays(const RayScene& rays) {
+  const NavGridConfig& cfg = config_;
+  NavGrid& g = *this;
+  const float cs = cell_;
+  const std::size_t n = states_.size();
   const detail::ColumnProbe probe(rays, cfg);
 
   // 1. Vertical rays: floor height and head room per cell.
@@ -321,44 +423,6 @@ NavGrid NavGrid::build(const RayScene& rays, const NavGridConfig& cfg) {
               Eigen::Vector3f(0, 0, 1), len_z);
     }
   }
-
-  // 3. Ledges, as Recast's filterLedgeSpans: a cell with a drop of more than max_climb to a
-  //    neighbour is blocked (the top of a step, a table top's rim). The cell at the foot of
-  //    the drop stays: the blocked rim above it keeps it at the clearance distance, as a wall
-  //    would. Blocking both made every raised surface a cell wider.
-  std::vector<char> ledge(n, 0);
-  for (int j = 0; j < g.height_; ++j)
-    for (int i = 0; i < g.width_; ++i) {
-      const std::size_t a = static_cast<std::size_t>(g.index(i, j));
-      if (g.states_[a] == CellState::Void) continue;
-      const int ni[2] = {i + 1, i}, nj[2] = {j, j + 1};
-      for (int q = 0; q < 2; ++q) {
-        if (!g.in_bounds(ni[q], nj[q])) continue;
-        const std::size_t b = static_cast<std::size_t>(g.index(ni[q], nj[q]));
-        if (g.states_[b] == CellState::Void) continue;
-        const float rise = g.floor_y_[b] - g.floor_y_[a];
-        if (rise > cfg.max_climb) ledge[b] = 1;
-        if (-rise > cfg.max_climb) ledge[a] = 1;
-      }
-    }
-  for (std::size_t k = 0; k < n; ++k)
-    if (ledge[k]) g.states_[k] = CellState::Blocked;
-
-  // 4. Clearance: exact Euclidean distance from each free cell to the nearest blocked or void cell.
-  cv::Mat free_mask(g.height_, g.width_, CV_8UC1);
-  for (int j = 0; j < g.height_; ++j)
-    for (int i = 0; i < g.width_; ++i)
-      free_mask.at<unsigned char>(j, i) = g.states_[static_cast<std::size_t>(g.index(i, j))] == CellState::NearObstacle ? 1 : 0;
-  cv::Mat dist;
-  cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  const float need = (cfg.agent_radius + 0.5f * cs) / cs - 1e-3f;
-  for (int j = 0; j < g.height_; ++j)
-    for (int i = 0; i < g.width_; ++i) {
-      const std::size_t idx = static_cast<std::size_t>(g.index(i, j));
-      if (g.states_[idx] == CellState::NearObstacle && dist.at<float>(j, i) >= need) g.states_[idx] = CellState::Navigable;
-    }
-  g.compute_islands();
-  return g;
 }
 
 }  // namespace fn::sim

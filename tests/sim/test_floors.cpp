@@ -16,32 +16,6 @@ using namespace fn::sim::test;
 
 namespace {
 
-/// A slab: an outward-wound box, as a scan's floor or ceiling with thickness.
-void add_slab(Scene& s, float x0, float z0, float x1, float z1, float y0, float y1) {
-  add_box(s, {x0, y0, z0}, {x1, y1, z1});
-}
-
-/// Four walls 0.1 m thick on the border of [x0, x1] x [z0, z1], from y0 to y1.
-void add_walls(Scene& s, float x0, float z0, float x1, float z1, float y0, float y1) {
-  add_box(s, {x0, y0, z0}, {x1, y1, z0 + 0.1f});
-  add_box(s, {x0, y0, z1 - 0.1f}, {x1, y1, z1});
-  add_box(s, {x0, y0, z0}, {x0 + 0.1f, y1, z1});
-  add_box(s, {x1 - 0.1f, y0, z0}, {x1, y1, z1});
-}
-
-/// Ground storey [0, 6] x [0, 5]; the upper storey (floor at 2.8 m) reaches on
-/// to x = 9, over nothing; a roof on top (5.6 m, open to the sky).
-std::shared_ptr<Scene> two_storeys() {
-  auto s = std::make_shared<Scene>();
-  s->name = "two_storeys";
-  add_slab(*s, 0, 0, 6, 5, -0.2f, 0.0f);
-  add_walls(*s, 0, 0, 6, 5, 0.0f, 2.6f);
-  add_slab(*s, 0, 0, 9, 5, 2.6f, 2.8f);
-  add_walls(*s, 0, 0, 9, 5, 2.8f, 5.4f);
-  add_slab(*s, 0, 0, 9, 5, 5.4f, 5.6f);
-  return s;
-}
-
 /// One storey whose roof (2.8 m) is a terrace with a 1 m parapet.
 std::shared_ptr<Scene> roof_terrace() {
   auto s = std::make_shared<Scene>();

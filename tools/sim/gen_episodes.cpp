@@ -17,6 +17,7 @@
 #include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/raycast.hpp"
+#include "feudalnav/sim/scene_checks.hpp"
 #include "feudalnav/sim/scene_io.hpp"
 
 namespace {
@@ -93,7 +94,7 @@ std::vector<float> chosen_storeys(const std::vector<fn::sim::FloorLevel>& levels
 }
 
 int run_gen_episodes(const std::vector<std::string>& argv) {
-  std::string split = "test", scene_list, out_arg, protocol_name = "paper", floor_arg = "floors";
+  std::string split = "test", scene_list, out_arg, protocol_name = "paper", floor_arg = "floors", walkable = "rays";
   std::vector<std::string> scenes;
   int per_category = 1000, houses = 0, max_paths = 20000;
   long long seed = 0;
@@ -130,6 +131,11 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
                   "only, without furniture tops and raised terraces; run the episodes with sim.floor_band the same). "
                   "Default: the storey's surfaces within 1 m, and on a one-storey scene the lowest surface with head room")
       ->check(CLI::Range(0.01, 10.0));
+  app->add_option("--walkable", walkable,
+                  "where walkable surfaces and obstacles come from: rays (the default, as the bundled sets) or recast "
+                  "(Recast's heightfield of every triangle, whatever its winding; run the episodes with "
+                  "sim.walkable=recast). Scenes given by --scene or --scenes are checked as topdown --check does")
+      ->check(CLI::IsMember({"rays", "recast"}));
   int spread_from = 0;
   cli::integer(*app, "--spread-from", spread_from,
                "a set of fewer than N per category is made as the N-per-category set and thinned evenly, so that a "
@@ -168,6 +174,8 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
     fn::sim::NavGridConfig grid_cfg;
     grid_cfg.cell_size = static_cast<float>(cell);
     if (floor_band > 0) grid_cfg.floor_band = static_cast<float>(floor_band), grid_cfg.band_every_storey = true;
+    grid_cfg.surface = fn::sim::parse_walkable_surface(walkable);
+    const bool own_scenes = !scenes.empty() || !scene_list.empty();
     const std::filesystem::path out = !out_arg.empty() ? std::filesystem::path(out_arg)
                                                        : std::filesystem::path("data/episodes") / split;
     std::array<std::vector<fn::sim::Episode>, 6> by_cat;
@@ -190,6 +198,9 @@ int run_gen_episodes(const std::vector<std::string>& argv) {
         const auto tg = std::chrono::steady_clock::now();
         const fn::sim::NavGrid& grid = grids.at(storeys[f]);
         navigable_cells += grid.navigable_cell_count();
+        if (own_scenes)  // a scene from elsewhere: say what looks wrong before episodes are made on it
+          for (const std::string& w : fn::sim::check_scene(*rays, grid).warnings)
+            std::fprintf(stderr, "gen-episodes: warning: %s: %s\n", spec.c_str(), w.c_str());
         const double grid_s = (f == 0 ? load_s : 0.0) + seconds_since(tg);  // printed as load+grid
         // The scene's quota, shared over its storeys; what one cannot give goes to the next.
         const int storeys_left = static_cast<int>(storeys.size() - f);

@@ -14,6 +14,7 @@
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/raycast.hpp"
 #include "feudalnav/sim/renderer.hpp"
+#include "feudalnav/sim/scene_checks.hpp"
 #include "feudalnav/sim/scene_io.hpp"
 #include "feudalnav/sim/topdown.hpp"
 #include "feudalnav/sim/video.hpp"
@@ -21,9 +22,9 @@
 namespace {
 
 int run_topdown(const std::vector<std::string>& argv) {
-  std::string scene_arg, out = "topdown.png", episodes, episode_id = "0", video;
+  std::string scene_arg, out = "topdown.png", episodes, episode_id = "0", video, walkable = "rays";
   double ppm_arg = 40, cell = 0.05, radius = 0.1, floor_level = 0, floor_band = 0;
-  bool list_levels = false;
+  bool list_levels = false, check = false;
   namespace cli = fn::tools::cli;
   auto app = cli::make_app("topdown",
                            "Draws the navigation grid of SCENE (gen:test/3, a .glb/.obj file or a map .yaml) like\n"
@@ -47,6 +48,13 @@ int run_topdown(const std::vector<std::string>& argv) {
   app->add_flag("--levels", list_levels,
                 "print the levels where an agent can stand (height, area, indoor share, the drawn grid's cells there); "
                 "the map is drawn only when --out is given too");
+  app->add_option("--walkable", walkable,
+                  "where walkable surfaces and obstacles come from: rays (the default; reads face winding) or recast "
+                  "(Recast's heightfield of every triangle, as Habitat's navmesh; for meshes of any winding)")
+      ->check(CLI::IsMember({"rays", "recast"}));
+  app->add_flag("--check", check,
+                "check the scene before using it: up axis, unit, islands, and (with rays) the navigable area against "
+                "Recast's; prints warnings, exits 0; the map is drawn only when --out is given too");
   app->add_option("--episodes", episodes, "an episode file (*.json.gz) to draw one episode of");
   app->add_option("--episode", episode_id, "episode id in --episodes");
   app->add_option("--video", video, "also write an MP4 of the follower walking the episode");
@@ -80,6 +88,7 @@ int run_topdown(const std::vector<std::string>& argv) {
     cfg.cell_size = static_cast<float>(cell);
     cfg.agent_radius = static_cast<float>(radius);
     if (floor_band > 0) cfg.floor_band = static_cast<float>(floor_band), cfg.band_every_storey = true;
+    cfg.surface = fn::sim::parse_walkable_surface(walkable);
     const fn::sim::FloorGrids grids(rays, cfg);
     const auto& levels = grids.levels();
     if (ep && floor_opt->count() > 0) throw fn::tools::UsageError("--floor-level and --episodes: the episode decides the storey");
@@ -98,7 +107,20 @@ int run_topdown(const std::vector<std::string>& argv) {
         std::printf("%5zu  %8.2f  %7.1f  %10.0f %%  %20zu%s\n", k, levels[k].y, levels[k].area_m2,
                     100.0 * levels[k].covered_share, here, levels[k].indoor() ? "  (a floor)" : "");
       }
-      if (out_opt->count() == 0 && !ep) return 0;  // a question about the scene: no file left behind
+      if (out_opt->count() == 0 && !ep && !check) return 0;  // a question about the scene: no file left behind
+    }
+    if (check) {
+      const fn::sim::SceneCheck result = fn::sim::check_scene(*rays, grid);
+      const auto& f = result.figures;
+      std::printf("check %s (walkable surface: %s%s):\n", spec.c_str(), walkable.c_str(),
+                  grid.config().floor_level ? ", one storey" : "");
+      std::printf("  extent       %.2f x %.2f x %.2f m (x, y up, z)\n", f.extent_x, f.extent_y, f.extent_z);
+      std::printf("  navigable    %.1f m2 in %d islands of at least 1 m2 (the largest %.0f %%)\n", f.navigable_m2,
+                  f.large_islands, 100.0 * f.largest_island_share);
+      if (walkable == "rays") std::printf("  by Recast    %.1f m2 navigable\n", f.recast_navigable_m2);
+      for (const auto& w : result.warnings) std::cerr << "topdown: warning: " << spec << ": " << w << "\n";
+      if (result.warnings.empty()) std::cout << "  no warnings\n";
+      if (out_opt->count() == 0 && !ep) return 0;
     }
     fn::sim::TopDownOverlay ov;
     const float ppm = static_cast<float>(ppm_arg);

@@ -36,6 +36,9 @@ class ImageGoalSim : public Actor {
   Param<double> floor_band{this, "floor_band", 0.0,
                            "stand only on surfaces this near each storey's floor, metres (0.2: the walking surface only, "
                            "as gen-episodes --floor-band; 0: the default rule)", Range{0, 10}};
+  Param<std::string> walkable{this, "walkable", "rays",
+                              "where walkable surfaces come from: rays, or recast (Recast's heightfield, for meshes of "
+                              "any winding; as gen-episodes --walkable)", OneOf{{"rays", "recast"}}};
 
   Input<fn_Action> action{this, "action"};
   Output<fn_Image> rgb{this, "rgb"};
@@ -72,7 +75,8 @@ class ImageGoalSim : public Actor {
       index = std::size_t(i);
     }
     episode_ = &(*list_)[index];
-    assets_ = scene_assets(*resources_, sim::scene_spec_for(episode_->scene_id), camera_, *floor_band);
+    assets_ = scene_assets(*resources_, sim::scene_spec_for(episode_->scene_id), camera_, *floor_band,
+                           sim::parse_walkable_surface(*walkable));
     grid_ = &assets_->grid_at(episode_->start_position.y());
     field_ = std::make_unique<sim::GeodesicField>(*grid_, episode_->goal_position);
     if (!std::isfinite(field_->distance(episode_->start_position)))

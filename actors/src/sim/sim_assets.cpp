@@ -8,16 +8,19 @@
 namespace fn::actors {
 
 std::shared_ptr<const SceneAssets> scene_assets(Resources& resources, const std::string& scene_spec,
-                                                const sim::CameraConfig& camera, double floor_band) {
+                                                const sim::CameraConfig& camera, double floor_band,
+                                                sim::WalkableSurface surface) {
   const std::string key = "scene:" + scene_spec + ":" + std::to_string(camera.width) + "x" +
                           std::to_string(camera.height) + "@" + std::to_string(camera.hfov_deg) + "/" +
-                          std::to_string(camera.sensor_height) + (floor_band > 0 ? "|band " + std::to_string(floor_band) : "");
+                          std::to_string(camera.sensor_height) + (floor_band > 0 ? "|band " + std::to_string(floor_band) : "") +
+                          (surface != sim::WalkableSurface::Rays ? std::string("|") + sim::walkable_surface_name(surface) : "");
   return resources.get<SceneAssets>(key, [&] {
     auto assets = std::make_shared<SceneAssets>();
     assets->rays = std::make_shared<const sim::RayScene>(sim::load_scene(scene_spec));
     assets->renderer = std::make_unique<sim::Renderer>(assets->rays, camera);
     sim::NavGridConfig grid;
     if (floor_band > 0) grid.floor_band = float(floor_band), grid.band_every_storey = true;
+    grid.surface = surface;
     assets->grids = std::make_unique<sim::FloorGrids>(assets->rays, grid);
     assets->spec = scene_spec;
     return std::shared_ptr<const SceneAssets>(assets);

@@ -29,9 +29,11 @@ struct SceneAssets {
 
 /// The assets of `scene_spec` rendered with `camera`, built once per executor. `floor_band` > 0
 /// keeps only surfaces within that height of each storey's floor (sim::NavGridConfig::band_every_storey);
-/// 0 is the default rule.
+/// 0 is the default rule. `surface` says where walkable surfaces come from (rays, or Recast's
+/// heightfield: sim::WalkableSurface).
 std::shared_ptr<const SceneAssets> scene_assets(Resources& resources, const std::string& scene_spec,
-                                                const sim::CameraConfig& camera, double floor_band = 0);
+                                                const sim::CameraConfig& camera, double floor_band = 0,
+                                                sim::WalkableSurface surface = sim::WalkableSurface::Rays);
 
 /// Every episode of an episode directory (its six category files, interleaved
 /// so that the first 6n episodes hold n of each category) or of one file; a

@@ -1,5 +1,6 @@
 // NavGrid: the navigable area of a scene as a 2.5-D grid on the XZ plane
-// (Habitat's convention: Y up), computed from the geometry with Embree rays.
+// (Habitat's convention: Y up), computed from the geometry with Embree rays or,
+// by choice, from Recast's voxel heightfield (`WalkableSurface`).
 //
 // A cell (i along +X, j along +Z) is navigable when
 //   1. a downward ray finds a walkable surface there (a Floor mesh; for scenes
@@ -15,6 +16,10 @@
 // (one storey of a multi-storey scene; floors.hpp finds the storeys). Islands are the 4-connected components of
 // navigable cells, with Habitat's island radius (largest distance from the
 // island's centroid to the outermost corner of its cells).
+// With WalkableSurface::Recast, steps 1 and 2 read Recast's heightfield instead:
+// every triangle is rasterised into solid spans, so walls block whatever the
+// winding of their faces and whether or not the mesh is closed; the ledge,
+// clearance and island rules after that are the same.
 // A built NavGrid is immutable; its const methods may be called from any
 // number of threads (sample_navigable uses only the caller's generator).
 #pragma once
@@ -23,11 +28,30 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace fn::sim {
 
 class RayScene;  // raycast.hpp
+
+/// Where a grid's walkable surfaces and obstacles come from.
+enum class WalkableSurface : std::uint8_t {
+  /// Embree rays (the default, which every bundled episode set was made with): downward rays for
+  /// floors, horizontal rays for walls. Reads face winding: a mesh whose wall faces point into
+  /// the solid loses its corridors (topdown --check warns).
+  Rays,
+  /// Recast's heightfield, as Habitat's navmesh is built: every triangle rasterised into solid
+  /// voxel spans of cell_size x recast_cell_height, whatever its winding and whether or not the
+  /// mesh is closed; a surface within max_slope_deg of horizontal, facing up or down, may be stood
+  /// on. Islands of fewer than recast_min_region cells are dropped (Habitat's region_min_size 20).
+  Recast,
+};
+
+/// "rays" or "recast".
+const char* walkable_surface_name(WalkableSurface surface);
+/// Parses "rays" or "recast"; throws std::invalid_argument naming the choices otherwise.
+WalkableSurface parse_walkable_surface(const std::string& name);
 
 struct NavGridConfig {
   float cell_size = 0.05f;     ///< metres per cell edge
@@ -44,6 +68,9 @@ struct NavGridConfig {
   /// With a band of 0.2 m (the max climb) only the walking surface is kept: furniture tops and
   /// raised terraces are left out (`--floor-band`, ImageGoalSim's `floor_band`).
   bool band_every_storey = false;
+  WalkableSurface surface = WalkableSurface::Rays;  ///< rays or Recast's heightfield
+  float recast_cell_height = 0.05f;  ///< Recast: voxel height, metres (Habitat uses 0.2; floors are refined by a ray)
+  int recast_min_region = 400;       ///< Recast: smallest island kept, cells (Habitat: region_min_size 20, squared)
 };
 
 /// What a cell is, for maps and statistics.
@@ -112,6 +139,8 @@ class NavGrid {
 
  private:
   void compute_islands();
+  /// Steps 1 and 2 of build() with rays: floor heights, head room, and obstacles at body height.
+  void mark_surfaces_by_rays(const RayScene& rays);
 
   NavGridConfig config_;
   int width_ = 0, height_ = 0;
