@@ -68,7 +68,7 @@ int run_compare_walkable(const std::vector<std::string>& argv) {
     fn::sim::NavGridConfig rays_cfg, recast_cfg;
     recast_cfg.surface = fn::sim::WalkableSurface::Recast;
     std::vector<double> diff, rel;
-    std::size_t unreachable_recast = 0, unreachable_rays = 0;
+    std::size_t unreachable_recast = 0, unreachable_rays = 0, off_recast = 0;
     double area_rays = 0, area_recast = 0;
     std::printf("%-48s %10s %12s %8s\n", "scene (storey)", "rays m2", "recast m2", "ratio");
     for (const auto& [scene_id, eps] : by_scene) {
@@ -83,6 +83,7 @@ int run_compare_walkable(const std::vector<std::string>& argv) {
         // The same goal field for every start would be cheaper, but episodes rarely share goals.
         const float la = fn::sim::GeodesicField(a, e->goal_position).distance(e->start_position);
         const float lb = fn::sim::GeodesicField(b, e->goal_position).distance(e->start_position);
+        off_recast += !b.is_navigable(e->start_position) || !b.is_navigable(e->goal_position);
         unreachable_rays += !std::isfinite(la);
         unreachable_recast += !std::isfinite(lb);
         if (std::isfinite(la) && std::isfinite(lb)) {
@@ -111,6 +112,8 @@ int run_compare_walkable(const std::vector<std::string>& argv) {
                 100 * quantile(rel, 0.95));
     std::printf("unreachable (start or goal off the grid, or no path): %zu on rays, %zu on recast\n", unreachable_rays,
                 unreachable_recast);
+    std::printf("episodes whose start or goal is outside Recast's navigable cells (snapped, within 0.5 m): %zu\n",
+                off_recast);
     if (!csv.empty()) std::printf("wrote %s\n", csv.c_str());
     return 0;
   });
