@@ -1,5 +1,6 @@
 #include "feudalnav/eval/manifest.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,21 @@ std::vector<std::pair<std::string, std::string>> BenchManifest::graphs() const {
   return out;
 }
 
+std::vector<std::string> named_files(const GraphSpec& graph) {
+  std::vector<std::string> out;
+  for (const ActorSpec& a : graph.actors)
+    for (const auto& [name, value] : a.params) {
+      const std::vector<std::string> values = value.is_list ? value.list : std::vector<std::string>{value.scalar};
+      for (const std::string& v : values) {
+        std::error_code ec;
+        if (!v.empty() && std::filesystem::is_regular_file(v, ec) &&
+            std::find(out.begin(), out.end(), v) == out.end())
+          out.push_back(v);
+      }
+    }
+  return out;
+}
+
 BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSpec>& graphs, const Shard& shard,
                             const std::string& episodes_digest) {
   BenchManifest m;
@@ -65,14 +81,8 @@ BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSp
   // Every file a graph's parameters name (model weights above all), by content.
   std::map<std::string, std::string> files;
   for (const GraphSpec& g : graphs)
-    for (const ActorSpec& a : g.actors)
-      for (const auto& [name, value] : a.params) {
-        std::vector<std::string> values = value.is_list ? value.list : std::vector<std::string>{value.scalar};
-        for (const std::string& v : values) {
-          std::error_code ec;
-          if (!v.empty() && !files.count(v) && std::filesystem::is_regular_file(v, ec)) files[v] = file_hash(v);  // once per file
-        }
-      }
+    for (const std::string& v : named_files(g))
+      if (!files.count(v)) files[v] = file_hash(v);  // once per file
   id["files"] = nlohmann::ordered_json::object();
   for (const auto& [path, hash] : files) id["files"][path] = hash;
   m.compare = config.compare;

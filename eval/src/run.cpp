@@ -21,6 +21,7 @@
 #include "feudalnav/eval/progress.hpp"
 #include "feudalnav/eval/report.hpp"
 #include "feudalnav/eval/results.hpp"
+#include "feudalnav/eval/reuse.hpp"
 #include "feudalnav/eval/shard.hpp"
 #include "feudalnav/framework/executor.hpp"
 #include "feudalnav/framework/graph_settings.hpp"
@@ -105,7 +106,7 @@ struct EpisodeFiles {
 EpisodeFiles episode_files(const std::string& out, const std::string& graph, std::uint64_t episode,
                            const std::string& category) {
   const std::string stem = "episode-" + std::to_string(episode) + "-" + category;
-  return {fs::path(out) / "trajectories" / graph / (stem + ".txt"), fs::path(out) / "maps" / graph / (stem + ".png"),
+  return {trajectory_path(out, graph, episode, category), fs::path(out) / "maps" / graph / (stem + ".png"),
           fs::path(out) / "videos" / graph / (stem + ".mp4")};
 }
 
@@ -187,6 +188,38 @@ BenchRun run_benchmark(const BenchRunOptions& o) {
     const auto& c = (*episodes)[std::size_t(e)].category;
     return c ? c->name() : std::string("unknown");
   };
+  ResultsAppender appender(results_path);
+  std::vector<std::uint64_t> seeds;
+  for (const auto& e : all) seeds.push_back(e.seed);
+  for (const std::string& dir : o.reuse) {
+    const ReusePlan plan = plan_reuse(dir, manifest, graphs, *episodes, seeds,
+                                      [&](std::uint64_t e) { return shard.owns(e); }, out);
+    for (const auto& [from, to] : plan.trajectories)  // before the lines that mark their episodes done
+      if (!fs::exists(to)) {
+        fs::create_directories(to.parent_path());
+        const fs::path tmp = to.string() + ".tmp";
+        fs::copy_file(from, tmp, fs::copy_options::overwrite_existing);
+        fs::rename(tmp, to);
+      }
+    std::size_t taken = 0;
+    for (const BenchRecord& r : plan.records) {
+      const auto it = latest.find({r.graph, r.episode});
+      if (it != latest.end() && it->second.status == "ok") continue;  // this run has it already
+      appender.append(r);
+      latest[{r.graph, r.episode}] = r;
+      ++taken;
+    }
+    auto joined = [](const std::vector<std::string>& v) {
+      std::string s;
+      for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+      return s;
+    };
+    std::cerr << "bench: reused " << counted(taken, "finished episode") << " of " << dir;
+    if (!plan.graphs.empty())
+      std::cerr << " (" << joined(plan.graphs) << "; episodes below " << plan.episodes << ")";
+    if (!plan.not_taken.empty()) std::cerr << "; not from " << joined(plan.not_taken);
+    std::cerr << "\n";
+  }
   // A map or video wanted now, of an episode that ran without the trajectory logger.
   auto needs_trajectory = [&](const std::string& graph, std::uint64_t e) {
     if (e >= std::uint64_t(draw_below)) return false;
@@ -224,7 +257,6 @@ BenchRun run_benchmark(const BenchRunOptions& o) {
   BenchProgress progress(names, to_run, ::isatty(STDERR_FILENO) == 1, o.quiet);
   for (const auto& [key, r] : latest)
     if (shard.owns(key.second)) progress.add_previous(r);
-  ResultsAppender appender(results_path);
   int failed_now = 0, drawing_failed = 0;
   EpisodeDrawer drawer(float(cfg.pixels_per_meter), cfg.video_width, cfg.video_height);
 

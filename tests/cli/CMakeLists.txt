@@ -22,7 +22,7 @@ set_tests_properties(cli.security PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_
 
 # `feudalnav bench` (bench_common.sh holds their shared helpers).
 if(FEUDALNAV_BUILD_SIM)
-  foreach(script results_command outside_checkout bench_resume bench_shards bench_errors bench_any_graph agent_graphs episode_sets gibson_scene storeys
+  foreach(script results_command outside_checkout bench_resume bench_reuse bench_shards bench_errors bench_any_graph agent_graphs episode_sets gibson_scene storeys
           hostile_files dagger render_poses walkable)
     add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:feudalnav> ${CMAKE_SOURCE_DIR})
     set_tests_properties(cli.${script} PROPERTIES LABELS cli TIMEOUT 300)

@@ -53,6 +53,11 @@ int run_bench(const std::vector<std::string>& argv) {
                   "A,B: also report graph A against graph B on the same episodes (exact McNemar, Holm, house "
                   "bootstrap); repeatable; added to the config's compare")
       ->type_name("A,B");
+  app->add_option("--reuse", o.run.reuse,
+                  "take the finished episodes of an earlier bench output DIR instead of running them: those of its "
+                  "graphs whose files, overrides and weights are unchanged, on episodes that are this set's first "
+                  "ones (a larger per_category from the same directory, or a graph added); repeatable")
+      ->type_name("DIR");
   cli::quiet(*app, o.run.quiet, "no progress bar or per-episode lines (failures are still reported)");
   return cli::run("bench", *app, argv, [&] {
     if (!o.merge.empty()) {

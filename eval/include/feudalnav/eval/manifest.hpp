@@ -35,6 +35,10 @@ struct BenchManifest {
   std::vector<std::pair<std::string, std::string>> graphs() const;
 };
 
+/// The files `graph`'s parameters name (those that are regular files: model weights, episode
+/// sets given as one file), each once, in the order the actors name them.
+std::vector<std::string> named_files(const GraphSpec& graph);
+
 /// The manifest of `config`'s run as `shard`, on the episode set whose
 /// episode_set_digest is `episodes_digest`. `graphs` are the config's graphs as
 /// loaded: every file their parameters name (model weights) is recorded by

@@ -15,6 +15,9 @@ struct BenchRunOptions {
   int shard_count = 0;
   int threads = -1, pipelines = -1, per_category = 0, maps = -1, videos = -1;
   std::vector<std::string> compare;  ///< "A,B": pairs compared, added to the config's
+  /// Earlier output directories whose finished episodes this run takes instead of running them
+  /// (the same episodes, seeds, graphs and weights: eval/reuse.hpp).
+  std::vector<std::string> reuse;
   bool quiet = false;   ///< no progress bar or per-episode lines (failures are still reported)
   bool record = false;  ///< each graph's run as MCAP, to OUT/recordings/GRAPH[-N].mcap
 };
