@@ -29,7 +29,8 @@ std::vector<sim::Pose> parse_trajectory(const std::string& text) {
 /// A scene's navigation grid (as the simulator builds it) and a renderer for videos.
 struct EpisodeDrawer::Scene {
   std::shared_ptr<const sim::RayScene> rays;
-  std::unique_ptr<sim::FloorGrids> grids;  ///< one per storey, as the simulator's
+  /// One per storey, as the simulator's, for each grid configuration the graphs' simulators use.
+  std::map<std::string, std::unique_ptr<sim::FloorGrids>> grids;
   std::unique_ptr<sim::Renderer> renderer;
   std::unique_ptr<sim::Renderer> goal_renderer;  ///< at the task's camera, made on first use
 };
@@ -44,7 +45,6 @@ EpisodeDrawer::Scene& EpisodeDrawer::scene(const std::string& scene_id) {
   if (!s) {
     s = std::make_unique<Scene>();
     s->rays = std::make_shared<const sim::RayScene>(sim::load_scene(sim::scene_spec_for(scene_id)));
-    s->grids = std::make_unique<sim::FloorGrids>(s->rays);
     sim::CameraConfig cam;
     cam.width = video_width_;
     cam.height = video_height_;
@@ -53,20 +53,31 @@ EpisodeDrawer::Scene& EpisodeDrawer::scene(const std::string& scene_id) {
   return *s;
 }
 
-sim::Image8 EpisodeDrawer::map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory) {
+const sim::NavGrid& EpisodeDrawer::grid_of(const sim::Episode& episode, const sim::NavGridConfig& config) {
+  Scene& s = scene(episode.scene_id);
+  const std::string key = std::string(sim::walkable_surface_name(config.surface)) + "|" +
+                          std::to_string(config.floor_band) + "|" + (config.band_every_storey ? "every" : "multi");
+  auto& grids = s.grids[key];
+  if (!grids) grids = std::make_unique<sim::FloorGrids>(s.rays, config);
+  return grids->at(episode.start_position.y());
+}
+
+sim::Image8 EpisodeDrawer::map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory,
+                                     const sim::NavGridConfig& grid) {
   sim::TopDownOverlay ov;
   ov.has_start = ov.has_goal = true;
   ov.start = episode.start_position;
   ov.start_yaw = sim::quaternion_to_yaw(episode.start_rotation);
   ov.goal = episode.goal_position;
   ov.trajectory = trajectory;
-  return sim::draw_topdown_map(scene(episode.scene_id).grids->at(episode.start_position.y()), ov, pixels_per_meter_);
+  return sim::draw_topdown_map(grid_of(episode, grid), ov, pixels_per_meter_);
 }
 
-void EpisodeDrawer::map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png) {
+void EpisodeDrawer::map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png,
+                        const sim::NavGridConfig& grid) {
   std::vector<Eigen::Vector3f> trajectory;
   for (const auto& p : poses) trajectory.push_back(p.position);
-  sim::write_png(png, map_image(episode, trajectory));
+  sim::write_png(png, map_image(episode, trajectory, grid));
 }
 
 void EpisodeDrawer::goal(const sim::Episode& episode, const std::string& png) {
@@ -76,12 +87,14 @@ void EpisodeDrawer::goal(const sim::Episode& episode, const std::string& png) {
                           sim::Pose{episode.goal_position, sim::quaternion_to_yaw(episode.goal_rotation)})));
 }
 
-void EpisodeDrawer::video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4) {
+void EpisodeDrawer::video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4,
+                          const sim::NavGridConfig& grid) {
+  const sim::NavGrid& map_grid = grid_of(episode, grid);
   const Scene& s = scene(episode.scene_id);
   sim::VideoConfig vc;
   vc.pixels_per_meter = pixels_per_meter_;
   vc.frame_height = video_height_;
-  sim::EpisodeVideoWriter writer(mp4, s.grids->at(episode.start_position.y()), vc);
+  sim::EpisodeVideoWriter writer(mp4, map_grid, vc);
   const sim::Image8 goal = sim::frame_rgb(
       s.renderer->render(sim::Pose{episode.goal_position, sim::quaternion_to_yaw(episode.goal_rotation)}));
   writer.set_goal(episode.goal_position, &goal);

@@ -83,6 +83,22 @@ GraphSpec load_bench_graph(const BenchGraph& entry, const std::string& episodes,
   return g;
 }
 
+/// The grid configuration a graph's simulator builds (its floor_band and walkable parameters),
+/// so that its maps are drawn on the grid its episodes were judged on.
+sim::NavGridConfig sim_grid_config(const GraphSpec& g) {
+  sim::NavGridConfig cfg;
+  for (const auto& a : g.actors) {
+    if (a.type != "ImageGoalSim") continue;
+    if (const auto band = a.params.find("floor_band"); band != a.params.end() && !band->second.is_list) {
+      const double b = std::stod(band->second.scalar);  // validated by the graph's load
+      if (b > 0) cfg.floor_band = float(b), cfg.band_every_storey = true;
+    }
+    if (const auto w = a.params.find("walkable"); w != a.params.end() && !w->second.is_list)
+      cfg.surface = sim::parse_walkable_surface(w->second.scalar);
+  }
+  return cfg;
+}
+
 /// Holds OUT/.lock for the life of the run: two benches must not append to one results file.
 class OutputLock {
  public:
@@ -341,12 +357,12 @@ BenchRun run_benchmark(const BenchRunOptions& o) {
         const auto poses = parse_trajectory(text);
         if (want_map) {
           fs::create_directories(png.parent_path());
-          drawer.map(ep, poses, png.string());
+          drawer.map(ep, poses, png.string(), sim_grid_config(graphs[gi]));
         }
         if (want_video) {
           fs::create_directories(mp4.parent_path());
           const fs::path tmp = mp4.parent_path() / (mp4.stem().string() + ".tmp.mp4");
-          drawer.video(ep, poses, tmp.string());
+          drawer.video(ep, poses, tmp.string(), sim_grid_config(graphs[gi]));
           fs::rename(tmp, mp4);
         }
       } catch (const std::exception& ex) {

@@ -5,7 +5,7 @@
 # (the rays fill the rooms); with --walkable recast it does not, the rooms and
 # the corridor are navigable, gen-episodes makes episodes in them, and the
 # oracle, judged on the same Recast grid (sim.walkable=recast), reaches every
-# goal. A bad --walkable value is a usage error.
+# goal, and bench draws its map on that grid. A bad --walkable value is a usage error.
 set -euo pipefail
 F=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); ROOT=$(cd "$2" && pwd); T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 cd "$T"
@@ -47,6 +47,26 @@ n=$(for f in eps/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"' | wc
 "$F" run "$ROOT/graphs/baselines/oracle.yaml" --set sim.episodes=eps --set sim.walkable=recast --set sim.width=64 \
   --set sim.height=48 --episodes "$n" --out r.jsonl --quiet > /dev/null 2> err || { cat err r.jsonl; exit 1; }
 [ "$(grep -c '"success":1' r.jsonl)" -eq "$n" ] || { echo "the oracle missed a goal"; cat r.jsonl; exit 1; }
+
+# bench draws its maps on the grid the graph's simulator judged on: the oracle's map of
+# episode 0 equals topdown's of it with --walkable recast, and not the rays grid's.
+cat > b.yaml <<YAML
+name: walkable
+episodes: {dir: eps, per_category: 1}
+seed: 1
+threads: 1
+pipelines: 1
+maps: {episodes: 1, pixels_per_meter: 40}
+out: b
+graphs:
+  - {file: $ROOT/graphs/baselines/oracle.yaml, set: {sim.width: 64, sim.height: 48, sim.walkable: recast}}
+YAML
+"$F" bench b.yaml --quiet > /dev/null 2> bench.err || { cat bench.err; exit 1; }
+first=eps/straight_easy.json.gz  # episode 0 of the set is its first straight easy one
+"$F" topdown --episodes "$first" --episode 0 --walkable recast --out td-recast.png > /dev/null
+"$F" topdown --episodes "$first" --episode 0 --out td-rays.png > /dev/null
+cmp -s td-recast.png b/maps/oracle/episode-0-straight_easy.png || { echo "bench's map is not Recast's grid"; exit 1; }
+! cmp -s td-rays.png b/maps/oracle/episode-0-straight_easy.png || { echo "bench's map is the rays grid"; exit 1; }
 
 set +e
 "$F" topdown inward.obj --walkable navmesh > /dev/null 2> bad.err; rc=$?

@@ -10,6 +10,7 @@
 
 #include "feudalnav/sim/episodes.hpp"
 #include "feudalnav/sim/image.hpp"
+#include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
 
 namespace fn::eval {
@@ -21,12 +22,16 @@ class EpisodeDrawer {
  public:
   EpisodeDrawer(float pixels_per_meter, int video_width, int video_height);
   ~EpisodeDrawer();
-  /// The top-down map of `episode` with the poses as its trajectory (PNG).
-  void map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png);
+  /// The top-down map of `episode` with the poses as its trajectory (PNG), on the grid the
+  /// simulator built with `grid` (its floor band and walkable surface; see sim_grid_config).
+  void map(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& png,
+           const sim::NavGridConfig& grid = {});
   /// The same map as an image, with a trajectory of positions (the monitor page).
-  sim::Image8 map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory);
+  sim::Image8 map_image(const sim::Episode& episode, const std::vector<Eigen::Vector3f>& trajectory,
+                        const sim::NavGridConfig& grid = {});
   /// The episode's MP4: each pose's view beside the map so far.
-  void video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4);
+  void video(const sim::Episode& episode, const std::vector<sim::Pose>& poses, const std::string& mp4,
+             const sim::NavGridConfig& grid = {});
   /// The episode's goal image as the agents see it (the task's 640 x 480, 120 degree camera;
   /// PNG), so that a person can judge whether the goal can be recognised at all.
   void goal(const sim::Episode& episode, const std::string& png);
@@ -34,6 +39,8 @@ class EpisodeDrawer {
  private:
   struct Scene;
   Scene& scene(const std::string& scene_id);
+  /// The grid of the episode's storey in its scene, built with `config`.
+  const sim::NavGrid& grid_of(const sim::Episode& episode, const sim::NavGridConfig& config);
   float pixels_per_meter_;
   int video_width_, video_height_;
   std::map<std::string, std::unique_ptr<Scene>> scenes_;

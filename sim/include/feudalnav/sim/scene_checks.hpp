@@ -34,7 +34,7 @@ struct SceneCheck {
 ///  - islands: 10 or more islands of at least 1 m2, or a largest island under half the area;
 ///  - for a grid made with rays: a navigable area under 95 % of Recast's on the same storey, as
 ///    when wall faces point into the solid (the rays then fill corridors; --walkable recast does
-///    not read winding). On a sound mesh the rays find 3-6 % more than Recast, whose obstacles
+///    not read winding). On a sound mesh the rays find 1.5-6 % more than Recast, whose obstacles
 ///    cover every cell they touch. Builds Recast's grid once.
 SceneCheck check_scene(const RayScene& rays, const NavGrid& grid);
 
