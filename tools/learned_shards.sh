@@ -17,6 +17,7 @@
 #   NICE=0          run at normal priority
 #   CONFIG=file     another config's table in the same way (default configs/learned.yaml),
 #                   merged into its out: directory (configs/new_weights.yaml: results/new-weights-100)
+#   MERGE_FLAGS=... given to the merge (--allow-mixed-builds: shards run by several builds)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 F=${FEUDALNAV:-build/tools/feudalnav}
@@ -40,4 +41,4 @@ if [ ${#failed[@]} -gt 0 ]; then
 fi
 dirs=()
 for ((i = 0; i < N; i++)); do dirs+=("$OUT/shard-$i-of-$N"); done
-"$F" bench --merge "${dirs[@]}" --out "$OUT"
+"$F" bench --merge "${dirs[@]}" --out "$OUT" ${MERGE_FLAGS:-}

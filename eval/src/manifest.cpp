@@ -41,6 +41,17 @@ std::vector<std::pair<std::string, std::string>> BenchManifest::graphs() const {
   return out;
 }
 
+const std::string& this_build() {
+  static const std::string hash = [] {
+    try {
+      return file_hash("/proc/self/exe");
+    } catch (const std::exception&) {
+      return std::string("unknown");
+    }
+  }();
+  return hash;
+}
+
 std::vector<std::string> named_files(const GraphSpec& graph) {
   std::vector<std::string> out;
   for (const ActorSpec& a : graph.actors)
@@ -108,6 +119,9 @@ bool read_manifest(const std::string& dir, BenchManifest& out) {
       for (const auto& pair : j["report"]["compare"]) out.compare.emplace_back(pair.at(0), pair.at(1));
     if (out.has_report && j["report"].contains("ground_truth"))
       for (const auto& g : j["report"]["ground_truth"]) out.ground_truth_graphs.push_back(g);
+    out.builds.clear();
+    if (j.contains("builds"))
+      for (const auto& b : j.at("builds")) out.builds.push_back(b.get<std::string>());
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a bench manifest (" + e.what() + ")");
   }
@@ -121,6 +135,7 @@ void write_manifest(const std::string& dir, const BenchManifest& m) {
   j["report"]["compare"] = nlohmann::ordered_json::array();
   for (const auto& [a, b] : m.compare) j["report"]["compare"].push_back({a, b});
   j["report"]["ground_truth"] = m.ground_truth_graphs;
+  if (!m.builds.empty()) j["builds"] = m.builds;
   const std::string path = dir + "/bench.json", tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);

@@ -16,7 +16,8 @@ namespace fn::eval {
 namespace fs = std::filesystem;
 
 
-int merge_shards(const std::vector<std::string>& dirs, const std::string& out_arg, const std::vector<std::string>& compare) {
+int merge_shards(const std::vector<std::string>& dirs, const std::string& out_arg, const std::vector<std::string>& compare,
+                 bool allow_mixed_builds) {
   std::vector<BenchManifest> manifests(dirs.size());
   for (std::size_t i = 0; i < dirs.size(); ++i)
     if (!read_manifest(dirs[i], manifests[i]))
@@ -36,6 +37,31 @@ int merge_shards(const std::vector<std::string>& dirs, const std::string& out_ar
       throw std::runtime_error(dirs[i] + " and " + by_index[index] + " are both shard " + std::to_string(index));
     by_index[index] = dirs[i];
   }
+  // Shards written by different builds: their results may come from different code. A rebuilt
+  // binary of the same code has the same hash; anything else is refused unless allowed.
+  std::map<std::string, std::vector<std::string>> dirs_of_build;
+  std::vector<std::string> unrecorded;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    if (manifests[i].builds.empty()) unrecorded.push_back(dirs[i]);
+    for (const std::string& b : manifests[i].builds) dirs_of_build[b].push_back(dirs[i]);
+  }
+  if (dirs_of_build.size() > 1) {
+    std::string which;
+    for (const auto& [build, ds] : dirs_of_build) {
+      which += (which.empty() ? "" : "; ") + build + ":";
+      for (const auto& d : ds) which += " " + d;
+    }
+    if (!allow_mixed_builds)
+      throw std::runtime_error("the shards were written by " + std::to_string(dirs_of_build.size()) +
+                               " different feudalnav builds (" + which +
+                               "): their results may come from different code; re-run the odd shards with one "
+                               "build, or merge with --allow-mixed-builds if the code did not change what they run");
+    std::cerr << "bench: merging shards of " << dirs_of_build.size() << " feudalnav builds (" << which << ")\n";
+  }
+  if (!unrecorded.empty() && !dirs_of_build.empty())
+    std::cerr << "bench: " << counted(unrecorded.size(), "shard") << " (" << unrecorded.front()
+              << (unrecorded.size() > 1 ? ", ..." : "") << ") recorded no build (an older feudalnav wrote them)\n";
+
   std::string missing;
   for (int i = 0; i < count; ++i)
     if (!by_index.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
@@ -84,6 +110,8 @@ int merge_shards(const std::vector<std::string>& dirs, const std::string& out_ar
   }
   BenchManifest merged = first;
   merged.shard = Shard{0, 1, "merge"};
+  merged.builds.clear();
+  for (const auto& [build, ds] : dirs_of_build) merged.builds.push_back(build);
   if (!first.has_report)  // written before the ground-truth marks: read them off the graph files
     for (const auto& [name, file] : first.graphs()) {
       try {

@@ -8,6 +8,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -192,7 +193,18 @@ BenchRun run_benchmark(const BenchRunOptions& o) {
                                std::to_string(before.shard.count) + ", not " + std::to_string(shard.index) + "/" +
                                std::to_string(shard.count));
   }
-  write_manifest(out, manifest);
+  // Which builds wrote these results: a rebuilt binary may resume (the lines it adds are its own),
+  // but says so, and the directory remembers, so that a merge can refuse to mix builds.
+  BenchManifest written = manifest;
+  written.builds = before.builds;
+  if (std::find(written.builds.begin(), written.builds.end(), this_build()) == written.builds.end()) {
+    if (!before.builds.empty())
+      std::cerr << "bench: " << out << " was written by another feudalnav build (" << before.builds.back()
+                << "; this one is " << this_build() << "): its finished episodes are kept, so its results will "
+                << "come from both (bench --merge then needs --allow-mixed-builds)\n";
+    written.builds.push_back(this_build());
+  }
+  write_manifest(out, written);
   const std::string results_path = out + "/results.jsonl";
   auto latest = latest_records(read_results(results_path, true));
 

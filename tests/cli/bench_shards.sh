@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `feudalnav bench` over shards: --shard I/N, SLURM array and Kubernetes
 # indexed-Job variables each run their share; `bench --merge` joins the shards
-# into the table of a one-host run, and refuses an incomplete or mixed set.
+# into the table of a one-host run, and refuses an incomplete or mixed set (another benchmark's
+# shard, or shards of different feudalnav builds).
 set -euo pipefail
 F=$1; ROOT=$2; T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 source "$(dirname "$0")/bench_common.sh"
@@ -36,6 +37,24 @@ for g in oracle explorer; do
     [ -s "$T/out/maps/$g/episode-$e.png" ] || { echo "merge lacks the map of $g episode $e"; exit 1; }
   done
 done
+
+# A shard written by another feudalnav build (as a binary of changed code leaves it): resuming it
+# says so and records both builds; the merge then refuses the mix, naming the shard, unless told
+# the builds may mix.
+python3 - "$T/out/shard-1-of-3/bench.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert len(j["builds"]) == 1, j.get("builds")
+j["builds"] = ["0123456789abcdef"]
+json.dump(j, open(sys.argv[1], "w"), indent=2)
+PY
+"$F" bench "$T/bench.yaml" --shard 1/3 --maps 3 --quiet > /dev/null 2> "$T/rebuilt.log" || { cat "$T/rebuilt.log"; exit 1; }
+grep -q "was written by another feudalnav build (0123456789abcdef; this one is [0-9a-f]*)" "$T/rebuilt.log" ||
+  { echo "no word of the other build"; cat "$T/rebuilt.log"; exit 1; }
+if "$F" bench --merge "$T"/out/shard-*-of-3 --out "$T/mixed" 2> "$T/err"; then echo "merged shards of two builds"; exit 1; fi
+grep -q "written by 2 different feudalnav builds (.*0123456789abcdef: $T/out/shard-1-of-3" "$T/err" || { cat "$T/err"; exit 1; }
+"$F" bench --merge "$T"/out/shard-*-of-3 --out "$T/mixed" --allow-mixed-builds > /dev/null 2> "$T/err" || { cat "$T/err"; exit 1; }
+same_tables "$T/one" "$T/mixed"
 
 # A shard of another benchmark is refused.
 sed -i 's/seed: 7/seed: 9/' "$T/bench.yaml"

@@ -19,6 +19,7 @@ using namespace fn::eval;  // the harness (eval/): this file is its command line
 struct BenchOptions {
   BenchRunOptions run;
   std::vector<std::string> merge;
+  bool allow_mixed_builds = false;
 };
 
 int run_bench(const std::vector<std::string>& argv) {
@@ -46,6 +47,9 @@ int run_bench(const std::vector<std::string>& argv) {
   app->add_option("--merge", o.merge, "join the output directories of a benchmark's shards into one table")
       ->type_name("DIR")
       ->default_str("");
+  app->add_flag("--allow-mixed-builds", o.allow_mixed_builds,
+                "with --merge: join shards written by different feudalnav builds (refused by default: their results "
+                "may come from different code)");
   app->add_flag("--record", o.run.record,
                 "record every channel of each graph's run as MCAP, to OUT/recordings/GRAPH.mcap (GRAPH-2.mcap ... "
                 "when resumed)");
@@ -62,7 +66,7 @@ int run_bench(const std::vector<std::string>& argv) {
   return cli::run("bench", *app, argv, [&] {
     if (!o.merge.empty()) {
       if (!o.run.config.empty()) throw UsageError("--merge takes output directories, not a CONFIG");
-      return merge_shards(o.merge, o.run.out, o.run.compare);
+      return merge_shards(o.merge, o.run.out, o.run.compare, o.allow_mixed_builds);
     }
     if (o.run.config.empty()) throw UsageError("missing CONFIG (see --help)");
     try {

@@ -25,6 +25,11 @@ struct BenchManifest {
   /// before these were recorded.
   std::vector<std::string> ground_truth_graphs;
   bool has_report = true;
+  /// The feudalnav builds that wrote the directory's results (content hashes of the binary), in
+  /// order; empty for a bench.json written before they were recorded. Not part of the identity:
+  /// a rebuilt binary may resume a run (it says so), but `bench --merge` refuses shards written
+  /// by different builds unless told they may mix.
+  std::vector<std::string> builds;
 
   std::string name() const { return identity.at("name"); }
   int per_category() const { return identity.at("per_category"); }
@@ -34,6 +39,10 @@ struct BenchManifest {
   /// (display name, file) of each graph in order.
   std::vector<std::pair<std::string, std::string>> graphs() const;
 };
+
+/// A content hash (16 hex digits) of the running feudalnav binary (/proc/self/exe): two builds
+/// of the same code by the same compiler give the same one. "unknown" when it cannot be read.
+const std::string& this_build();
 
 /// The files `graph`'s parameters name (those that are regular files: model weights, episode
 /// sets given as one file), each once, in the order the actors name them.

@@ -7,10 +7,12 @@
 
 namespace fn::eval {
 
-/// Checks that the shards belong to one benchmark and cover every episode,
-/// then writes OUT (default: the shards' common parent directory):
-/// results.jsonl, bench.json, the table and chart, and the shards' maps and
-/// videos. Returns the exit code (1 when episodes failed).
-int merge_shards(const std::vector<std::string>& dirs, const std::string& out, const std::vector<std::string>& compare = {});
+/// Checks that the shards belong to one benchmark, cover every episode and were written by one
+/// feudalnav build (BenchManifest::builds; `allow_mixed_builds` lets several through, saying
+/// which), then writes OUT (default: the shards' common parent directory): results.jsonl,
+/// bench.json, the table and chart, and the shards' maps and videos. Returns the exit code
+/// (1 when episodes failed).
+int merge_shards(const std::vector<std::string>& dirs, const std::string& out, const std::vector<std::string>& compare = {},
+                 bool allow_mixed_builds = false);
 
 }  // namespace fn::eval
