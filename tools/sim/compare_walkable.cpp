@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 
 #include "cli/cli.hpp"
 #include "cli/command.hpp"
+#include "feudalnav/actors/sim_assets.hpp"
 #include "feudalnav/sim/episodes.hpp"
 #include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/geodesic.hpp"
@@ -20,19 +20,6 @@
 #include "feudalnav/sim/scene_io.hpp"
 
 namespace {
-
-std::vector<fn::sim::Episode> episodes_in(const std::string& path) {
-  if (!std::filesystem::is_directory(path)) return fn::sim::read_episodes(path);
-  std::vector<fn::sim::Episode> all;
-  for (const auto& c : fn::sim::all_categories()) {
-    const std::string file = fn::sim::category_episode_file(path, c);
-    if (!std::filesystem::exists(file)) continue;
-    const auto some = fn::sim::read_episodes(file);
-    all.insert(all.end(), some.begin(), some.end());
-  }
-  if (all.empty()) throw std::runtime_error(path + ": no episode file (straight_easy.json.gz, ...) in this directory");
-  return all;
-}
 
 /// The q-quantile of `v` (sorted copy, nearest rank).
 double quantile(std::vector<double> v, double q) {
@@ -56,7 +43,9 @@ int run_compare_walkable(const std::vector<std::string>& argv) {
       ->required();
   cli::out(*app, csv, "also write one CSV row per episode (id, scene, category, both lengths, the file's)");
   return cli::run("compare-walkable", *app, argv, [&] {
-    const auto episodes = episodes_in(episodes_arg);
+    fn::Resources resources;
+    const auto list = fn::actors::episode_list(resources, episodes_arg);  // as the simulator reads it
+    const std::vector<fn::sim::Episode>& episodes = *list;
     std::map<std::string, std::vector<const fn::sim::Episode*>> by_scene;
     for (const auto& e : episodes) by_scene[e.scene_id].push_back(&e);
     std::ofstream rows;
