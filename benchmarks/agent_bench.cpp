@@ -77,21 +77,24 @@ BENCHMARK(BM_WorkerRefind)->Unit(benchmark::kMillisecond);
 
 // The goal matcher's two-nearest-neighbour search of 1000 ORB descriptors in
 // 1000 (the view against itself): OpenCV's BFMatcher (arg 0) against
-// vision::hamming_knn2 (arg 1), which gives the same matches.
+// vision::hamming_knn2 with the fastest search this CPU has (arg 1; its name is
+// the label) and with the scalar popcnt one (arg 2). All give the same matches.
 void BM_HammingKnn(benchmark::State& st) {
   cv::setNumThreads(1);  // as in a run: the executor leaves OpenCV one thread per firing
   vision::KeypointMatcher m(vision::Detector::Orb, 1000, 0.8);
   const auto f = m.detect(scene().view());
   cv::BFMatcher opencv(cv::NORM_HAMMING);
   std::vector<std::vector<cv::DMatch>> knn;
+  const auto code = st.range(0) == 2 ? vision::HammingCode::Popcnt : vision::HammingCode::Fastest;
+  st.SetLabel(st.range(0) == 0 ? "opencv" : vision::hamming_search_name(code, f.descriptors.cols));
   for (auto _ : st) {
     if (st.range(0) == 0) opencv.knnMatch(f.descriptors, f.descriptors, knn, 2);
-    else knn = vision::hamming_knn2(f.descriptors, f.descriptors);
+    else knn = vision::hamming_knn2(f.descriptors, f.descriptors, code);
     benchmark::DoNotOptimize(knn.data());
   }
   st.counters["descriptors"] = double(f.descriptors.rows);
 }
-BENCHMARK(BM_HammingKnn)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HammingKnn)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_NetInput(benchmark::State& st) {
   auto map = make_image(128, 96, 3, 0);

@@ -71,6 +71,17 @@ TEST(HammingKnn, ThePortableSearchMatchesAsOpenCvMatchesToo) {
   expect_same_as_opencv(descriptors(300, 32, 26), descriptors(400, 32, 27), fn::vision::HammingCode::Portable);
 }
 
+TEST(HammingKnn, EveryCompiledSearchMatchesAsOpenCvForEveryBlockTail) {
+  // The AVX-512 search takes train rows eight at a time: every remainder, with many ties.
+  for (int rows = 1; rows <= 17; ++rows)
+    for (auto code : {fn::vision::HammingCode::Fastest, fn::vision::HammingCode::Popcnt})
+      expect_same_as_opencv(descriptors(40, 32, 30 + std::uint32_t(rows), 6), descriptors(rows, 32, 60 + std::uint32_t(rows), 6),
+                            code);
+  expect_same_as_opencv(descriptors(1000, 32, 90), descriptors(1003, 32, 91), fn::vision::HammingCode::Popcnt);
+  EXPECT_STRNE(fn::vision::hamming_search_name(fn::vision::HammingCode::Portable, 32), "");
+  EXPECT_STREQ(fn::vision::hamming_search_name(fn::vision::HammingCode::Portable, 32), "portable");
+}
+
 TEST(HammingKnn, OneTrainRowGivesOneMatchEach) {
   expect_same_as_opencv(descriptors(10, 32, 13), descriptors(1, 32, 14));
 }

@@ -3,7 +3,8 @@
 // k = 2) returns, match for match and tie for tie, several times faster. It
 // was a quarter of every agent step (docs/BENCHMARKS.md): OpenCV computes each
 // distance through a generic per-pair call, this compares whole 64-bit words
-// with the CPU's popcount (a portable path gives the same on other CPUs).
+// with the CPU's popcount, eight rows at a time with AVX-512 where the CPU
+// has it (a portable path gives the same on other CPUs).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -11,9 +12,15 @@
 
 namespace fn::vision {
 
-/// Which compiled search runs: the fastest this CPU has (popcnt on x86), or
-/// the portable one (for tests: the two must agree).
-enum class HammingCode { Fastest, Portable };
+/// Which compiled search runs: the fastest this CPU has (for ORB's 32-byte
+/// rows, AVX-512's popcount eight rows at a time where the CPU has
+/// VPOPCNTDQ; else the popcnt instruction on x86), the scalar popcnt one, or
+/// the portable one. All give the same matches (tests compare each with OpenCV).
+enum class HammingCode { Fastest, Popcnt, Portable };
+
+/// The search `code` runs on this CPU for rows of `bytes` bytes:
+/// "avx512-vpopcntdq", "popcnt" or "portable" (benchmarks print it).
+const char* hamming_search_name(HammingCode code, int bytes);
 
 /// The two nearest rows of `train` for every row of `query` (both CV_8U, one
 /// descriptor per row, the same width). Row i of the result is query i's
