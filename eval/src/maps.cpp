@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "feudalnav/framework/graph.hpp"
 #include "feudalnav/sim/floors.hpp"
 #include "feudalnav/sim/image_io.hpp"
 #include "feudalnav/sim/navigation.hpp"
@@ -12,6 +13,20 @@
 #include "feudalnav/sim/video.hpp"
 
 namespace fn::eval {
+
+sim::NavGridConfig sim_grid_config(const GraphSpec& g) {
+  sim::NavGridConfig cfg;
+  for (const auto& a : g.actors) {
+    if (a.type != "ImageGoalSim") continue;
+    if (const auto band = a.params.find("floor_band"); band != a.params.end() && !band->second.is_list) {
+      const double b = std::stod(band->second.scalar);  // validated by the graph's load
+      if (b > 0) cfg.floor_band = float(b), cfg.band_every_storey = true;
+    }
+    if (const auto w = a.params.find("walkable"); w != a.params.end() && !w->second.is_list)
+      cfg.surface = sim::parse_walkable_surface(w->second.scalar);
+  }
+  return cfg;
+}
 
 std::vector<sim::Pose> parse_trajectory(const std::string& text) {
   std::vector<sim::Pose> poses;

@@ -84,22 +84,6 @@ GraphSpec load_bench_graph(const BenchGraph& entry, const std::string& episodes,
   return g;
 }
 
-/// The grid configuration a graph's simulator builds (its floor_band and walkable parameters),
-/// so that its maps are drawn on the grid its episodes were judged on.
-sim::NavGridConfig sim_grid_config(const GraphSpec& g) {
-  sim::NavGridConfig cfg;
-  for (const auto& a : g.actors) {
-    if (a.type != "ImageGoalSim") continue;
-    if (const auto band = a.params.find("floor_band"); band != a.params.end() && !band->second.is_list) {
-      const double b = std::stod(band->second.scalar);  // validated by the graph's load
-      if (b > 0) cfg.floor_band = float(b), cfg.band_every_storey = true;
-    }
-    if (const auto w = a.params.find("walkable"); w != a.params.end() && !w->second.is_list)
-      cfg.surface = sim::parse_walkable_surface(w->second.scalar);
-  }
-  return cfg;
-}
-
 /// Holds OUT/.lock for the life of the run: two benches must not append to one results file.
 class OutputLock {
  public:

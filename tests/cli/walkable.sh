@@ -48,6 +48,15 @@ n=$(for f in eps/*.json.gz; do gzip -dc "$f"; done | grep -o '"episode_id"' | wc
   --set sim.height=48 --episodes "$n" --out r.jsonl --quiet > /dev/null 2> err || { cat err r.jsonl; exit 1; }
 [ "$(grep -c '"success":1' r.jsonl)" -eq "$n" ] || { echo "the oracle missed a goal"; cat r.jsonl; exit 1; }
 
+# compare-walkable on the same episodes: Recast's area is well over the rays' (whose inward walls
+# close the rooms), every episode is reachable on Recast's grid, and the CSV has a row each.
+"$F" compare-walkable eps --out cmp.csv > cmp.txt 2> cmp.err || { cat cmp.err; exit 1; }
+awk '$1 == "all" { exit !($4 > 1.5) }' cmp.txt || { echo "compare-walkable: Recast's area not above the rays'"; cat cmp.txt; exit 1; }
+grep -q "unreachable .*, 0 on recast" cmp.txt || { echo "compare-walkable: unreachable on recast"; cat cmp.txt; exit 1; }
+[ "$(($(wc -l < cmp.csv) - 1))" -eq "$n" ] || { echo "compare-walkable: CSV rows"; cat cmp.csv; exit 1; }
+! "$F" compare-walkable no-such-dir > /dev/null 2> cmp-bad.err
+grep -q "no-such-dir" cmp-bad.err || { echo "compare-walkable: the missing set is not named"; cat cmp-bad.err; exit 1; }
+
 # bench draws its maps on the grid the graph's simulator judged on: the oracle's map of
 # episode 0 equals topdown's of it with --walkable recast, and not the rays grid's.
 cat > b.yaml <<YAML

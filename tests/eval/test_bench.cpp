@@ -9,10 +9,12 @@
 #include <map>
 #include <string>
 
+#include "feudalnav/eval/maps.hpp"
 #include "feudalnav/eval/results.hpp"
 #include "feudalnav/eval/shard.hpp"
 #include "feudalnav/eval/stats.hpp"
 #include "feudalnav/eval/table.hpp"
+#include "feudalnav/framework/graph.hpp"
 #include "feudalnav/framework/usage_error.hpp"
 
 namespace fn::eval {
@@ -258,3 +260,26 @@ TEST(BenchShard, FromFlagSlurmAndKubernetes) {
 
 }  // namespace
 }  // namespace fn::eval
+
+namespace {
+fn::GraphSpec oracle_graph(const std::string& sim_params) {
+  return fn::parse_graph("name: oracle\nmax_ticks: 10\nactors:\n"
+                         "  sim: {type: ImageGoalSim, params: {episodes: data/episodes/test" + sim_params + "}}\n"
+                         "  oracle: {type: ShortestPathOracle}\n  judge: {type: ImageGoalJudge}\n"
+                         "connect:\n  - sim.ground_truth -> [oracle.ground_truth, judge.ground_truth]\n"
+                         "  - {from: oracle.action, to: sim.action, delay: 1}\n",
+                         "oracle.yaml");
+}
+}  // namespace
+
+// Bench's maps and videos and the monitor page's top-down view are drawn on the grid
+// the graph's simulator judged on, so they read its walkable and floor_band.
+TEST(BenchMaps, TheGridConfigIsTheSimulatorsOwn) {
+  const auto plain = fn::eval::sim_grid_config(oracle_graph(""));
+  EXPECT_EQ(plain.surface, fn::sim::NavGridConfig{}.surface);
+  EXPECT_EQ(plain.floor_band, fn::sim::NavGridConfig{}.floor_band);
+  const auto own = fn::eval::sim_grid_config(oracle_graph(", walkable: recast, floor_band: 0.4"));
+  EXPECT_EQ(own.surface, fn::sim::WalkableSurface::Recast);
+  EXPECT_FLOAT_EQ(own.floor_band, 0.4f);
+  EXPECT_TRUE(own.band_every_storey);
+}

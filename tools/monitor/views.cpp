@@ -72,6 +72,7 @@ struct LiveViews::Impl {
   std::map<std::uint64_t, std::size_t> episode_index;  // id -> list index, for episodes given by spec
   std::string episodes_error;
   std::unique_ptr<EpisodeDrawer> drawer;  // the views' thread only
+  sim::NavGridConfig grid;                // the grid the graph's simulator judges on (its walkable, floor_band)
 
   mutable std::mutex mutex;
   std::condition_variable wake;
@@ -172,7 +173,7 @@ struct LiveViews::Impl {
         if (const auto it = episode_index.find(p.episode); it != episode_index.end()) at = it->second;
         if (at >= episodes->size()) return {};
         const sim::Episode& e = (*episodes)[at];
-        const sim::Image8 img = drawer->map_image(e, p.trajectory);
+        const sim::Image8 img = drawer->map_image(e, p.trajectory, grid);
         cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<unsigned char*>(img.rgb.data()));
         cv::Mat out;
         cv::cvtColor(rgb, out, cv::COLOR_RGB2BGR);
@@ -267,6 +268,7 @@ LiveViews::LiveViews(const GraphSpec& graph, int panes, std::size_t episodes_tot
   d.fps = fps;
   d.total = episodes_total;
   d.panes.resize(std::size_t(std::max(1, panes)));
+  d.grid = eval::sim_grid_config(graph);
   const std::string sim = actor_of_type(graph, "ImageGoalSim");
   if (!sim.empty()) {
     d.rgb_ch = sim + ".rgb";

@@ -13,7 +13,15 @@
 #include "feudalnav/sim/navigation.hpp"
 #include "feudalnav/sim/renderer.hpp"
 
+namespace fn {
+struct GraphSpec;
+}
+
 namespace fn::eval {
+
+/// The grid configuration a graph's simulator builds (its ImageGoalSim's floor_band and
+/// walkable parameters), so that its maps are drawn on the grid its episodes were judged on.
+sim::NavGridConfig sim_grid_config(const GraphSpec& g);
 
 /// Parses TrajectoryLog's text ("x y z yaw;x y z yaw..."); throws on a malformed pose.
 std::vector<sim::Pose> parse_trajectory(const std::string& text);
