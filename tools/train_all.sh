@@ -33,10 +33,23 @@ need models/hlm-encoder-moco.pt && "$FN" train encoder --method moco --data data
 "$FN" eval-encoders models/hlm-encoder.pt models/hlm-encoder-moco.pt --val data/demos-val --seed "$SEED" --out docs/learning
 
 step "WayNet, every input variant"
-for v in rgbd_mpm rgbd_mpm3 rgb rgbd rgbd3; do
-  need "models/waynet-${v//_/-}.pt" && "$FN" train waynet --variant "$v" --data data/demos --val data/demos-val --seed "$SEED" --steps 8000 --threads 1 \
-    --encoder models/hlm-encoder.pt --out "models/waynet-${v//_/-}.pt"
-done
+# Two trainings at a time, one libtorch thread each (one a core): a 1-thread training gives the
+# same model whatever runs beside it. Each one's output goes to models/waynet-V.pt.stdout.
+waynet() {  # VARIANT
+  local out="models/waynet-${1//_/-}.pt"
+  need "$out" || return 0
+  "$FN" train waynet --variant "$1" --data data/demos --val data/demos-val --seed "$SEED" --steps 8000 --threads 1 \
+    --encoder models/hlm-encoder.pt --out "$out" > "$out.stdout" 2>&1 || { echo "train_all: $out failed:"; tail -5 "$out.stdout"; return 1; }
+}
+pair() {  # VARIANT [VARIANT]: both at once; fails when either does
+  local a b=0
+  waynet "$1" & a=$!
+  [ -n "${2:-}" ] && { waynet "$2" || b=1; }
+  wait "$a" && [ "$b" = 0 ]
+}
+pair rgbd_mpm3 rgbd3   # the two stacked variants, the slowest
+pair rgbd_mpm rgbd
+pair rgb
 
 step "behaviour cloning"
 need models/bc.pt && "$FN" train bc --data data/demos --val data/demos-val --seed "$SEED" --steps 3000 --threads 1 --out models/bc.pt
