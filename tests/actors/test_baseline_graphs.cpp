@@ -1,7 +1,9 @@
 // The simulator, judge and baselines as actors of a graph: episodes run end to
 // end, the oracle succeeds, an agent cannot read ground truth, and a seed fixes
 // the run whatever the thread count.
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "agent_test_support.hpp"
 
@@ -49,6 +51,9 @@ TEST(BaselineGraphs, TheOracleReachesEveryGoalWithFullSpl) {
     EXPECT_EQ(r.numbers.at("success"), 1.0) << r.to_json();
     EXPECT_GT(r.numbers.at("spl"), 0.9);
     EXPECT_LE(r.numbers.at("distance_to_goal"), 1.0);
+    // The oracle walks straight to its goal: its closest approach is where it stopped or nearer.
+    EXPECT_LE(r.numbers.at("closest_to_goal"), r.numbers.at("distance_to_goal"));
+    EXPECT_GE(r.numbers.at("closest_to_goal"), 0.0);
     EXPECT_NE(r.texts.at("category"), "unknown");
   }
 }
@@ -64,6 +69,45 @@ TEST(BaselineGraphs, TheExplorerIsScoredAndASeedFixesItsRun) {
     EXPECT_EQ(one[i].numbers, two[i].numbers);
     EXPECT_GE(one[i].numbers.at("path_length"), 0.0);
   }
+}
+
+// The judge's closest approach is the least distance to the goal over every pose of the
+// episode (TrajectoryLog records the same poses): what tells "came near and did not stop"
+// from "never came near" among the failures.
+TEST(BaselineGraphs, TheJudgeReportsTheClosestApproachOverTheEpisode) {
+  auto g = fn::parse_graph(R"(
+name: explorer_closest
+max_ticks: 510
+actors:
+  sim:      {type: ImageGoalSim}
+  explorer: {type: DepthExplorer, params: {stop_after: 120}}
+  judge:    {type: ImageGoalJudge}
+  log:      {type: TrajectoryLog}
+connect:
+  - sim.depth -> explorer.depth
+  - sim.ground_truth -> [judge.ground_truth, log.ground_truth]
+  - {from: explorer.action, to: sim.action, delay: 1}
+)", "explorer_closest.yaml");
+  const auto results = run(fn::test::graph_on_test_episodes(g), 2);
+  const auto episodes = fn::sim::read_episodes(episode_file());
+  ASSERT_EQ(results.size(), 4u);
+  int nearer_than_the_end = 0;
+  for (const auto& r : results) {
+    ASSERT_EQ(r.status, "ok") << r.error;
+    const Eigen::Vector3f goal = episodes.at(std::size_t(r.episode.id)).goal_position;
+    double closest = 1e9;
+    std::stringstream poses(r.texts.at("trajectory"));
+    for (std::string pose; std::getline(poses, pose, ';');) {
+      std::istringstream in(pose);
+      double x, y, z;
+      in >> x >> y >> z;
+      closest = std::min(closest, std::hypot(x - goal.x(), y - goal.y(), z - goal.z()));
+    }
+    EXPECT_NEAR(r.numbers.at("closest_to_goal"), closest, 2e-3) << r.to_json();  // poses are logged to 0.1 mm
+    EXPECT_LE(r.numbers.at("closest_to_goal"), r.numbers.at("distance_to_goal") + 1e-9);
+    nearer_than_the_end += r.numbers.at("closest_to_goal") < r.numbers.at("distance_to_goal") - 0.05;
+  }
+  EXPECT_GT(nearer_than_the_end, 0) << "no episode passed nearer than it ended: the test shows nothing";
 }
 
 TEST(BaselineGraphs, AnAgentMayNotReadGroundTruth) {

@@ -1,7 +1,11 @@
 // ImageGoalJudge: scores an episode from the privileged ground truth with the
 // NRNS rules (docs/sim-navigation.md), through sim::score_episode: success = the agent
 // stopped within success_distance (Euclidean) of the goal before the action
-// limit; SPL = success * l / max(l, p).
+// limit; SPL = success * l / max(l, p). Beside them, for the failures' why:
+// closest_to_goal, the least Euclidean distance to the goal over the episode's
+// ticks, so that an episode that came within the success distance and did not
+// stop there is told from one that never came near.
+#include <algorithm>
 #include <limits>
 
 #include "feudalnav/actors/nav_messages.hpp"
@@ -18,9 +22,12 @@ class ImageGoalJudge : public Actor {
 
   bool is_privileged_sink() const override { return true; }  // it scores; nothing it writes steers the agent
   Param<double> success_distance{this, "success_distance", 1.0, "metres, Euclidean", Range{0.01, 100}};
+  void reset(const EpisodeInfo&) override { closest_ = std::numeric_limits<double>::infinity(); }
   void fire(FireContext& ctx) override {
     const auto gt = ground_truth.latest();
-    if (!gt || !gt->finished) return;
+    if (!gt) return;
+    closest_ = std::min(closest_, gt->euclidean_to_goal);
+    if (!gt->finished) return;
     sim::MetricsConfig rules;
     rules.success_distance = float(*success_distance);
     rules.max_actions = std::numeric_limits<int>::max();  // the simulator ends the episode at its own limit
@@ -32,8 +39,12 @@ class ImageGoalJudge : public Actor {
     ctx.report("path_length", m.path_length);
     ctx.report("shortest_length", m.shortest_length);
     ctx.report("actions", double(m.num_actions));
+    ctx.report("closest_to_goal", closest_);
     ctx.report("category", gt->category < 6 ? sim::Category::from_index(gt->category).name() : "unknown");
   }
+
+ private:
+  double closest_ = std::numeric_limits<double>::infinity();  ///< least Euclidean distance to the goal so far
 };
 
 }  // namespace
