@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "cache_file.hpp"
 #include "feudalnav/actors/vision/keypoints.hpp"
 
 namespace fn::learning {
@@ -89,7 +90,7 @@ TrajectoryClusters trajectory_clusters(const LavnTrajectory& t, const ClusterCon
                             {"cluster_of_frame", out.cluster_of_frame},
                             {"centre_frame", out.centre_frame},
                             {"confidence", out.confidence}};
-  const std::string tmp = file + ".tmp";
+  const std::string tmp = private_tmp_name(file);  // another training may write the same cache
   std::ofstream(tmp) << j.dump() << "\n";
   std::filesystem::rename(tmp, file);
   return out;

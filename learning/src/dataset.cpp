@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cache_file.hpp"
 #include "feudalnav/actors/agent/net_input.hpp"
 #include "feudalnav/nets/net.hpp"
 
@@ -46,7 +47,7 @@ bool read_cache(const std::string& file, std::size_t frames, std::size_t plane, 
 }
 
 void write_cache(const std::string& file, std::size_t frames, std::size_t plane, const Planes& p) {
-  const std::string tmp = file + ".tmp";
+  const std::string tmp = private_tmp_name(file);  // another training may write the same cache
   {
     std::ofstream out(tmp, std::ios::binary);
     const std::uint64_t n = frames, pl = plane;

@@ -35,6 +35,13 @@ grep -q "held out" "$T/wn.out" && test -s "$T/fig/waynet-rgbd_mpm.png"
 "$F" train waynet --variant rgb --data "$T/demos" --val "" --steps 20 "${tiny[@]}" --out "$T/m/b.pt" > "$T/resume" 2>&1
 grep -q "resuming from" "$T/resume"
 grep -q '"resumed_from_step": 10' "$T/m/b.pt.json" && grep -q '"resumed_from_step": 0' "$T/m/a.pt.json"
+# Three trainings at once on inputs no earlier one cached (train_all.sh runs two at a time): each
+# builds the frame cache; all succeed, and equal seeds give equal training logs.
+par=(--variant rgb --data "$T/demos" --val "" --steps 4 --width 4 --input-width 40 --input-height 30 --batch 8 --threads 1)
+for k in 1 2 3; do "$F" train waynet "${par[@]}" --out "$T/m/par$k.pt" > "$T/par$k.out" 2>&1 & done
+for k in 1 2 3; do wait -n || { cat "$T"/par*.out; exit 1; }; done
+cmp <(grep "^step 4 " "$T/m/par1.pt.log") <(grep "^step 4 " "$T/m/par3.pt.log")
+! ls "$T"/demos/Virtual/FeudalNav/*/*.tmp* 2> /dev/null  # no temporary file left behind
 # eval-waynet: both WayNets on the held-out frames, each on its own inputs; the confusion's rows
 # hold every frame once.
 "$F" eval-waynet "$T/m/waynet-rgbd-mpm.pt" "$T/m/a.pt" --val "$T/val" --encoder "$T/m/enc.pt" --out "$T/ev.json" \
