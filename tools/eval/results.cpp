@@ -1,8 +1,8 @@
 // `feudalnav results DIR...`: the table of what a benchmark has finished so far,
 // from its output directories (a run's, or its shards'), with bench's own
 // arithmetic (eval/): success and SPL with their intervals, the house
-// bootstrap, paired comparisons with exact McNemar and Holm, and how much each
-// graph walks. Bench writes its table only once every episode is done; this
+// bootstrap, paired comparisons with exact McNemar and Holm, how much each
+// graph walks, and how its failures ended. Bench writes its table only once every episode is done; this
 // reads a run while it goes, or any subset of its shards.
 #include <algorithm>
 #include <filesystem>
@@ -45,6 +45,42 @@ std::string walking_table(const BenchManifest& m, const std::vector<BenchRecord>
   return o.str();
 }
 
+/// How each graph's failed episodes ended: never stopped, or stopped away from the goal, and how
+/// many came within 1 m of it (the default success distance) on the way: closest_to_goal, which
+/// the judge reports; results written before it have none, and their column says so.
+std::string failure_table(const BenchManifest& m, const std::vector<BenchRecord>& records) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1);
+  o << "| graph | failed episodes | never stopped | stopped away | came within 1 m and did not stop there |\n"
+       "|---|---|---|---|---|\n";
+  const auto share = [](int k, int n) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1) << k << " (" << (n > 0 ? 100.0 * k / n : 0.0) << " %)";
+    return s.str();
+  };
+  for (const auto& [name, file] : m.graphs()) {
+    int failed = 0, never_stopped = 0, came_near = 0, with_closest = 0;
+    for (const auto& r : records) {
+      if (r.graph != name || r.status != "ok") continue;
+      const auto s = r.numbers.find("success");
+      if (s == r.numbers.end() || s->second != 0) continue;
+      ++failed;
+      never_stopped += r.end_reason != "stop";
+      if (const auto c = r.numbers.find("closest_to_goal"); c != r.numbers.end()) {
+        ++with_closest;
+        came_near += c->second <= 1.0;
+      }
+    }
+    if (failed == 0) continue;
+    o << "| " << name << " | " << failed << " | " << share(never_stopped, failed) << " | "
+      << share(failed - never_stopped, failed) << " | ";
+    if (with_closest == 0) o << "not recorded";
+    else o << share(came_near, with_closest) << (with_closest < failed ? " of those recorded" : "");
+    o << " |\n";
+  }
+  return o.str();
+}
+
 int run_results(const std::vector<std::string>& argv) {
   std::vector<std::string> dirs, compare;
   std::string out;
@@ -52,8 +88,9 @@ int run_results(const std::vector<std::string>& argv) {
       "results",
       "The table of what a benchmark has finished so far, from its output directories (a run's, or any of its\n"
       "shards', e.g. results/learned-100/shard-*-of-10): success and SPL per graph with intervals, the house\n"
-      "bootstrap, the config's comparisons and --compare's (exact McNemar, Holm), and forward moves as a share\n"
-      "of each graph's actions. The same arithmetic as bench's own table; prints, and writes only with --out.");
+      "bootstrap, the config's comparisons and --compare's (exact McNemar, Holm), forward moves as a share of\n"
+      "each graph's actions, and how its failures ended (never stopped, stopped away, came within 1 m of the\n"
+      "goal). The same arithmetic as bench's own table; prints, and writes only with --out.");
   app->add_option("DIR", dirs, "bench output directories of one benchmark")->required();
   app->add_option("--compare", compare, "A,B: also compare graph A with graph B on the episodes both finished; repeatable")
       ->type_name("A,B");
@@ -82,7 +119,7 @@ int run_results(const std::vector<std::string>& argv) {
         table.scope = std::to_string(finished) + " of " + std::to_string(f.expected) + " graph episodes";
       std::cout << terminal_summary(table) << "\n" << statistics_markdown(table);
     }
-    std::cout << "\n" << walking_table(m, f.records);
+    std::cout << "\n" << walking_table(m, f.records) << "\n" << failure_table(m, f.records);
     return 0;
   });
 }
