@@ -25,8 +25,11 @@ endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # Paths under the checkout are hashed relative to it (and the sanitizer builds' -g does not
+  # hash the working directory), so a second clone elsewhere, such as CI's, hits the same cache.
+  set(FEUDALNAV_CCACHE ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${FEUDALNAV_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${FEUDALNAV_CCACHE})
 endif()
 
 add_compile_options(-Wall -Wextra)
