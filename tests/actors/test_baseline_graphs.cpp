@@ -51,6 +51,7 @@ TEST(BaselineGraphs, TheOracleReachesEveryGoalWithFullSpl) {
     EXPECT_EQ(r.numbers.at("success"), 1.0) << r.to_json();
     EXPECT_GT(r.numbers.at("spl"), 0.9);
     EXPECT_LE(r.numbers.at("distance_to_goal"), 1.0);
+    EXPECT_EQ(r.numbers.at("success_distance"), 1.0);  // the judge's default, which the failure table reads
     // The oracle walks straight to its goal: its closest approach is where it stopped or nearer.
     EXPECT_LE(r.numbers.at("closest_to_goal"), r.numbers.at("distance_to_goal"));
     EXPECT_GE(r.numbers.at("closest_to_goal"), 0.0);

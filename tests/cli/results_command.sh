@@ -22,8 +22,10 @@ with open(sys.argv[1], "w") as f:
         for g, s in (("feudalnav", e % 2 == 0), ("feudal_depth_twin", e % 4 == 0)):
             numbers = {"success": float(s), "spl": 0.5 * s, "actions": 10.0, "path_length": 2.0}
             end = "stop"
-            if g == "feudalnav":  # its failures: a third never stop (e % 6 == 1), a third came within 1 m (e % 3 == 0)
+            if g == "feudalnav":  # its failures: a third never stop (e % 6 == 1), a third came within 0.8 m (e % 3 == 0)
                 numbers["closest_to_goal"] = 0.8 if e % 3 == 0 else 2.5
+                if e % 12 == 3:  # half of those were judged with a success distance of 0.5 m, so 0.8 m was not near
+                    numbers["success_distance"] = 0.5
                 end = "max_actions" if e % 6 == 1 else "stop"
             f.write(json.dumps({"graph": g, "episode": e, "category": cats[e % 6], "seed": e, "status": "ok", "error": "",
                                 "end_reason": end, "ticks": 11, "wall_seconds": 0.1, "texts": {"category": cats[e % 6]},
@@ -40,8 +42,9 @@ check "$T/out.txt" "feudalnav             66.7 [49, 81]      33.3 [19, 51]      
 check "$T/out.txt" "| feudalnav vs feudal_depth_twin, straight | 30 | +33.3 | 10 / 0 | 0.00195 | 0.00391 | feudalnav better |"
 check "$T/out.txt" "| feudalnav vs feudal_depth_twin, curved | 30 | +16.7 | 5 / 0 | 0.0625 | 0.0625 | no difference shown |"
 check "$T/out.txt" "| feudalnav | 80.0 | 80.0 |"  # 2 m / 0.25 m a step / 10 actions
-# How the failures ended; the twin's records have no closest approach (results from before the judge had it).
-check "$T/out.txt" "| feudalnav | 30 | 10 (33.3 %) | 20 (66.7 %) | 10 (33.3 %) |"
+# How the failures ended, near against each record's own success distance (1 m where a record has none);
+# the twin's records have no closest approach (results from before the judge had it).
+check "$T/out.txt" "| feudalnav | 30 | 10 (33.3 %) | 20 (66.7 %) | 5 (16.7 %) within 0.5 m or 1 m |"
 check "$T/out.txt" "| feudal_depth_twin | 45 | 0 (0.0 %) | 45 (100.0 %) | not recorded |"
 check "$T/err.txt" "no bootstrap over houses"
 # --out writes the table files of what is finished.

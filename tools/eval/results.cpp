@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "cli/cli.hpp"
@@ -46,20 +47,27 @@ std::string walking_table(const BenchManifest& m, const std::vector<BenchRecord>
 }
 
 /// How each graph's failed episodes ended: never stopped, or stopped away from the goal, and how
-/// many came within 1 m of it (the default success distance) on the way: closest_to_goal, which
-/// the judge reports; results written before it have none, and their column says so.
+/// many came within the success distance of it on the way: closest_to_goal against the record's
+/// success_distance, both of which the judge reports (1 m, the judge's default, for records from
+/// before it reported the distance); results written before closest_to_goal have none, and their
+/// column says so.
 std::string failure_table(const BenchManifest& m, const std::vector<BenchRecord>& records) {
   std::ostringstream o;
-  o << std::fixed << std::setprecision(1);
-  o << "| graph | failed episodes | never stopped | stopped away | came within 1 m and did not stop there |\n"
+  o << "| graph | failed episodes | never stopped | stopped away | came within the success distance and did not stop there |\n"
        "|---|---|---|---|---|\n";
   const auto share = [](int k, int n) {
     std::ostringstream s;
-    s << std::fixed << std::setprecision(1) << k << " (" << (n > 0 ? 100.0 * k / n : 0.0) << " %)";
+    s << k << " (" << std::fixed << std::setprecision(1) << (n > 0 ? 100.0 * k / n : 0.0) << " %)";
+    return s.str();
+  };
+  const auto metres = [](double d) {
+    std::ostringstream s;
+    s << d << " m";
     return s.str();
   };
   for (const auto& [name, file] : m.graphs()) {
     int failed = 0, never_stopped = 0, came_near = 0, with_closest = 0;
+    std::set<double> distances;  // the success distances of this graph's records with closest_to_goal
     for (const auto& r : records) {
       if (r.graph != name || r.status != "ok") continue;
       const auto s = r.numbers.find("success");
@@ -67,15 +75,24 @@ std::string failure_table(const BenchManifest& m, const std::vector<BenchRecord>
       ++failed;
       never_stopped += r.end_reason != "stop";
       if (const auto c = r.numbers.find("closest_to_goal"); c != r.numbers.end()) {
+        const auto d = r.numbers.find("success_distance");
+        const double near = d != r.numbers.end() ? d->second : 1.0;
+        distances.insert(near);
         ++with_closest;
-        came_near += c->second <= 1.0;
+        came_near += c->second <= near;
       }
     }
     if (failed == 0) continue;
     o << "| " << name << " | " << failed << " | " << share(never_stopped, failed) << " | "
       << share(failed - never_stopped, failed) << " | ";
-    if (with_closest == 0) o << "not recorded";
-    else o << share(came_near, with_closest) << (with_closest < failed ? " of those recorded" : "");
+    if (with_closest == 0) {
+      o << "not recorded";
+    } else {
+      o << share(came_near, with_closest) << " within ";
+      for (auto it = distances.begin(); it != distances.end(); ++it)
+        o << (it == distances.begin() ? "" : " or ") << metres(*it);
+      if (with_closest < failed) o << ", of those recorded";
+    }
     o << " |\n";
   }
   return o.str();
@@ -89,8 +106,8 @@ int run_results(const std::vector<std::string>& argv) {
       "The table of what a benchmark has finished so far, from its output directories (a run's, or any of its\n"
       "shards', e.g. results/learned-100/shard-*-of-10): success and SPL per graph with intervals, the house\n"
       "bootstrap, the config's comparisons and --compare's (exact McNemar, Holm), forward moves as a share of\n"
-      "each graph's actions, and how its failures ended (never stopped, stopped away, came within 1 m of the\n"
-      "goal). The same arithmetic as bench's own table; prints, and writes only with --out.");
+      "each graph's actions, and how its failures ended (never stopped, stopped away, came within the\n"
+      "success distance of the goal). The same arithmetic as bench's own table; prints, and writes only with --out.");
   app->add_option("DIR", dirs, "bench output directories of one benchmark")->required();
   app->add_option("--compare", compare, "A,B: also compare graph A with graph B on the episodes both finished; repeatable")
       ->type_name("A,B");

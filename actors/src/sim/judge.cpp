@@ -4,7 +4,7 @@
 // limit; SPL = success * l / max(l, p). Beside them, for the failures' why:
 // closest_to_goal, the least Euclidean distance to the goal over the episode's
 // ticks, so that an episode that came within the success distance and did not
-// stop there is told from one that never came near.
+// stop there is told from one that never came near; and that distance itself.
 #include <algorithm>
 #include <limits>
 
@@ -40,6 +40,7 @@ class ImageGoalJudge : public Actor {
     ctx.report("shortest_length", m.shortest_length);
     ctx.report("actions", double(m.num_actions));
     ctx.report("closest_to_goal", closest_);
+    ctx.report("success_distance", *success_distance);  // so a reader of closest_to_goal knows what "near" was
     ctx.report("category", gt->category < 6 ? sim::Category::from_index(gt->category).name() : "unknown");
   }
 
