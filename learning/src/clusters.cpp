@@ -90,9 +90,7 @@ TrajectoryClusters trajectory_clusters(const LavnTrajectory& t, const ClusterCon
                             {"cluster_of_frame", out.cluster_of_frame},
                             {"centre_frame", out.centre_frame},
                             {"confidence", out.confidence}};
-  const std::string tmp = private_tmp_name(file);  // another training may write the same cache
-  std::ofstream(tmp) << j.dump() << "\n";
-  std::filesystem::rename(tmp, file);
+  write_cache_file(file, [&](std::ostream& o) { o << j.dump() << "\n"; });  // another training may write it too
   return out;
 }
 

@@ -47,9 +47,7 @@ bool read_cache(const std::string& file, std::size_t frames, std::size_t plane, 
 }
 
 void write_cache(const std::string& file, std::size_t frames, std::size_t plane, const Planes& p) {
-  const std::string tmp = private_tmp_name(file);  // another training may write the same cache
-  {
-    std::ofstream out(tmp, std::ios::binary);
+  write_cache_file(file, [&](std::ostream& out) {  // another training may write the same cache
     const std::uint64_t n = frames, pl = plane;
     const std::int32_t iw = p.image_width, ih = p.image_height;
     out.write(kMagic, 8);
@@ -57,9 +55,7 @@ void write_cache(const std::string& file, std::size_t frames, std::size_t plane,
     out.write(reinterpret_cast<const char*>(&iw), 4).write(reinterpret_cast<const char*>(&ih), 4);
     out.write(reinterpret_cast<const char*>(p.rgb.data()), std::streamsize(p.rgb.size()));
     out.write(reinterpret_cast<const char*>(p.depth.data()), std::streamsize(p.depth.size() * 2));
-    if (!out) throw std::runtime_error(tmp + ": write failed (disk full?)");
-  }
-  std::filesystem::rename(tmp, file);
+  });
 }
 
 Planes make_planes(const LavnTrajectory& t, int w, int h, const std::function<void()>& per_frame) {

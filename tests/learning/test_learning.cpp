@@ -4,6 +4,7 @@
 // keypoint clusters, frame sets against the agent's own input code, and the
 // trainers (a seed fixes the result; a resumed run equals an uninterrupted one).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -301,6 +302,27 @@ TEST(FrameSet, PlanesAreTheAgentsOwnInputs) {
   fill_variant(set, "rgbd3", {0}, stacked.data());
   EXPECT_TRUE(std::equal(stacked.begin(), stacked.begin() + long(4 * set.plane()), stacked.begin() + long(8 * set.plane())));
   EXPECT_NEAR(set.click[0], t.frames[0].click_x / 160.0f, 1e-6f);
+}
+
+TEST(FrameSet, ACacheWriteRemovesOnlyTheTemporariesOfWritersThatDied) {
+  // A training killed while writing its frame cache leaves FILE.tmp.PID.N behind; the next writer
+  // of that cache removes it, and keeps a living process's, which may be a write in progress.
+  const pid_t dead = fork();
+  ASSERT_GE(dead, 0);
+  if (dead == 0) _exit(0);
+  ASSERT_EQ(waitpid(dead, nullptr, 0), dead);
+  const std::string cache = demo_dir() + "/frames_36x27.bin";
+  fs::remove(cache);
+  const std::string of_the_dead = cache + ".tmp." + std::to_string(dead) + ".0";
+  const std::string of_the_living = cache + ".tmp.1.0";  // init never dies
+  const std::string of_another_cache = demo_dir() + "/frames_40x30.bin.tmp." + std::to_string(dead) + ".0";
+  for (const auto& f : {of_the_dead, of_the_living, of_another_cache}) std::ofstream(f) << "half a cache";
+  load_frame_set({demo_dir()}, 36, 27, 1);
+  EXPECT_TRUE(fs::exists(cache));
+  EXPECT_FALSE(fs::exists(of_the_dead));
+  EXPECT_TRUE(fs::exists(of_the_living));
+  EXPECT_TRUE(fs::exists(of_another_cache)) << "another cache's writer removes its own temporaries";
+  for (const auto& f : {of_the_living, of_another_cache, cache}) fs::remove(f);
 }
 
 TEST(Training, ASeedFixesTheResultAndAResumedRunEqualsAnUninterruptedOne) {
