@@ -41,18 +41,21 @@ waynet() {  # VARIANT
   "$FN" train waynet --variant "$1" --data data/demos --val data/demos-val --seed "$SEED" --steps 8000 --threads 1 \
     --encoder models/hlm-encoder.pt --out "$out" > "$out.stdout" 2>&1 || { echo "train_all: $out failed:"; tail -5 "$out.stdout"; return 1; }
 }
-pair() {  # VARIANT [VARIANT]: both at once; fails when either does
+bc() {  # the behaviour-cloning baseline, one thread, its output in models/bc.pt.stdout
+  need models/bc.pt || return 0
+  "$FN" train bc --data data/demos --val data/demos-val --seed "$SEED" --steps 3000 --threads 1 --out models/bc.pt \
+    > models/bc.pt.stdout 2>&1 || { echo "train_all: models/bc.pt failed:"; tail -5 models/bc.pt.stdout; return 1; }
+}
+at_once() {  # "COMMAND ARGS" "COMMAND ARGS": both at once; fails when either does
   local a b=0
-  waynet "$1" & a=$!
-  [ -n "${2:-}" ] && { waynet "$2" || b=1; }
+  $1 & a=$!
+  $2 || b=1
   wait "$a" && [ "$b" = 0 ]
 }
-pair rgbd_mpm3 rgbd3   # the two stacked variants, the slowest
-pair rgbd_mpm rgbd
-pair rgb
-
-step "behaviour cloning"
-need models/bc.pt && "$FN" train bc --data data/demos --val data/demos-val --seed "$SEED" --steps 3000 --threads 1 --out models/bc.pt
+at_once "waynet rgbd_mpm3" "waynet rgbd3"   # the two stacked variants, the slowest
+at_once "waynet rgbd_mpm" "waynet rgbd"
+step "WayNet rgb, and behaviour cloning beside it"
+at_once "waynet rgb" bc
 
 step "WayNet on DART-style demonstrations (graphs/ablations/dart.yaml)"
 "$FN" collect --split train --trajectories "${TRAJECTORIES:-360}" --out data/demos-dart --seed "$SEED" --action-noise 0.3
