@@ -22,5 +22,9 @@ graphs:
   - {file: graphs/feudalnav.yaml, name: feudalnav_seed3, set: {mlm.model: models/seeds/waynet-rgbd-mpm-seed3.pt}}
   - {file: graphs/stacked_feudalnav.yaml, name: stacked_seed2, set: {mlm.model: models/seeds/waynet-rgbd-mpm3-seed2.pt}}
   - {file: graphs/stacked_feudalnav.yaml, name: stacked_seed3, set: {mlm.model: models/seeds/waynet-rgbd-mpm3-seed3.pt}}
+# FeudalNav's three seeds, reported over the seeds; Stacked FeudalNav's third seed is in
+# results/new-weights-100, so its group is given to `feudalnav results --seed-group` (docs/RESULTS.md).
+seed_groups:
+  feudalnav_seeds: [feudalnav_seed1, feudalnav_seed2, feudalnav_seed3]
 maps: {episodes: 0, videos: 0}
 intervals: {bootstrap: 2000, seed: 1}

@@ -4,6 +4,7 @@
 #include "feudalnav/framework/usage_error.hpp"
 #include "feudalnav/framework/yaml_reader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -140,7 +141,7 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
   cfg.file = path;
   cfg.name = std::filesystem::path(path).stem().string();
   c.keys(root, "the benchmark config",
-         {"name", "episodes", "seed", "threads", "pipelines", "out", "graphs", "maps", "intervals", "compare"});
+         {"name", "episodes", "seed", "threads", "pipelines", "out", "graphs", "maps", "intervals", "seed_groups", "compare"});
   if (root["name"]) c.scalar(root["name"], "name", cfg.name);
   if (const YAML::Node e = root["episodes"]) {
     if (e.IsScalar()) {
@@ -189,6 +190,43 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
       if (iv["seed"]) c.number(iv["seed"], "intervals.seed", cfg.bootstrap_seed, 0, (1ll << 62));
     }
   }
+  if (const YAML::Node sg = root["seed_groups"]) {
+    if (!sg.IsMap()) {
+      c.error(sg, "'seed_groups' must be a map of group name to a list of graph names",
+              "seed_groups: {feudalnav_seeds: [feudalnav_seed1, feudalnav_seed2]}");
+    } else {
+      for (const auto& entry : sg) {
+        SeedGroup group;
+        if (!entry.first.IsScalar() || entry.first.Scalar().empty() || entry.first.Scalar().size() > 64) {
+          c.error(entry.first, "a seed group's name must be a word of 1 to 64 characters");
+          continue;
+        }
+        group.name = entry.first.Scalar();
+        if (std::any_of(cfg.seed_groups.begin(), cfg.seed_groups.end(), [&](const SeedGroup& g) { return g.name == group.name; }))
+          c.error(entry.first, "seed group '" + printable(group.name) + "' is given twice");
+        const YAML::Node list = entry.second;
+        bool ok = list.IsSequence() && list.size() >= 2;
+        for (const auto& g : list) ok = ok && g.IsScalar();
+        if (!ok) {
+          c.error(list, "seed group '" + printable(group.name) + "' must list at least two graph names",
+                  "e.g. [feudalnav_seed1, feudalnav_seed2]");
+          continue;
+        }
+        for (const auto& g : cfg.graphs)
+          if (g.name == group.name) c.error(entry.first, "seed group '" + printable(group.name) + "' has a graph's name", "name the group otherwise");
+        for (const auto& node : list) {
+          const std::string name = node.Scalar();
+          bool known = false;
+          for (const auto& g : cfg.graphs) known |= g.name == name;
+          if (!known) c.error(node, "seed group '" + printable(group.name) + "' names graph '" + printable(name) + "', which 'graphs' does not have");
+          else if (std::find(group.graphs.begin(), group.graphs.end(), name) != group.graphs.end())
+            c.error(node, "seed group '" + printable(group.name) + "' names graph '" + printable(name) + "' twice");
+          else group.graphs.push_back(name);
+        }
+        cfg.seed_groups.push_back(group);
+      }
+    }
+  }
   if (const YAML::Node cmp = root["compare"]) {
     if (!cmp.IsSequence()) {
       c.error(cmp, "'compare' must be a list of [A, B] graph-name pairs", "compare: [[feudalnav, feudal_depth_twin]]");
@@ -201,8 +239,9 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
         const std::string a = pair[0].as<std::string>(), b = pair[1].as<std::string>();
         bool known_a = false, known_b = false;
         for (const auto& g : cfg.graphs) known_a |= g.name == a, known_b |= g.name == b;
+        for (const auto& g : cfg.seed_groups) known_a |= g.name == a, known_b |= g.name == b;
         if (!known_a || !known_b)
-          c.error(pair, "'compare' names graph '" + printable(known_a ? b : a) + "', which 'graphs' does not have",
+          c.error(pair, "'compare' names '" + printable(known_a ? b : a) + "', which is neither in 'graphs' nor in 'seed_groups'",
                   "use the graphs' names (a graph's name is its file's stem unless given)");
         else if (a == b) c.error(pair, "'compare' pairs graph '" + printable(a) + "' with itself");
         else cfg.compare.emplace_back(a, b);
@@ -219,10 +258,12 @@ BenchConfig load_bench_config(const std::string& path, int per_category) {
 }
 
 std::vector<std::pair<std::string, std::string>> parse_compare(const std::vector<std::string>& values,
-                                                               const std::vector<BenchGraph>& graphs) {
+                                                               const std::vector<BenchGraph>& graphs,
+                                                               const std::vector<SeedGroup>& groups) {
   std::vector<std::pair<std::string, std::string>> out;
   std::string names;
   for (const auto& g : graphs) names += (names.empty() ? "" : ", ") + g.name;
+  for (const auto& g : groups) names += (names.empty() ? "" : ", ") + g.name + " (seed group)";
   for (const auto& v : values) {
     const auto comma = v.find(',');
     if (comma == std::string::npos || comma == 0 || comma + 1 == v.size() || v.find(',', comma + 1) != std::string::npos)
@@ -231,10 +272,42 @@ std::vector<std::pair<std::string, std::string>> parse_compare(const std::vector
     for (const auto& name : {a, b}) {
       bool known = false;
       for (const auto& g : graphs) known |= g.name == name;
-      if (!known) throw UsageError("--compare " + printable(v) + ": no graph named '" + printable(name) + "' (the graphs: " + names + ")");
+      for (const auto& g : groups) known |= g.name == name;
+      if (!known) throw UsageError("--compare " + printable(v) + ": no graph or seed group named '" + printable(name) + "' (there are: " + names + ")");
     }
     if (a == b) throw UsageError("--compare " + printable(v) + ": a graph compared with itself");
     out.emplace_back(a, b);
+  }
+  return out;
+}
+
+std::vector<SeedGroup> parse_seed_groups(const std::vector<std::string>& values, const std::vector<BenchGraph>& graphs) {
+  std::vector<SeedGroup> out;
+  std::string names;
+  for (const auto& g : graphs) names += (names.empty() ? "" : ", ") + g.name;
+  for (const auto& v : values) {
+    const std::string what = "--seed-group " + printable(v);
+    const auto eq = v.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError(what + ": give NAME=GRAPH,GRAPH[,...]");
+    SeedGroup g;
+    g.name = v.substr(0, eq);
+    std::string rest = v.substr(eq + 1);
+    for (std::size_t start = 0; start <= rest.size();) {
+      const std::size_t comma = std::min(rest.find(',', start), rest.size());
+      const std::string name = rest.substr(start, comma - start);
+      bool known = false;
+      for (const auto& b : graphs) known |= b.name == name;
+      if (!known) throw UsageError(what + ": no graph named '" + printable(name) + "' (the graphs: " + names + ")");
+      if (std::find(g.graphs.begin(), g.graphs.end(), name) != g.graphs.end()) throw UsageError(what + ": graph '" + printable(name) + "' twice");
+      g.graphs.push_back(name);
+      start = comma + 1;
+    }
+    if (g.graphs.size() < 2) throw UsageError(what + ": a seed group needs at least two graphs");
+    for (const auto& b : graphs)
+      if (b.name == g.name) throw UsageError(what + ": '" + printable(g.name) + "' is a graph's name; name the group otherwise");
+    for (const auto& o : out)
+      if (o.name == g.name) throw UsageError(what + ": seed group '" + printable(g.name) + "' given twice");
+    out.push_back(g);
   }
   return out;
 }

@@ -38,6 +38,12 @@ void join(BenchManifest& into, const BenchManifest& m, const std::string& dir, c
     into.identity["name"] = into.name() + " + " + m.name();
   for (const auto& pair : m.compare)
     if (std::find(into.compare.begin(), into.compare.end(), pair) == into.compare.end()) into.compare.push_back(pair);
+  for (const auto& g : m.seed_groups) {
+    const auto same = std::find_if(into.seed_groups.begin(), into.seed_groups.end(), [&](const SeedGroup& h) { return h.name == g.name; });
+    if (same == into.seed_groups.end()) into.seed_groups.push_back(g);
+    else if (same->graphs != g.graphs)
+      throw std::runtime_error(dir + ": seed group '" + g.name + "' has other graphs than in " + first_dir);
+  }
 }
 
 }  // namespace

@@ -97,6 +97,7 @@ BenchManifest make_manifest(const BenchConfig& config, const std::vector<GraphSp
   id["files"] = nlohmann::ordered_json::object();
   for (const auto& [path, hash] : files) id["files"][path] = hash;
   m.compare = config.compare;
+  m.seed_groups = config.seed_groups;
   for (std::size_t i = 0; i < graphs.size() && i < config.graphs.size(); ++i)
     if (!ground_truth_readers(graphs[i]).empty()) m.ground_truth_graphs.push_back(config.graphs[i].name);
   return m;
@@ -117,6 +118,10 @@ bool read_manifest(const std::string& dir, BenchManifest& out) {
     out.has_report = j.contains("report");
     if (out.has_report && j["report"].contains("compare"))
       for (const auto& pair : j["report"]["compare"]) out.compare.emplace_back(pair.at(0), pair.at(1));
+    out.seed_groups.clear();
+    if (out.has_report && j["report"].contains("seed_groups"))
+      for (const auto& g : j["report"]["seed_groups"])
+        out.seed_groups.push_back(SeedGroup{g.at("name"), g.at("graphs").get<std::vector<std::string>>()});
     if (out.has_report && j["report"].contains("ground_truth"))
       for (const auto& g : j["report"]["ground_truth"]) out.ground_truth_graphs.push_back(g);
     out.builds.clear();
@@ -134,6 +139,10 @@ void write_manifest(const std::string& dir, const BenchManifest& m) {
   j["shard"] = {{"index", m.shard.index}, {"count", m.shard.count}};
   j["report"]["compare"] = nlohmann::ordered_json::array();
   for (const auto& [a, b] : m.compare) j["report"]["compare"].push_back({a, b});
+  if (!m.seed_groups.empty()) {  // absent when there are none, as bench.json was before seed groups
+    j["report"]["seed_groups"] = nlohmann::ordered_json::array();
+    for (const auto& g : m.seed_groups) j["report"]["seed_groups"].push_back({{"name", g.name}, {"graphs", g.graphs}});
+  }
   j["report"]["ground_truth"] = m.ground_truth_graphs;
   if (!m.builds.empty()) j["builds"] = m.builds;
   const std::string path = dir + "/bench.json", tmp = path + ".tmp";

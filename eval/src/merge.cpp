@@ -122,7 +122,7 @@ int merge_shards(const std::vector<std::string>& dirs, const std::string& out_ar
     }
   std::vector<BenchGraph> named;
   for (const auto& [name, file] : first.graphs()) named.push_back(BenchGraph{}), named.back().name = name;
-  for (const auto& pair : parse_compare(compare, named))
+  for (const auto& pair : parse_compare(compare, named, merged.seed_groups))
     if (std::find(merged.compare.begin(), merged.compare.end(), pair) == merged.compare.end()) merged.compare.push_back(pair);
   write_manifest(out, merged);
   for (const auto& d : dirs)

@@ -30,7 +30,7 @@ BenchTable make_table(const BenchManifest& manifest, const std::vector<BenchReco
   std::vector<std::string> names;
   for (const auto& [name, file] : manifest.graphs()) names.push_back(name);
   table.statistics = table_statistics(names, records, house_of, manifest.compare, table.bootstrap_resamples,
-                                      table.bootstrap_seed);
+                                      table.bootstrap_seed, manifest.seed_groups);
   return table;
 }
 

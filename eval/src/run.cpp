@@ -156,7 +156,7 @@ BenchRun run_benchmark(const BenchRunOptions& o) {
 
   fs::create_directories(out);
   OutputLock lock(out);
-  for (const auto& pair : parse_compare(o.compare, cfg.graphs)) cfg.compare.push_back(pair);
+  for (const auto& pair : parse_compare(o.compare, cfg.graphs, cfg.seed_groups)) cfg.compare.push_back(pair);
   const BenchManifest manifest = make_manifest(cfg, graphs, shard, episode_set_digest(*episodes, cfg.per_category));
   BenchManifest before;
   if (read_manifest(out, before)) {

@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "scoring.hpp"
 
 namespace fn::eval {
 
@@ -98,23 +99,13 @@ Interval cluster_bootstrap_difference(const std::vector<double>& a, const std::v
   return bootstrap(sums(a, b, cluster), true, resamples, seed);
 }
 
-namespace {
-
-bool in_scope(const std::string& scope, const std::string& category) {
-  return scope == "all" || category.rfind(scope + "_", 0) == 0;
-}
-
-double success_of(const BenchRecord& r) {
-  const auto s = r.numbers.find("success");
-  return s != r.numbers.end() && s->second > 0.5 ? 1.0 : 0.0;
-}
-
-}  // namespace
-
 TableStatistics table_statistics(const std::vector<std::string>& graphs, const std::vector<BenchRecord>& records,
                                  const std::vector<std::string>& house_of,
                                  const std::vector<std::pair<std::string, std::string>>& compare, int resamples,
-                                 std::uint64_t seed) {
+                                 std::uint64_t seed, const std::vector<SeedGroup>& groups) {
+  const auto is_group = [&](const std::string& name) {
+    return std::any_of(groups.begin(), groups.end(), [&](const SeedGroup& g) { return g.name == name; });
+  };
   // Scored records by graph, sorted by episode: one order however the run went.
   std::map<std::string, std::map<std::uint64_t, const BenchRecord*>> scored;
   for (const auto& r : records)
@@ -143,7 +134,8 @@ TableStatistics table_statistics(const std::vector<std::string>& graphs, const s
     }
   }
   std::vector<double> p;
-  for (const auto& [a, b] : compare)
+  for (const auto& [a, b] : compare) {
+    if (is_group(a) || is_group(b)) continue;  // seed_group_estimates'
     for (const char* scope : {"straight", "curved", "all"}) {
       PairedComparison c;
       c.a = a, c.b = b, c.scope = scope;
@@ -166,8 +158,15 @@ TableStatistics table_statistics(const std::vector<std::string>& graphs, const s
       p.push_back(c.p);
       out.comparisons.push_back(c);
     }
-  const std::vector<double> adjusted = holm_adjusted(p);
-  for (std::size_t i = 0; i < adjusted.size(); ++i) out.comparisons[i].p_holm = adjusted[i];
+  }
+  out.seed_groups = seed_group_estimates(groups, records, house_of, compare, resamples, seed);
+  std::vector<SeedGroupEstimate*> group_comparisons;
+  for (auto& g : out.seed_groups)
+    if (!g.other.empty()) group_comparisons.push_back(&g), p.push_back(g.p);
+  const std::vector<double> adjusted = holm_adjusted(p);  // one family: every comparison the table claims
+  for (std::size_t i = 0; i < out.comparisons.size(); ++i) out.comparisons[i].p_holm = adjusted[i];
+  for (std::size_t i = 0; i < group_comparisons.size(); ++i)
+    group_comparisons[i]->p_holm = adjusted[out.comparisons.size() + i];
   return out;
 }
 

@@ -154,6 +154,69 @@ std::string comparison_verdict(const PairedComparison& c, bool houses) {
   return better + (significant ? " by McNemar (Holm), not by the house bootstrap" : " by the house bootstrap only");
 }
 
+std::string seed_group_verdict(const SeedGroupEstimate& e) {
+  if (e.p_holm >= 0.05) return "no difference shown";
+  return (e.mean.value > 0 ? e.group : e.other) + " better";
+}
+
+namespace {
+
+/// How many of the seed groups' estimates are comparisons (the rest are a group's own success).
+std::size_t group_comparisons(const TableStatistics& st) {
+  return std::size_t(std::count_if(st.seed_groups.begin(), st.seed_groups.end(),
+                                   [](const SeedGroupEstimate& e) { return !e.other.empty(); }));
+}
+
+/// "45.0, 33.3, 35.0": each seed's figure, signed for differences.
+std::string each_seed(const SeedGroupEstimate& e) {
+  std::string out;
+  char b[32];
+  for (double v : e.per_seed) {
+    std::snprintf(b, sizeof b, e.other.empty() ? "%.1f" : "%+.1f", v);
+    out += (out.empty() ? "" : ", ") + std::string(b);
+  }
+  return out;
+}
+
+/// table.md's section on the seed groups: each group's success over its seeds, then its comparisons.
+std::string seed_groups_markdown(const BenchTable& table) {
+  const TableStatistics& st = table.statistics;
+  if (st.seed_groups.empty()) return "";
+  std::ostringstream out;
+  const std::string resampled = st.houses ? "houses (each with all its episodes)" : "episodes";
+  out << "\n## Training seeds\n\nA seed group is one recipe trained with several seeds. Its success is the mean over "
+         "its seeds on the episodes all of them scored; the 95 % interval draws "
+      << resampled << " and, independently, the seeds with replacement (" << table.bootstrap_resamples
+      << " resamples, seed " << table.bootstrap_seed << "), so it holds the training seed's spread as well as the "
+         "episodes'. SD is the sample standard deviation across seeds.\n\n"
+      << "| Group | Scope | Episodes | Mean success [95 %] | SD across seeds | Each seed |\n|---|---|---|---|---|---|\n";
+  char b[96];
+  for (const auto& e : st.seed_groups) {
+    if (!e.other.empty()) continue;
+    std::snprintf(b, sizeof b, "%.1f [%.1f, %.1f] | %.1f", e.mean.value, e.mean.lo, e.mean.hi, e.sd);
+    out << "| " << e.group << " | " << e.scope << " | " << e.episodes << " | " << b << " | " << each_seed(e) << " |\n";
+  }
+  bool compared = false;
+  for (const auto& e : st.seed_groups) compared = compared || !e.other.empty();
+  if (!compared) return out.str();
+  out << "\nA group against a graph or another group: the difference of their mean successes (points) with the same "
+         "bootstrap, its two-sided bootstrap p, and that p with Holm's correction over all "
+      << st.comparisons.size() + group_comparisons(st) << " comparisons of this table.\n\n"
+      << "| A vs B | Episodes | Difference [95 %] | Each seed of A | Bootstrap p | Holm p | Verdict |\n"
+         "|---|---|---|---|---|---|---|\n";
+  for (const auto& e : st.seed_groups) {
+    if (e.other.empty()) continue;
+    std::snprintf(b, sizeof b, "%+.1f [%+.1f, %+.1f]", e.mean.value, e.mean.lo, e.mean.hi);
+    char p[64];
+    std::snprintf(p, sizeof p, "%.3g | %.3g", e.p, e.p_holm);
+    out << "| " << e.group << " vs " << e.other << ", " << e.scope << " | " << e.episodes << " | " << b << " | "
+        << each_seed(e) << " | " << p << " | " << seed_group_verdict(e) << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
 std::string statistics_markdown(const BenchTable& table) {
   const TableStatistics& st = table.statistics;
   std::ostringstream out;
@@ -167,10 +230,11 @@ std::string statistics_markdown(const BenchTable& table) {
   } else {
     out << "\nThe episodes' houses are not known here (the episode set is not on disk), so there is no bootstrap over houses.\n";
   }
+  out << seed_groups_markdown(table);
   if (st.comparisons.empty()) return out.str();
   out << "\n## Paired comparisons\n\nOn the episodes both graphs scored: the difference in success (points), the "
          "episodes only one solved, the exact McNemar p (two-sided) and that p with Holm's correction over all "
-      << st.comparisons.size() << " comparisons of this table"
+      << st.comparisons.size() + group_comparisons(st) << " comparisons of this table"
       << (st.houses ? ", and the difference's 95 % interval by the bootstrap over houses" : "") << ".\n\n"
       << "| A vs B | Episodes | Difference" << (st.houses ? " (house bootstrap)" : "")
       << " | Only A / only B | McNemar p | Holm p | Verdict |\n|---|---|---|---|---|---|---|\n";
@@ -229,8 +293,24 @@ std::string terminal_summary(const BenchTable& table) {
       break;
     }
   const TableStatistics& st = table.statistics;
+  const std::size_t claims = st.comparisons.size() + group_comparisons(st);  // Holm's family
+  if (!st.seed_groups.empty())
+    out << "training seeds (the mean over a group's seeds; intervals over " << (st.houses ? "houses" : "episodes")
+        << " and seeds" << (group_comparisons(st) ? "; bootstrap p, Holm over " + std::to_string(claims) : "") << "):\n";
+  for (const auto& e : st.seed_groups) {  // each group's success over all episodes, and its comparisons
+    if (e.other.empty() && e.scope != "all") continue;
+    char line[200];
+    if (e.other.empty())
+      std::snprintf(line, sizeof line, "  %s (%zu seeds), all: %.1f [%.1f, %.1f], SD %.1f across seeds (%s)\n", e.group.c_str(),
+                    e.per_seed.size(), e.mean.value, e.mean.lo, e.mean.hi, e.sd, each_seed(e).c_str());
+    else
+      std::snprintf(line, sizeof line, "  %s vs %s, %s: %+.1f [%+.1f, %+.1f], Holm p %.3g: %s\n", e.group.c_str(),
+                    e.other.c_str(), e.scope.c_str(), e.mean.value, e.mean.lo, e.mean.hi, e.p_holm,
+                    seed_group_verdict(e).c_str());
+    out << line;
+  }
   if (!st.comparisons.empty())
-    out << "paired (exact McNemar, Holm over " << st.comparisons.size() << (st.houses ? "; house bootstrap" : "") << "):\n";
+    out << "paired (exact McNemar, Holm over " << claims << (st.houses ? "; house bootstrap" : "") << "):\n";
   for (const auto& c : st.comparisons) {
     char line[160];
     std::snprintf(line, sizeof line, "  %s vs %s, %s: %+.1f", c.a.c_str(), c.b.c_str(), c.scope.c_str(), c.difference.value);
@@ -300,6 +380,11 @@ void write_table_json(const BenchTable& table, const std::string& path) {
                                 {"difference_house_ci", st.houses ? nlohmann::ordered_json{c.difference.lo, c.difference.hi}
                                                                   : nlohmann::ordered_json()},
                                 {"mcnemar_p", c.p}, {"holm_p", c.p_holm}});
+  if (!st.seed_groups.empty()) j["seed_groups"] = nlohmann::ordered_json::array();  // absent without: older tables stay as they were
+  for (const auto& e : st.seed_groups)
+    j["seed_groups"].push_back({{"group", e.group}, {"other", e.other}, {"scope", e.scope}, {"episodes", e.episodes},
+                                {"per_seed", e.per_seed}, {"mean", e.mean.value}, {"ci", {e.mean.lo, e.mean.hi}},
+                                {"sd", e.sd}, {"bootstrap_p", e.p}, {"holm_p", e.p_holm}});
   open_out(path) << j.dump(2) << "\n";
 }
 

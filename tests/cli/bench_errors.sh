@@ -34,8 +34,24 @@ expect_config_error values "values.yaml:4:5: error: graph file 'missing.yaml' do
 expect_config_error values "values.yaml:5:5: error: graph entry has no 'file'"
 expect_config_error values "values.yaml:6:48: error: 'set' key 'width' is not ACTOR.PARAM"
 printf 'graphs: [graphs/baselines/oracle.yaml]\ncompare: [[oracle, twin], [oracle]]\n' > "$T/compare.yaml"
-expect_config_error compare "compare.yaml:2:11: error: 'compare' names graph 'twin', which 'graphs' does not have"
+expect_config_error compare "compare.yaml:2:11: error: 'compare' names 'twin', which is neither in 'graphs' nor in 'seed_groups'"
 expect_config_error compare "compare.yaml:2:27: error: a 'compare' entry must be a pair of graph names [A, B]"
+cat > "$T/seeds.yaml" <<YAML
+graphs: [graphs/baselines/oracle.yaml, {file: graphs/baselines/oracle.yaml, name: oracle2}]
+seed_groups:
+  one: [oracle]
+  oracle: [oracle, oracle2]
+  twice: [oracle, oracle]
+  stranger: [oracle, twin]
+  [a]: [oracle, oracle2]
+compare: [[good, oracle]]
+YAML
+expect_config_error seeds "seeds.yaml:3:8: error: seed group 'one' must list at least two graph names"
+expect_config_error seeds "seeds.yaml:4:3: error: seed group 'oracle' has a graph's name"
+expect_config_error seeds "seeds.yaml:5:19: error: seed group 'twice' names graph 'oracle' twice"
+expect_config_error seeds "seeds.yaml:6:22: error: seed group 'stranger' names graph 'twin', which 'graphs' does not have"
+expect_config_error seeds "seeds.yaml:7:3: error: a seed group's name must be a word of 1 to 64 characters"
+expect_config_error seeds "seeds.yaml:8:11: error: 'compare' names 'good', which is neither in 'graphs' nor in 'seed_groups'"
 long=$(printf 'n%.0s' $(seq 300))
 printf 'graphs:\n  - ""\n  - {file: graphs/baselines/oracle.yaml, name: %s}\n' "$long" > "$T/names.yaml"
 expect_config_error names "names.yaml:2:5: error: graph entry names an empty file"

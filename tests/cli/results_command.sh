@@ -67,6 +67,27 @@ grep '"feudalnav", "episode"' "$T/run/results.jsonl" | sed 's/"graph": "feudalna
 "$F" results "$T/run" "$T/probe" --compare glimpse,feudalnav > "$T/joined.txt" 2> /dev/null || { cat "$T/probe/bench.json"; exit 1; }
 check "$T/joined.txt" "results: crafted + probe, 2 directories: 180 of 180 graph episodes finished"
 check "$T/joined.txt" "| glimpse vs feudalnav, all | 60 | +50.0 | 30 / 0 |"
+# Two graphs as the seeds of one recipe: the mean over them, its spread, and the group in --compare.
+# FeudalNav solves 30 of 60, the probe 60 of 60: mean 75, SD 35.4; against the twin's 15 of 60: +50.
+"$F" results "$T/run" "$T/probe" --seed-group both=feudalnav,glimpse --compare both,feudal_depth_twin --out "$T/seeds" > "$T/seeds.txt" 2> /dev/null
+check "$T/seeds.txt" "  both (2 seeds), all: 75.0 ["
+check "$T/seeds.txt" "], SD 35.4 across seeds (50.0, 100.0)"
+check "$T/seeds.txt" "  both vs feudal_depth_twin, all: +50.0 ["
+check "$T/seeds/table.md" "## Training seeds"
+check "$T/seeds/table.md" "| both | all | 60 | 75.0 ["
+# A bench.json whose config had the group reports it without the option; the option cannot redefine it.
+cp -r "$T/probe" "$T/probe2"
+/usr/bin/env python3 - "$T/probe2/bench.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); j.setdefault("report", {})["seed_groups"] = [{"name": "both", "graphs": ["feudalnav", "glimpse"]}]
+json.dump(j, open(sys.argv[1], "w"))
+PY
+"$F" results "$T/run" "$T/probe2" > "$T/seeds2.txt" 2> /dev/null
+check "$T/seeds2.txt" "  both (2 seeds), all: 75.0 ["
+if "$F" results "$T/run" "$T/probe2" --seed-group both=feudalnav,glimpse > /dev/null 2> "$T/err"; then echo "a seed group was defined twice"; exit 1; fi
+check "$T/err" "--seed-group both: the benchmark already has a seed group of that name"
+if "$F" results "$T/run" --seed-group both=feudalnav > /dev/null 2> "$T/err"; then echo "a group of one was accepted"; exit 1; fi
+check "$T/err" "a seed group needs at least two graphs"
 sed -i 's/"hash": "0"/"hash": "1"/; s/"glimpse"/"feudalnav"/; s/ablations\/glimpse/feudalnav/' "$T/probe/bench.json"
 if "$F" results "$T/run" "$T/probe" > /dev/null 2> "$T/err"; then echo "one name for two graphs was accepted"; exit 1; fi
 check "$T/err" "graph 'feudalnav' is another graph than in $T/run"

@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "feudalnav/eval/config.hpp"
 #include "feudalnav/eval/maps.hpp"
 #include "feudalnav/eval/results.hpp"
 #include "feudalnav/eval/shard.hpp"
@@ -227,6 +228,86 @@ TEST(BenchStats, ComparisonsPairEpisodesAndCorrectForEveryTest) {
   EXPECT_EQ(none.houses, 0);
   EXPECT_TRUE(none.by_house.empty());
   EXPECT_DOUBLE_EQ(none.comparisons[2].p_holm, all.p_holm);
+}
+
+TEST(BenchStats, SeedGroupsReportTheMeanOverSeedsAndTheirSpread) {
+  // 60 episodes in 6 houses, straight and curved alternating. Seeds s1, s2, s3 of one recipe solve
+  // 40, 60 and 80 % (e % 5 below 2, 3, 4); three copies of one seed (c1, c2, c3) solve 60 %; the
+  // twin t solves 20 %, within every seed's successes, and every house has episodes only the seeds solve.
+  std::vector<BenchRecord> records;
+  std::vector<std::string> houses;
+  const std::map<std::string, int> solves_below = {{"s1", 2}, {"s2", 3}, {"s3", 4}, {"c1", 3}, {"c2", 3}, {"c3", 3}, {"t", 1}};
+  for (std::uint64_t e = 0; e < 60; ++e) {
+    houses.push_back("house" + std::to_string(e % 6));
+    for (const auto& [g, below] : solves_below) {
+      BenchRecord r;
+      r.graph = g, r.episode = e, r.category = e % 2 ? "curved_easy" : "straight_easy";
+      r.numbers["success"] = int(e % 5) < below;
+      if (g == "s3" && e == 59) r.status = "failed";  // not scored: the group's episodes are those all three scored
+      records.push_back(r);
+    }
+  }
+  const std::vector<SeedGroup> groups = {{"seeds", {"s1", "s2", "s3"}}, {"copies", {"c1", "c2", "c3"}}};
+  const TableStatistics st = table_statistics({"s1", "s2", "s3", "c1", "c2", "c3", "t"}, records, houses,
+                                              {{"t", "s1"}, {"t", "seeds"}}, 2000, 1, groups);
+  ASSERT_EQ(st.seed_groups.size(), 9u);  // two groups' success in three scopes, then one comparison in three
+  const SeedGroupEstimate& seeds = st.seed_groups[2], &copies = st.seed_groups[5], &versus = st.seed_groups[8];
+  EXPECT_EQ(seeds.group, "seeds");
+  EXPECT_EQ(seeds.scope, "all");
+  EXPECT_EQ(seeds.episodes, 59);
+  ASSERT_EQ(seeds.per_seed.size(), 3u);
+  EXPECT_NEAR(seeds.per_seed[0], 100.0 * 24 / 59, 1e-9);  // e % 5 < 2 on episodes 0..58
+  EXPECT_NEAR(seeds.mean.value, (seeds.per_seed[0] + seeds.per_seed[1] + seeds.per_seed[2]) / 3, 1e-9);
+  EXPECT_NEAR(seeds.sd, 20.0, 0.5);
+  EXPECT_LT(seeds.mean.lo, seeds.mean.value);
+  EXPECT_GT(seeds.mean.hi, seeds.mean.value);
+  // Copies of one seed have no spread: their interval is the houses' alone, narrower than the seeds'.
+  EXPECT_EQ(copies.sd, 0.0);
+  EXPECT_LT(copies.mean.hi - copies.mean.lo, seeds.mean.hi - seeds.mean.lo);
+  // A group named on side B is put on side A; every seed beats the twin in every house.
+  EXPECT_EQ(versus.group, "seeds");
+  EXPECT_EQ(versus.other, "t");
+  EXPECT_NEAR(versus.mean.value, seeds.mean.value - 100.0 * 12 / 59, 1e-9);
+  EXPECT_GT(versus.mean.lo, 0.0);
+  EXPECT_EQ(versus.p, 0.0);
+  EXPECT_EQ(seed_group_verdict(versus), "seeds better");
+  EXPECT_EQ(st.seed_groups[0].p, 1.0);  // a group's own success makes no claim
+  // Holm runs over the graphs' 3 comparisons and the group's 3 together.
+  std::vector<double> p;
+  for (const auto& c : st.comparisons) p.push_back(c.p);
+  for (std::size_t i = 6; i < 9; ++i) p.push_back(st.seed_groups[i].p);
+  const std::vector<double> holm = holm_adjusted(p);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(st.comparisons[i].p_holm, holm[i]);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(st.seed_groups[6 + i].p_holm, holm[3 + i]);
+  // The same inputs and seed give the same intervals.
+  const TableStatistics again = table_statistics({"s1", "s2", "s3", "c1", "c2", "c3", "t"}, records, houses,
+                                                 {{"t", "s1"}, {"t", "seeds"}}, 2000, 1, groups);
+  EXPECT_EQ(again.seed_groups[2].mean.lo, seeds.mean.lo);
+  EXPECT_EQ(again.seed_groups[8].mean.hi, versus.mean.hi);
+}
+
+TEST(BenchConfig, SeedGroupsFromTheCommandLine) {
+  std::vector<BenchGraph> graphs(3);
+  graphs[0].name = "a", graphs[1].name = "b", graphs[2].name = "c";
+  const auto g = parse_seed_groups({"ab=a,b"}, graphs);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].graphs, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(parse_compare({"ab,c"}, graphs, g).at(0), (std::pair<std::string, std::string>{"ab", "c"}));
+  const auto refused = [&](const std::string& v, const std::string& says) {
+    try {
+      parse_seed_groups({v}, graphs);
+      ADD_FAILURE() << v << " was accepted";
+    } catch (const fn::UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  refused("ab=a", "at least two graphs");
+  refused("ab=a,a", "graph 'a' twice");
+  refused("ab=a,z", "no graph named 'z'");
+  refused("a=b,c", "is a graph's name");
+  refused("=a,b", "give NAME=GRAPH,GRAPH");
+  refused("ab=a,,b", "no graph named ''");
+  EXPECT_THROW(parse_compare({"ab,c"}, graphs), fn::UsageError);  // without the group, its name is unknown
 }
 
 TEST(BenchShard, FromFlagSlurmAndKubernetes) {

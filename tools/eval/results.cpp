@@ -18,6 +18,7 @@
 #include "feudalnav/eval/finished.hpp"
 #include "feudalnav/eval/report.hpp"
 #include "feudalnav/eval/table.hpp"
+#include "feudalnav/framework/usage_error.hpp"
 
 namespace fn::tools {
 namespace {
@@ -99,18 +100,23 @@ std::string failure_table(const BenchManifest& m, const std::vector<BenchRecord>
 }
 
 int run_results(const std::vector<std::string>& argv) {
-  std::vector<std::string> dirs, compare;
+  std::vector<std::string> dirs, compare, seed_groups;
   std::string out;
   auto app = cli::make_app(
       "results",
       "The table of what a benchmark has finished so far, from its output directories (a run's, or any of its\n"
       "shards', e.g. results/learned-100/shard-*-of-10): success and SPL per graph with intervals, the house\n"
-      "bootstrap, the config's comparisons and --compare's (exact McNemar, Holm), forward moves as a share of\n"
-      "each graph's actions, and how its failures ended (never stopped, stopped away, came within the\n"
+      "bootstrap, the config's comparisons and --compare's (exact McNemar, Holm), seed groups (--seed-group:\n"
+      "the mean over training seeds, their spread, and intervals over houses and seeds), forward moves as a share\n"
+      "of each graph's actions, and how its failures ended (never stopped, stopped away, came within the\n"
       "success distance of the goal). The same arithmetic as bench's own table; prints, and writes only with --out.");
   app->add_option("DIR", dirs, "bench output directories of one benchmark")->required();
   app->add_option("--compare", compare, "A,B: also compare graph A with graph B on the episodes both finished; repeatable")
       ->type_name("A,B");
+  app->add_option("--seed-group", seed_groups,
+                  "NAME=A,B,...: graphs that are one recipe trained with several seeds, reported over their seeds (mean, "
+                  "spread, an interval over houses and seeds); NAME may then be used in --compare; repeatable")
+      ->type_name("NAME=A,B,...");
   cli::out(*app, out, "also write table.{md,csv,json} and chart.png of what is finished into this directory");
   return cli::run("results", *app, argv, [&] {
     Finished f = read_finished(dirs);
@@ -118,7 +124,12 @@ int run_results(const std::vector<std::string>& argv) {
     m.shard = Shard{0, 1, "results"};
     std::vector<BenchGraph> named;
     for (const auto& [name, file] : m.graphs()) named.push_back(BenchGraph{}), named.back().name = name;
-    for (const auto& pair : parse_compare(compare, named))
+    for (const auto& g : parse_seed_groups(seed_groups, named)) {
+      if (std::any_of(m.seed_groups.begin(), m.seed_groups.end(), [&](const SeedGroup& h) { return h.name == g.name; }))
+        throw UsageError("--seed-group " + g.name + ": the benchmark already has a seed group of that name");
+      m.seed_groups.push_back(g);
+    }
+    for (const auto& pair : parse_compare(compare, named, m.seed_groups))
       if (std::find(m.compare.begin(), m.compare.end(), pair) == m.compare.end()) m.compare.push_back(pair);
     int finished = 0;
     for (const auto& r : f.records) finished += r.status == "ok";

@@ -20,6 +20,8 @@ struct BenchManifest {
   /// What the table reports that the results do not depend on: the pairs of
   /// graphs it compares ([A, B] names), from the config's `compare`.
   std::vector<std::pair<std::string, std::string>> compare;
+  /// The config's `seed_groups`, reported over their seeds.
+  std::vector<SeedGroup> seed_groups;
   /// The graphs whose actors read ground truth (the oracle's): marked in the
   /// tables and the chart. `has_report` is false for a bench.json written
   /// before these were recorded.

@@ -60,20 +60,59 @@ struct HouseSuccess {
   Interval straight, curved, all;
 };
 
+/// Graphs that are one recipe trained with several seeds (a config's `seed_groups`, results'
+/// `--seed-group`): their spread is the training seed's, beside the episodes' intervals.
+struct SeedGroup {
+  std::string name;
+  std::vector<std::string> graphs;  ///< at least two
+};
+
+/// A seed group's success over its seeds, or its difference to a graph or another seed group, in
+/// one scope, on the episodes every graph involved scored. The interval draws houses with
+/// replacement (each with all its episodes; episodes alone when houses are not known) and,
+/// independently, each side's seeds with replacement, so it holds both the episodes' and the
+/// training seed's variation.
+struct SeedGroupEstimate {
+  std::string group;             ///< side A, a seed group
+  std::string other;             ///< "" for the group's own success; else side B, a graph or a seed group
+  std::string scope;             ///< "straight", "curved" or "all"
+  int episodes = 0;              ///< scored by every graph involved
+  std::vector<double> per_seed;  ///< each of A's graphs: its success, or minus B's mean success (%, points)
+  Interval mean;                 ///< the mean over A's seeds (minus B's); lo/hi by the bootstrap over houses and seeds
+  double sd = 0;                 ///< the sample standard deviation of per_seed
+  double p = 1;                  ///< differences only: two-sided bootstrap p (twice the share of draws on the far side of 0)
+  double p_holm = 1;             ///< that p with Holm's correction over every comparison of the table
+};
+
 struct TableStatistics {
   int houses = 0;  ///< houses the episodes lie in; 0 = not known (no house bootstrap)
   std::vector<HouseSuccess> by_house;
-  std::vector<PairedComparison> comparisons;
+  std::vector<PairedComparison> comparisons;  ///< the pairs of graphs
+  /// Each seed group's success (other ""), in groups' order and the three scopes, then the
+  /// comparisons that name a seed group.
+  std::vector<SeedGroupEstimate> seed_groups;
 };
 
+/// The seed groups' estimates of a table (see SeedGroupEstimate): each group's success, then each
+/// pair of `compare` that names a group on either side (a group on side B only is put on side A,
+/// so that the per-seed figures are a group's). p_holm is left at p: table_statistics corrects it
+/// together with the graphs' comparisons.
+std::vector<SeedGroupEstimate> seed_group_estimates(const std::vector<SeedGroup>& groups,
+                                                    const std::vector<BenchRecord>& records,
+                                                    const std::vector<std::string>& house_of,
+                                                    const std::vector<std::pair<std::string, std::string>>& compare,
+                                                    int resamples, std::uint64_t seed);
+
 /// The statistics of a table: per graph (in `graphs` order) success by the
-/// house bootstrap, and each pair of `compare` in the three scopes.
+/// house bootstrap, and each pair of `compare` in the three scopes; with
+/// `groups`, their estimates (seed_group_estimates), and Holm's correction runs
+/// over the graphs' and the groups' comparisons together.
 /// `house_of[e]` names episode e's house (its scene), or is empty when not
 /// known. Records are the latest of each (graph, episode); failed ones are
 /// left out, and a comparison uses the episodes both graphs scored.
 TableStatistics table_statistics(const std::vector<std::string>& graphs, const std::vector<BenchRecord>& records,
                                  const std::vector<std::string>& house_of,
                                  const std::vector<std::pair<std::string, std::string>>& compare, int resamples,
-                                 std::uint64_t seed);
+                                 std::uint64_t seed, const std::vector<SeedGroup>& groups = {});
 
 }  // namespace fn::eval

@@ -69,7 +69,10 @@ std::string terminal_summary(const BenchTable& table);
 /// below 0.05 and (with houses) the house bootstrap's interval excludes 0,
 /// says which test alone holds otherwise, or "no difference shown".
 std::string comparison_verdict(const PairedComparison& c, bool houses);
-/// table.md's sections on the house bootstrap and the paired comparisons.
+/// What a seed group's comparison shows: "A better" (or "B better") when its
+/// Holm-adjusted bootstrap p is below 0.05, else "no difference shown".
+std::string seed_group_verdict(const SeedGroupEstimate& e);
+/// table.md's sections on the house bootstrap, the training seeds and the paired comparisons.
 std::string statistics_markdown(const BenchTable& table);
 
 void write_table_markdown(const BenchTable& table, const std::string& path);
