@@ -22,7 +22,7 @@ namespace fn::tools {
 namespace {
 using eval::EpisodeDrawer;
 enum View { kObservation, kGoal, kMap, kTopDown, kViews };
-constexpr double kSuccessDistance = 1.0;  // the judge's default (ImageGoalJudge's success_distance)
+constexpr double kDefaultSuccessDistance = 1.0;  // ImageGoalJudge's default success_distance
 constexpr std::uint64_t kNoEpisode = ~std::uint64_t(0);
 
 /// The first actor of `type`, or "".
@@ -73,6 +73,7 @@ struct LiveViews::Impl {
   std::string episodes_error;
   std::unique_ptr<EpisodeDrawer> drawer;  // the views' thread only
   sim::NavGridConfig grid;                // the grid the graph's simulator judges on (its walkable, floor_band)
+  double success_distance = kDefaultSuccessDistance;  // the graph's judge's, so the page scores as the judge does
 
   mutable std::mutex mutex;
   std::condition_variable wake;
@@ -132,7 +133,7 @@ struct LiveViews::Impl {
       p.dirty.insert(kTopDown);
       if (newly_finished) {
         ++finished;
-        const bool success = g.stopped && g.euclidean_to_goal <= kSuccessDistance;
+        const bool success = g.stopped && g.euclidean_to_goal <= success_distance;
         successes += success;
         const double longest = std::max(g.path_length, g.shortest_length);
         if (success && longest > 0) spl += g.shortest_length / longest;
@@ -269,6 +270,10 @@ LiveViews::LiveViews(const GraphSpec& graph, int panes, std::size_t episodes_tot
   d.total = episodes_total;
   d.panes.resize(std::size_t(std::max(1, panes)));
   d.grid = eval::sim_grid_config(graph);
+  for (const auto& a : graph.actors)
+    if (a.type == "ImageGoalJudge")
+      if (const auto it = a.params.find("success_distance"); it != a.params.end() && !it->second.is_list)
+        d.success_distance = std::stod(it->second.scalar);  // validated by the graph's load (a number in range)
   const std::string sim = actor_of_type(graph, "ImageGoalSim");
   if (!sim.empty()) {
     d.rgb_ch = sim + ".rgb";
