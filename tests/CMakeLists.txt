@@ -67,7 +67,7 @@ endif()
 # The Python module (python/) against the command line.
 if(TARGET feudalnav_python AND TARGET feudalnav)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
-  foreach(name api actors env)
+  foreach(name api actors env tick_log)
     add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
