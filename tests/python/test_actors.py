@@ -14,6 +14,7 @@ import unittest
 
 import feudalnav
 from feudalnav.messages import MessageTypes
+from house_episodes import one_house_episodes
 
 F = os.environ["FEUDALNAV"]
 ROOT = os.environ["FEUDALNAV_ROOT"]
@@ -105,9 +106,7 @@ class PythonActors(unittest.TestCase):
         cls.dir = cls.tmp.name
         with open(os.path.join(cls.dir, "my_actors.py"), "w") as f:
             f.write(ACTORS)
-        cls.eps = os.path.join(cls.dir, "eps")
-        subprocess.run([F, "gen-episodes", "--scene", "gen:test/0", "--per-category", "1", "--out", cls.eps],
-                       check=True, capture_output=True)
+        cls.eps = one_house_episodes(cls.dir)
 
     @classmethod
     def tearDownClass(cls):

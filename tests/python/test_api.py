@@ -12,6 +12,8 @@ import unittest
 
 import feudalnav
 
+from house_episodes import one_house_episodes
+
 F = os.environ["FEUDALNAV"]
 ROOT = os.environ["FEUDALNAV_ROOT"]
 COUNTERS = os.path.join(ROOT, "graphs/examples/counter_chain.yaml")
@@ -82,9 +84,7 @@ class ThePythonModule(unittest.TestCase):
             feudalnav.Graph.load(COUNTERS).run(episodes=0)
 
     def test_the_oracle_reaches_its_goals_in_a_generated_house(self):
-        eps = os.path.join(self.dir, "eps")
-        subprocess.run([F, "gen-episodes", "--scene", "gen:test/0", "--per-category", "1", "--out", eps],
-                       check=True, capture_output=True)
+        eps = one_house_episodes(self.dir)
         oracle = feudalnav.Graph.load(os.path.join(ROOT, "graphs/baselines/oracle.yaml"),
                                       set={"sim.episodes": eps, "sim.width": 64, "sim.height": 48})
         results = oracle.run(episodes=3, seed=1, threads=2)
@@ -92,10 +92,7 @@ class ThePythonModule(unittest.TestCase):
         self.assertEqual([r["numbers"]["success"] for r in results], [1.0] * 3)
 
     def bench_config(self, out):
-        eps = os.path.join(self.dir, "eps")
-        if not os.path.isdir(eps):
-            subprocess.run([F, "gen-episodes", "--scene", "gen:test/0", "--per-category", "1", "--out", eps],
-                           check=True, capture_output=True)
+        eps = one_house_episodes(self.dir)
         return self.write(out + ".yaml", f"""name: tiny
 episodes: {{dir: {eps}, per_category: 1}}
 seed: 1

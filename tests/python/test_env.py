@@ -3,13 +3,14 @@ reaches every goal, with the same metrics, action for action, as the C++ oracle 
 same judge; the Gymnasium shapes; bad actions and misuse are refused. Run by ctest with
 PYTHONPATH=build/python, FEUDALNAV=the binary, FEUDALNAV_ROOT=the checkout."""
 import os
-import subprocess
 import tempfile
 import unittest
 
 import numpy as np
 
 import feudalnav
+
+from house_episodes import one_house_episodes
 
 F = os.environ["FEUDALNAV"]
 ROOT = os.environ["FEUDALNAV_ROOT"]
@@ -21,9 +22,7 @@ class TheEnvironment(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.eps = os.path.join(cls.tmp.name, "eps")
-        subprocess.run([F, "gen-episodes", "--scene", "gen:test/0", "--per-category", "1", "--out", cls.eps],
-                       check=True, capture_output=True)
+        cls.eps = one_house_episodes(cls.tmp.name)
         graph = feudalnav.Graph.load(ORACLE, set={"sim.episodes": cls.eps, "sim.width": 64, "sim.height": 48})
         cls.oracle = {r["episode"]: r["numbers"] for r in graph.run(episodes=6, seed=5, threads=2)}
 

@@ -11,6 +11,8 @@ import sys
 import tempfile
 import unittest
 
+from house_episodes import one_house_episodes
+
 F = os.environ["FEUDALNAV"]
 ROOT = os.environ["FEUDALNAV_ROOT"]
 WITH_LOG = os.path.join(ROOT, "graphs/analysis/feudalnav_tick_log.yaml")
@@ -27,9 +29,7 @@ class TickLog(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.eps = os.path.join(cls.tmp.name, "eps")
-        subprocess.run([F, "gen-episodes", "--scene", "gen:test/0", "--per-category", "1", "--out", cls.eps],
-                       check=True, capture_output=True)
+        cls.eps = one_house_episodes(cls.tmp.name)
         cls.run_dir = os.path.join(cls.tmp.name, "run")  # laid out as near_misses.py reads it: DIR/ticks
         cls.ticks = os.path.join(cls.run_dir, "ticks")
 
