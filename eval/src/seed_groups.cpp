@@ -113,7 +113,8 @@ class Estimator {
     if (!b.empty()) {
       const double below = double(std::count_if(draws.begin(), draws.end(), [](double d) { return d <= 0; }));
       const double above = double(std::count_if(draws.begin(), draws.end(), [](double d) { return d >= 0; }));
-      out.p = std::min(1.0, 2.0 * std::min(below, above) / double(draws.size()));
+      // Monte Carlo p with the observed difference counted as a draw: never 0, at least 2 / (R + 1).
+      out.p = std::min(1.0, 2.0 * (std::min(below, above) + 1) / (double(draws.size()) + 1));
     }
     out.p_holm = out.p;
     return out;

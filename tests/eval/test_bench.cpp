@@ -269,7 +269,7 @@ TEST(BenchStats, SeedGroupsReportTheMeanOverSeedsAndTheirSpread) {
   EXPECT_EQ(versus.other, "t");
   EXPECT_NEAR(versus.mean.value, seeds.mean.value - 100.0 * 12 / 59, 1e-9);
   EXPECT_GT(versus.mean.lo, 0.0);
-  EXPECT_EQ(versus.p, 0.0);
+  EXPECT_DOUBLE_EQ(versus.p, 2.0 / 2001);  // no draw at or below 0: the least p 2000 draws can give
   EXPECT_EQ(seed_group_verdict(versus), "seeds better");
   EXPECT_EQ(st.seed_groups[0].p, 1.0);  // a group's own success makes no claim
   // Holm runs over the graphs' 3 comparisons and the group's 3 together.

@@ -80,7 +80,7 @@ struct SeedGroupEstimate {
   std::vector<double> per_seed;  ///< each of A's graphs: its success, or minus B's mean success (%, points)
   Interval mean;                 ///< the mean over A's seeds (minus B's); lo/hi by the bootstrap over houses and seeds
   double sd = 0;                 ///< the sample standard deviation of per_seed
-  double p = 1;                  ///< differences only: two-sided bootstrap p (twice the share of draws on the far side of 0)
+  double p = 1;                  ///< differences only: two-sided bootstrap p, 2 (k + 1) / (R + 1) for k of R draws on the far side of 0
   double p_holm = 1;             ///< that p with Holm's correction over every comparison of the table
 };
 
