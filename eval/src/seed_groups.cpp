@@ -136,6 +136,10 @@ class Estimator {
 
 }  // namespace
 
+bool is_seed_group(const std::vector<SeedGroup>& groups, const std::string& name) {
+  return std::any_of(groups.begin(), groups.end(), [&](const SeedGroup& g) { return g.name == name; });
+}
+
 std::vector<SeedGroupEstimate> seed_group_estimates(const std::vector<SeedGroup>& groups,
                                                     const std::vector<BenchRecord>& records,
                                                     const std::vector<std::string>& house_of,
@@ -148,9 +152,7 @@ std::vector<SeedGroupEstimate> seed_group_estimates(const std::vector<SeedGroup>
       if (g.name == name) return g.graphs;
     return {name};  // a plain graph: a side of one
   };
-  const auto is_group = [&](const std::string& name) {
-    return std::any_of(groups.begin(), groups.end(), [&](const SeedGroup& g) { return g.name == name; });
-  };
+  const auto is_group = [&](const std::string& name) { return is_seed_group(groups, name); };
   for (const auto& g : groups)
     if (g.graphs.size() < 2) throw std::invalid_argument("seed group '" + g.name + "' has fewer than two graphs");
   Estimator estimator(records, house_of, resamples, seed);

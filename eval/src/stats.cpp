@@ -103,9 +103,7 @@ TableStatistics table_statistics(const std::vector<std::string>& graphs, const s
                                  const std::vector<std::string>& house_of,
                                  const std::vector<std::pair<std::string, std::string>>& compare, int resamples,
                                  std::uint64_t seed, const std::vector<SeedGroup>& groups) {
-  const auto is_group = [&](const std::string& name) {
-    return std::any_of(groups.begin(), groups.end(), [&](const SeedGroup& g) { return g.name == name; });
-  };
+  const auto is_group = [&](const std::string& name) { return is_seed_group(groups, name); };
   // Scored records by graph, sorted by episode: one order however the run went.
   std::map<std::string, std::map<std::uint64_t, const BenchRecord*>> scored;
   for (const auto& r : records)

@@ -86,11 +86,12 @@ FEUDALNAV_REGISTER_ACTOR(FixedWaypoint, "TestFixedWaypoint", "test: a fixed wayp
 FEUDALNAV_REGISTER_ACTOR(ScriptedGoal, "TestScriptedGoal", "test: goal seen from a tick on");
 FEUDALNAV_REGISTER_ACTOR(ActionLog, "TestActionLog", "test: actions as letters");
 
-std::string actions(const std::string& worker_params, const std::string& waypoint_params = "{}",
-                    const std::string& goal_params = "{}") {
+/// One episode of the worker between the scripted actors, `ticks` long (or until it stops).
+EpisodeResult run_worker(const std::string& worker_params, const std::string& waypoint_params,
+                         const std::string& goal_params, int ticks) {
   const GraphSpec g = parse_graph(R"(
 name: worker_test
-max_ticks: 12
+max_ticks: )" + std::to_string(ticks) + R"(
 actors:
   camera: {type: TestGreyCamera}
   mlm:    {type: TestFixedWaypoint, clock: {every: 2}, params: )" + waypoint_params + R"(}
@@ -108,7 +109,12 @@ connect:
   Executor ex(g, o);
   const auto r = ex.run(make_episodes(1, 5));
   EXPECT_EQ(r.at(0).status, "ok") << r.at(0).error;
-  return r.at(0).texts.at("actions");
+  return r.at(0);
+}
+
+std::string actions(const std::string& worker_params, const std::string& waypoint_params = "{}",
+                    const std::string& goal_params = "{}", int ticks = 12) {
+  return run_worker(worker_params, waypoint_params, goal_params, ticks).texts.at("actions");
 }
 
 TEST(Worker, ATurnThenForwardCellTakesBothTicksOfItsWaypoint) {
@@ -169,6 +175,45 @@ TEST(Worker, KeepTurnDirectionHoldsARunOfTurnsOnTheSpotToItsFirstDirection) {
   // With the turn limit: four turns one way, then a forward move ends the run and the next run
   // takes the direction of the waypoint it starts on (tick 10: the sixth waypoint, lower right).
   EXPECT_EQ(actions("{epsilon: 0, keep_turn_direction: true, max_turns_in_place: 4}", dither), "LLLLFLLLLFRR");
+}
+
+TEST(Worker, DitheringTurnsAFullCircleInsteadThenPausesBeforeTheNext) {
+  // Lower left, lower right, ...: LLRRLLRR. A window of 8 actions, all turns on the spot (at least
+  // 3 each way), dithers at tick 7, so ticks 8-10 turn the circle of 3 (left: neither way has more).
+  // Then 2 actions of pause, while the window fills again: it dithers at tick 18, and the second
+  // circle begins at tick 19.
+  const std::string look = "{epsilon: 0, look_around_window: 8, look_around_turns: 8, look_around_circle: 3, "
+                           "look_around_pause: 2}";
+  const std::string dither = "{x: 10, x2: 150, y: 110}";
+  EXPECT_EQ(actions("{epsilon: 0}", dither, "{}", 20), "LLRRLLRRLLRRLLRRLLRR");
+  EXPECT_EQ(actions(look, dither, "{}", 20), "LLRRLLRRLLLRLLRRLLRL");
+  EXPECT_EQ(run_worker(look, dither, "{}", 20).numbers.at("look_arounds"), 2);
+  // Turning one way is not dithering, nor is walking.
+  EXPECT_EQ(actions(look, "{x: 10, y: 110}", "{}", 20), std::string(20, 'L'));
+  EXPECT_EQ(run_worker(look, "{x: 10, y: 110}", "{}", 20).numbers.at("look_arounds"), 0);
+  EXPECT_EQ(actions(look, "{x: 80, y: 30}", "{}", 20), std::string(20, 'F'));
+}
+
+TEST(Worker, SeeingTheGoalEndsALookAroundAndTheStopRuleStillStops) {
+  const std::string look = "{epsilon: 0, stop_rule: position, look_around_window: 8, look_around_turns: 8, "
+                           "look_around_circle: 3, look_around_pause: 2}";
+  const std::string dither = "{x: 150, x2: 10, y: 110}";  // RRLLRRLL: the circle (tick 8 on) turns left
+  EXPECT_EQ(actions(look, dither), "RRLLRRLLLLLL");
+  // Seen (not located) at tick 9: the circle ends and the waypoint of tick 8 (lower right) is followed.
+  EXPECT_EQ(actions(look, dither, "{seen_from: 9}"), "RRLLRRLLLRLL");
+  // Located within the radius at tick 9: stop, in the middle of the circle.
+  EXPECT_EQ(actions(look, dither, "{seen_from: 9, ahead: 0.3}"), "RRLLRRLLLS");
+}
+
+TEST(Worker, LookAroundTurnsCannotExceedItsWindow) {
+  try {
+    actions("{look_around_window: 4, look_around_turns: 6}");
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("look_around_turns (6) cannot exceed look_around_window (4)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Worker, EpsilonOneActsAtRandomAndTheBottomMiddleCellTurns) {

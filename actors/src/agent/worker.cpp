@@ -20,6 +20,13 @@
 // (docs/RESULTS.md). `keep_turn_direction` keeps a run of turns on the spot
 // going the way it started; `max_turns_in_place` replaces a turn on the spot by
 // a forward move once that many came in a row.
+// Looking around (`look_around_window`, off by default): an agent that passes
+// near the goal facing away dithers there and sees few headings (docs/RESULTS.md,
+// "Why failures that pass the goal do not stop"). When the last actions were
+// mostly turns on the spot both ways, the worker turns a full circle instead,
+// so the matcher sees every heading from where it stands; seeing the goal ends
+// the circle early, so that the goal's waypoint takes over.
+#include <deque>
 #include <random>
 
 #include "agent/stop_rule.hpp"
@@ -58,6 +65,17 @@ class Worker : public Actor {
   Param<int> max_turns_in_place{this, "max_turns_in_place", 0,
                                 "after this many turns on the spot in a row, move forward instead (0 = no limit)",
                                 Range{0, 100000}};
+  Param<int> look_around_window{this, "look_around_window", 0,
+                                "judge dithering over this many last actions; when it dithers, turn a full circle "
+                                "(0 = never)",
+                                Range{0, 100000}};
+  Param<int> look_around_turns{this, "look_around_turns", 9,
+                               "turns on the spot in the window that are dithering, at least a third of them each way",
+                               Range{2, 100000}};
+  Param<int> look_around_circle{this, "look_around_circle", 24, "turns of a look-around (24 x 15 degrees: a circle)",
+                                Range{1, 100000}};
+  Param<int> look_around_pause{this, "look_around_pause", 48, "actions after a look-around before another may start",
+                               Range{0, 100000}};
 
   Input<fn_Image> rgb{this, "rgb"};
   Input<fn_Waypoint> waypoint{this, "waypoint"};
@@ -68,6 +86,9 @@ class Worker : public Actor {
   bool is_agent() const override { return true; }
 
   void configure(Resources&) override {
+    if (*look_around_window > 0 && *look_around_turns > *look_around_window)
+      throw std::runtime_error(name() + ": look_around_turns (" + std::to_string(*look_around_turns) +
+                               ") cannot exceed look_around_window (" + std::to_string(*look_around_window) + ")");
     stop_ = agent::StopRule{*stop_rule, *stop_distance, *stop_radius};
     matcher_ = std::make_unique<vision::KeypointMatcher>(vision::parse_detector(*detector), *max_features, kRefindRatio);
   }
@@ -76,6 +97,10 @@ class Worker : public Actor {
     crop_features_ = {};
     turns_in_place_ = 0;
     run_direction_ = 0;
+    recent_turns_.clear();
+    circle_left_ = 0;
+    pause_left_ = 0;
+    look_arounds_ = 0;
   }
 
   void fire(FireContext& ctx) override {
@@ -90,6 +115,7 @@ class Worker : public Actor {
     const std::uint8_t random_action = kRandomMoves[std::uniform_int_distribution<int>(0, 2)(ctx.rng())];
     const std::uint8_t random_turn = kRandomTurns[std::uniform_int_distribution<int>(0, 1)(ctx.rng())];
 
+    if (*look_around_window > 0) ctx.report("look_arounds", double(look_arounds_));
     const auto g = goal.latest();
     if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) {
       // Which cue stopped the agent, for the episode's result: the keypoints' rule, or the view cue alone.
@@ -99,12 +125,23 @@ class Worker : public Actor {
     }
 
     const auto wp = waypoint.latest();
-    if (wp && wp->stamp.tick == ctx.tick()) {  // a new waypoint: use it directly, remember its surroundings
+    const bool new_waypoint = wp && wp->stamp.tick == ctx.tick();
+    if (new_waypoint) {  // use it directly, remember its surroundings
       x_ = wp->x;
       y_ = wp->y;
       remember_crop(*obs);
       plan_ = grid_actions(x_, y_, w, h);
-    } else if (plan_.empty()) {
+    }
+    if (*look_around_window > 0) {
+      if (circle_left_ > 0 && g && g->stamp.tick == ctx.tick() && g->seen) end_circle();
+      if (circle_left_ > 0) {  // the circle overrides the plan; the waypoint bookkeeping above stays current
+        if (--circle_left_ == 0) end_circle();
+        publish_target(wp ? wp->source : 0);
+        emit(circle_direction_);
+        return;
+      }
+    }
+    if (!new_waypoint && plan_.empty()) {
       if (!wp) throw std::runtime_error(name() + ": no waypoint yet (connect a mid-level manager firing at tick 0)");
       refind(*obs);
       plan_ = grid_actions(x_, y_, w, h);
@@ -133,6 +170,7 @@ class Worker : public Actor {
       turns_in_place_ = 0;
     }
     if (a == kForward || pair) run_direction_ = 0;
+    if (*look_around_window > 0) watch_for_dithering(in_place ? a : std::uint8_t(kForward));
     emit(a);
   }
 
@@ -148,6 +186,31 @@ class Worker : public Actor {
     t->y = y_;
     t->source = source;
     target.write(t);
+  }
+  /// Keeps the last look_around_window actions (a turn on the spot, or anything else as forward)
+  /// and starts a circle, from the next tick, when they dither.
+  void watch_for_dithering(std::uint8_t turn_or_forward) {
+    recent_turns_.push_back(turn_or_forward);
+    if (int(recent_turns_.size()) > *look_around_window) recent_turns_.pop_front();
+    if (pause_left_ > 0) {
+      --pause_left_;
+      return;
+    }
+    int left = 0, right = 0;
+    for (const std::uint8_t t : recent_turns_) left += t == kTurnLeft, right += t == kTurnRight;
+    const int each_way = (*look_around_turns + 2) / 3;  // at least a third, rounded up
+    if (left + right < *look_around_turns || left < each_way || right < each_way) return;
+    circle_left_ = *look_around_circle;
+    circle_direction_ = right > left ? kTurnRight : kTurnLeft;
+    ++look_arounds_;
+  }
+  void end_circle() {
+    circle_left_ = 0;
+    pause_left_ = *look_around_pause;
+    recent_turns_.clear();
+    plan_.clear();
+    turns_in_place_ = 0;
+    run_direction_ = 0;
   }
   void remember_crop(const fn_Image& obs) {
     const cv::Mat image = vision::rgb_view(obs, name() + ".rgb");
@@ -173,6 +236,11 @@ class Worker : public Actor {
   float x_ = 0, y_ = 0;
   int turns_in_place_ = 0;      ///< turns on the spot in a row, up to this tick
   std::uint8_t run_direction_ = 0;  ///< the first turn of the current run on the spot (0: no run)
+  std::deque<std::uint8_t> recent_turns_;  ///< the last look_around_window actions: kTurnLeft/Right on the spot, else kForward
+  int circle_left_ = 0;                    ///< turns left of the current look-around (0: none)
+  std::uint8_t circle_direction_ = kTurnLeft;
+  int pause_left_ = 0;                     ///< actions before another look-around may start
+  int look_arounds_ = 0;                   ///< look-arounds begun this episode (reported as look_arounds)
 };
 
 }  // namespace

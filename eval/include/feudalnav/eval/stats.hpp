@@ -67,6 +67,9 @@ struct SeedGroup {
   std::vector<std::string> graphs;  ///< at least two
 };
 
+/// Whether `name` is one of `groups`' names (a comparison's side may be a graph or a group).
+bool is_seed_group(const std::vector<SeedGroup>& groups, const std::string& name);
+
 /// A seed group's success over its seeds, or its difference to a graph or another seed group, in
 /// one scope, on the episodes every graph involved scored. The interval draws houses with
 /// replacement (each with all its episodes; episodes alone when houses are not known) and,
