@@ -205,6 +205,18 @@ TEST(Worker, SeeingTheGoalEndsALookAroundAndTheStopRuleStillStops) {
   EXPECT_EQ(actions(look, dither, "{seen_from: 9, ahead: 0.3}"), "RRLLRRLLLS");
 }
 
+TEST(Worker, LookAroundFirstTurnsTheCircleBeforeFollowingTheWaypoints) {
+  const std::string first = "{epsilon: 0, stop_rule: position, look_around_first: true, look_around_circle: 4}";
+  EXPECT_EQ(actions(first, "{x: 80, y: 30}"), "LLLLFFFFFFFF");
+  EXPECT_EQ(run_worker(first, "{x: 80, y: 30}", "{}", 12).numbers.at("look_arounds"), 1);
+  // The goal seen at tick 2 ends it; located within the radius at tick 2, the agent stops there.
+  EXPECT_EQ(actions(first, "{x: 80, y: 30}", "{seen_from: 2}"), "LLFFFFFFFFFF");
+  EXPECT_EQ(actions(first, "{x: 80, y: 30}", "{seen_from: 2, ahead: 0.3}"), "LLS");
+  // Each episode begins with its own circle: the executor resets the worker between episodes.
+  EXPECT_EQ(actions("{epsilon: 0, look_around_first: true, look_around_circle: 30}", "{x: 80, y: 30}"),
+            std::string(12, 'L'));
+}
+
 TEST(Worker, LookAroundTurnsCannotExceedItsWindow) {
   try {
     actions("{look_around_window: 4, look_around_turns: 6}");

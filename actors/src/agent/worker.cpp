@@ -25,7 +25,9 @@
 // "Why failures that pass the goal do not stop"). When the last actions were
 // mostly turns on the spot both ways, the worker turns a full circle instead,
 // so the matcher sees every heading from where it stands; seeing the goal ends
-// the circle early, so that the goal's waypoint takes over.
+// the circle early, so that the goal's waypoint takes over. `look_around_first`
+// turns the same circle at the start of each episode, where the goal of a short
+// episode is often in view in some heading.
 #include <deque>
 #include <random>
 
@@ -69,6 +71,8 @@ class Worker : public Actor {
                                 "judge dithering over this many last actions; when it dithers, turn a full circle "
                                 "(0 = never)",
                                 Range{0, 100000}};
+  Param<bool> look_around_first{this, "look_around_first", false,
+                                "turn a full circle (look_around_circle) at the start of each episode"};
   Param<int> look_around_turns{this, "look_around_turns", 9,
                                "turns on the spot in the window that are dithering, at least a third of them each way",
                                Range{2, 100000}};
@@ -101,6 +105,7 @@ class Worker : public Actor {
     circle_left_ = 0;
     pause_left_ = 0;
     look_arounds_ = 0;
+    if (*look_around_first) start_circle(kTurnLeft);
   }
 
   void fire(FireContext& ctx) override {
@@ -115,7 +120,8 @@ class Worker : public Actor {
     const std::uint8_t random_action = kRandomMoves[std::uniform_int_distribution<int>(0, 2)(ctx.rng())];
     const std::uint8_t random_turn = kRandomTurns[std::uniform_int_distribution<int>(0, 1)(ctx.rng())];
 
-    if (*look_around_window > 0) ctx.report("look_arounds", double(look_arounds_));
+    const bool looks_around = *look_around_window > 0 || *look_around_first;
+    if (looks_around) ctx.report("look_arounds", double(look_arounds_));
     const auto g = goal.latest();
     if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) {
       // Which cue stopped the agent, for the episode's result: the keypoints' rule, or the view cue alone.
@@ -132,7 +138,7 @@ class Worker : public Actor {
       remember_crop(*obs);
       plan_ = grid_actions(x_, y_, w, h);
     }
-    if (*look_around_window > 0) {
+    if (looks_around) {
       if (circle_left_ > 0 && g && g->stamp.tick == ctx.tick() && g->seen) end_circle();
       if (circle_left_ > 0) {  // the circle overrides the plan; the waypoint bookkeeping above stays current
         if (--circle_left_ == 0) end_circle();
@@ -141,9 +147,9 @@ class Worker : public Actor {
         return;
       }
     }
-    if (!new_waypoint && plan_.empty()) {
+    if (plan_.empty()) {  // the last plan is spent (or a circle just ended): plan from the waypoint again
       if (!wp) throw std::runtime_error(name() + ": no waypoint yet (connect a mid-level manager firing at tick 0)");
-      refind(*obs);
+      if (!new_waypoint) refind(*obs);
       plan_ = grid_actions(x_, y_, w, h);
     }
     publish_target(wp ? wp->source : 0);
@@ -200,8 +206,11 @@ class Worker : public Actor {
     for (const std::uint8_t t : recent_turns_) left += t == kTurnLeft, right += t == kTurnRight;
     const int each_way = (*look_around_turns + 2) / 3;  // at least a third, rounded up
     if (left + right < *look_around_turns || left < each_way || right < each_way) return;
+    start_circle(right > left ? kTurnRight : kTurnLeft);
+  }
+  void start_circle(std::uint8_t direction) {
     circle_left_ = *look_around_circle;
-    circle_direction_ = right > left ? kTurnRight : kTurnLeft;
+    circle_direction_ = direction;
     ++look_arounds_;
   }
   void end_circle() {
