@@ -217,6 +217,21 @@ TEST(Worker, LookAroundFirstTurnsTheCircleBeforeFollowingTheWaypoints) {
             std::string(12, 'L'));
 }
 
+TEST(Worker, LookAroundEveryTurnsTheCircleAfterSoManyForwardMoves) {
+  const std::string every = "{epsilon: 0, stop_rule: position, look_around_every: 3, look_around_circle: 2}";
+  // Three forward moves, a circle of two, three more, ...
+  EXPECT_EQ(actions(every, "{x: 80, y: 30}"), "FFFLLFFFLLFF");
+  EXPECT_EQ(run_worker(every, "{x: 80, y: 30}", "{}", 12).numbers.at("look_arounds"), 2);
+  // Turns on the spot are not forward moves; turn-then-forward pairs count their forward half.
+  EXPECT_EQ(actions(every, "{x: 10, y: 110}"), std::string(12, 'L'));
+  EXPECT_EQ(actions(every, "{x: 150, y: 30}"), "RFRFRFLLRFRF");
+  // With the start circle, the count begins when that circle ends; seeing the goal ends a circle.
+  EXPECT_EQ(actions("{epsilon: 0, look_around_first: true, look_around_every: 2, look_around_circle: 2}",
+                    "{x: 80, y: 30}"),
+            "LLFFLLFFLLFF");
+  EXPECT_EQ(actions(every, "{x: 80, y: 30}", "{seen_from: 4}"), "FFFLFFFFFFFF");
+}
+
 TEST(Worker, LookAroundTurnsCannotExceedItsWindow) {
   try {
     actions("{look_around_window: 4, look_around_turns: 6}");

@@ -27,7 +27,9 @@
 // so the matcher sees every heading from where it stands; seeing the goal ends
 // the circle early, so that the goal's waypoint takes over. `look_around_first`
 // turns the same circle at the start of each episode, where the goal of a short
-// episode is often in view in some heading.
+// episode is often in view in some heading; `look_around_every` turns it again
+// after every so many forward moves, so that it looks in every heading from
+// places spread along its path rather than where it dithers.
 #include <deque>
 #include <random>
 
@@ -73,6 +75,10 @@ class Worker : public Actor {
                                 Range{0, 100000}};
   Param<bool> look_around_first{this, "look_around_first", false,
                                 "turn a full circle (look_around_circle) at the start of each episode"};
+  Param<int> look_around_every{this, "look_around_every", 0,
+                               "after this many forward moves since the last look-around (or the start), turn a "
+                               "full circle (0 = never)",
+                               Range{0, 100000}};
   Param<int> look_around_turns{this, "look_around_turns", 9,
                                "turns on the spot in the window that are dithering, at least a third of them each way",
                                Range{2, 100000}};
@@ -105,6 +111,7 @@ class Worker : public Actor {
     circle_left_ = 0;
     pause_left_ = 0;
     look_arounds_ = 0;
+    forward_since_circle_ = 0;
     if (*look_around_first) start_circle(kTurnLeft);
   }
 
@@ -120,7 +127,7 @@ class Worker : public Actor {
     const std::uint8_t random_action = kRandomMoves[std::uniform_int_distribution<int>(0, 2)(ctx.rng())];
     const std::uint8_t random_turn = kRandomTurns[std::uniform_int_distribution<int>(0, 1)(ctx.rng())];
 
-    const bool looks_around = *look_around_window > 0 || *look_around_first;
+    const bool looks_around = *look_around_window > 0 || *look_around_first || *look_around_every > 0;
     if (looks_around) ctx.report("look_arounds", double(look_arounds_));
     const auto g = goal.latest();
     if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) {
@@ -177,6 +184,9 @@ class Worker : public Actor {
     }
     if (a == kForward || pair) run_direction_ = 0;
     if (*look_around_window > 0) watch_for_dithering(in_place ? a : std::uint8_t(kForward));
+    const bool goal_seen = g && g->stamp.tick == ctx.tick() && g->seen;
+    if (*look_around_every > 0 && a == kForward && ++forward_since_circle_ >= *look_around_every && !goal_seen)
+      start_circle(kTurnLeft);  // from the next tick; not while the goal is in view
     emit(a);
   }
 
@@ -216,6 +226,7 @@ class Worker : public Actor {
   void end_circle() {
     circle_left_ = 0;
     pause_left_ = *look_around_pause;
+    forward_since_circle_ = 0;
     recent_turns_.clear();
     plan_.clear();
     turns_in_place_ = 0;
@@ -250,6 +261,7 @@ class Worker : public Actor {
   std::uint8_t circle_direction_ = kTurnLeft;
   int pause_left_ = 0;                     ///< actions before another look-around may start
   int look_arounds_ = 0;                   ///< look-arounds begun this episode (reported as look_arounds)
+  int forward_since_circle_ = 0;           ///< forward moves since the last look-around ended (or the start)
 };
 
 }  // namespace
