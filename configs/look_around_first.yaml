@@ -1,10 +1,9 @@
 # A full circle at the start of each episode (graphs/ablations/look_around_first.yaml)
 # on the episodes of configs/learned.yaml: same episodes, same seed, so each episode
-# pairs with FeudalNav's in results/learned-100. The probe is shards 2 and 3, as for
-# configs/look_around.yaml, one thread each, side by side:
-#   ./build/tools/feudalnav bench configs/look_around_first.yaml --shard 2/10
-#   ./build/tools/feudalnav bench configs/look_around_first.yaml --shard 3/10
-#   ./build/tools/feudalnav results results/learned-100/shard-{2,3}-of-10 results/look-around-first-100/shard-{2,3}-of-10 --compare look_around_first,feudalnav
+# pairs with FeudalNav's in results/learned-100. It was probed on shards 2 and 3, as
+# configs/look_around.yaml, then run on all ten, one thread each (results in git):
+#   ./build/tools/feudalnav bench configs/look_around_first.yaml --shard K/10     (K = 0 .. 9)
+#   ./build/tools/feudalnav results results/learned-100/shard-* results/look-around-first-100/shard-* --compare look_around_first,feudalnav
 name: look_around_first
 episodes:
   dir: data/episodes/test-{n}
