@@ -230,6 +230,8 @@ TEST(Worker, LookAroundEveryTurnsTheCircleAfterSoManyForwardMoves) {
                     "{x: 80, y: 30}"),
             "LLFFLLFFLLFF");
   EXPECT_EQ(actions(every, "{x: 80, y: 30}", "{seen_from: 4}"), "FFFLFFFFFFFF");
+  // And none begins while the goal is in view: only the circle of tick 2 was started.
+  EXPECT_EQ(run_worker(every, "{x: 80, y: 30}", "{seen_from: 4}", 12).numbers.at("look_arounds"), 1);
 }
 
 TEST(Worker, LookAroundTurnsCannotExceedItsWindow) {
