@@ -130,7 +130,9 @@ class Worker : public Actor {
     const bool looks_around = *look_around_window > 0 || *look_around_first || *look_around_every > 0;
     if (looks_around) ctx.report("look_arounds", double(look_arounds_));
     const auto g = goal.latest();
-    if (g && g->stamp.tick == ctx.tick() && stop_.stops(*g)) {
+    const bool goal_this_tick = g && g->stamp.tick == ctx.tick();  // a match of this tick's frame
+    const bool goal_seen = goal_this_tick && g->seen;
+    if (goal_this_tick && stop_.stops(*g)) {
       // Which cue stopped the agent, for the episode's result: the keypoints' rule, or the view cue alone.
       ctx.report("stop_cue", stop_.stops_by_keypoints(*g) ? "keypoints" : "view");
       emit(kStop);
@@ -146,7 +148,7 @@ class Worker : public Actor {
       plan_ = grid_actions(x_, y_, w, h);
     }
     if (looks_around) {
-      if (circle_left_ > 0 && g && g->stamp.tick == ctx.tick() && g->seen) end_circle();
+      if (circle_left_ > 0 && goal_seen) end_circle();
       if (circle_left_ > 0) {  // the circle overrides the plan; the waypoint bookkeeping above stays current
         if (--circle_left_ == 0) end_circle();
         publish_target(wp ? wp->source : 0);
@@ -184,7 +186,6 @@ class Worker : public Actor {
     }
     if (a == kForward || pair) run_direction_ = 0;
     if (*look_around_window > 0) watch_for_dithering(in_place ? a : std::uint8_t(kForward));
-    const bool goal_seen = g && g->stamp.tick == ctx.tick() && g->seen;
     if (*look_around_every > 0 && a == kForward && ++forward_since_circle_ >= *look_around_every && !goal_seen)
       start_circle(kTurnLeft);  // from the next tick; not while the goal is in view
     emit(a);
