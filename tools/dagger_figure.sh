@@ -7,7 +7,8 @@
 #                                                    of "turn on the spot" labels, against the round
 # ROUNDS.tsv: one line per round, tab-separated: round number, label, eval-waynet JSON (its first
 # model), probe table.csv (TABLE#GRAPH picks a graph's row), labels JSON (paths relative to the
-# repository root). Rows 1-4 are the rounds, row 5 a variant of round 1 drawn as open marks.
+# repository root). Rows 1-4 are the rounds (solid), rows 5 on a variant of them (dashed, open marks).
+# TITLE sets the figure's title (default: FeudalNav's WayNet's rounds).
 set -euo pipefail
 case "${1:-}" in
 labels)
@@ -47,7 +48,7 @@ PY
   gnuplot <<GP
 set terminal pngcairo size 820,560 font "sans,11"
 set output "$3"
-set title "DAgger rounds for FeudalNav's WayNet (RGB-D + MPM; each round trained from scratch on the union)"
+set title "${TITLE:-DAgger rounds for FeudalNav's WayNet (RGB-D + MPM; each round trained from scratch on the union)}"
 set xlabel "round (0: the demonstrations alone)"
 set ylabel "%"
 set yrange [0:100]
@@ -62,5 +63,5 @@ plot "$tsv" every ::0::3 using 1:3 with linespoints lw 2 pt 7 title "held-out cl
      "" every ::4 using 1:5 with linespoints lw 2 dt 2 pt 8 ps 1.5 lc 3 title "... turn labels"
 GP
   ;;
-*) sed -n '2,9p' "$0"; exit 2 ;;
+*) sed -n '2,11p' "$0"; exit 2 ;;
 esac
