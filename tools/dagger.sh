@@ -13,7 +13,12 @@
 #   OUT (where rounds, models and probes go; default: data/, models/dagger/
 #   and results/dagger/); PROBE_PER_CATEGORY (the probe's, 10); TAKEOVER (collect
 #   --takeover: the demonstrator drives after N frames in place, 0 = never; 4
-#   kept plain DAgger's rounds from filling with turn labels).
+#   kept plain DAgger's rounds from filling with turn labels); BASELINE=1 first
+#   trains, scores and probes round 0, the same recipe on the demonstrations
+#   alone (waynet-VARIANT-s1.pt), which the rounds are compared with.
+# The probe runs the graph of the table that uses the variant: rgbd_mpm
+# graphs/feudalnav.yaml, rgbd_mpm3 graphs/stacked_feudalnav.yaml, any other
+# graphs/ablations/waynet_VARIANT.yaml.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FN="${BUILD_DIR:-build}/tools/feudalnav"
@@ -28,8 +33,34 @@ data_dir=${OUT:+$OUT/data}; data_dir=${data_dir:-data}
 models_dir=${OUT:+$OUT/models}; models_dir=${models_dir:-models/dagger}
 results_dir=${OUT:+$OUT/results}; results_dir=${results_dir:-results/dagger}
 mkdir -p "$models_dir" "$results_dir"
-prev=${START:-models/waynet-$VN.pt}
+case "$V" in
+  rgbd_mpm) graph=graphs/feudalnav.yaml ;;
+  rgbd_mpm3) graph=graphs/stacked_feudalnav.yaml ;;
+  *) graph=graphs/ablations/waynet_$V.yaml ;;
+esac
+[ -f "$graph" ] || { echo "dagger: no graph of the table uses variant $V ($graph is missing)"; exit 1; }
+train() {  # MODEL DATA...: the round's recipe (8000 steps, seed 1, from scratch)
+  local m=$1; shift
+  [ -f "$m" ] || "$FN" train waynet --variant "$V" "$@" --val "$demos_val" --seed 1 --steps "${STEPS:-8000}" \
+    --threads 1 --encoder models/hlm-encoder.pt --figure-dir "$results_dir/figures-$(basename "$m" .pt)" --out "$m"
+}
+probe() {  # NAME MODEL: the probe's episodes with this WayNet in its graph, beside the twin
+  local cfg=$results_dir/probe-$1.yaml
+  sed "s|^name: .*|name: probe-$1|; s|^out: .*|out: $results_dir/probe-$1|" configs/probe.yaml > "$cfg"
+  sed -i "/^graphs:/a\\  - {file: $graph, name: $1, set: {mlm.model: $2}}" "$cfg"
+  "$FN" bench "$cfg" ${PROBE_PER_CATEGORY:+--per-category "$PROBE_PER_CATEGORY"} --compare "$1,feudal_depth_twin" --quiet ||
+    echo "dagger: the probe of $2 failed (its table is not made; run it again to resume)"
+}
 datas=(--data "$demos")
+if [ "${BASELINE:-0}" = 1 ]; then
+  m=$models_dir/waynet-$VN-s1.pt
+  step "round 0: train on the demonstrations alone"
+  train "$m" "${datas[@]}"
+  "$FN" eval-waynet "$m" --val "$demos_val" --out "$results_dir/eval-$VN-s1.json"
+  step "round 0: probe"
+  probe "$VN-s1" "$m"
+fi
+prev=${START:-models/waynet-$VN.pt}
 for ((i = 1; i <= rounds; i++)); do
   b=${betas[$((i - 1))]:-${betas[-1]}}
   step "round $i: collect with $prev, beta $b"
@@ -38,16 +69,11 @@ for ((i = 1; i <= rounds; i++)); do
   datas+=(--data "$data_dir/dagger-$VN/round-$i")
   m=$models_dir/waynet-$VN-r$i.pt
   step "round $i: train on ${datas[*]}"
-  [ -f "$m" ] || "$FN" train waynet --variant "$V" "${datas[@]}" --val "$demos_val" --seed 1 --steps "${STEPS:-8000}" \
-    --threads 1 --encoder models/hlm-encoder.pt --figure-dir "$results_dir/figures-$VN-r$i" --out "$m"
+  train "$m" "${datas[@]}"
   step "round $i: held-out clicks"
   "$FN" eval-waynet "$m" --val "$demos_val" --out "$results_dir/eval-$VN-r$i.json"
   step "round $i: probe"
-  graph=graphs/feudalnav.yaml; [ "$V" = rgbd_mpm3 ] && graph=graphs/stacked_feudalnav.yaml
-  cfg=$results_dir/probe-$VN-r$i.yaml  # the probe with this round's WayNet as one more graph
-  sed "s|^name: .*|name: probe-$VN-r$i|; s|^out: .*|out: $results_dir/probe-$VN-r$i|" configs/probe.yaml > "$cfg"
-  sed -i "/^graphs:/a\\  - {file: $graph, name: r$i, set: {mlm.model: $m}}" "$cfg"
-  "$FN" bench "$cfg" ${PROBE_PER_CATEGORY:+--per-category "$PROBE_PER_CATEGORY"} --compare "r$i,feudal_depth_twin" --quiet || true
+  probe "$VN-r$i" "$m"
   prev=$m
 done
 step done
