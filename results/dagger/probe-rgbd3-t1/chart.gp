@@ -1,0 +1,43 @@
+# gnuplot script of the benchmark chart; redraw with: gnuplot results/dagger/probe-rgbd3-r1/chart.gp
+set terminal pngcairo size 1400,900 font 'sans,11' noenhanced
+set output "results/dagger/probe-rgbd3-r1/chart.png"
+$SUCC << EOD
+"Straight easy" 30.000 10.779 60.322 20.000 5.668 50.984
+"Straight medium" 60.000 31.267 83.182 70.000 39.678 89.221
+"Straight hard" 30.000 10.779 60.322 10.000 1.788 40.415
+"Straight avg" 40.000 24.591 57.680 33.333 19.230 51.220
+"Curved easy" 30.000 10.779 60.322 10.000 1.788 40.415
+"Curved medium" 50.000 23.659 76.341 30.000 10.779 60.322
+"Curved hard" 40.000 16.818 68.733 20.000 5.668 50.984
+"Curved avg" 40.000 24.591 57.680 20.000 9.505 37.306
+"All" 40.000 28.569 52.634 26.667 17.133 39.009
+EOD
+$SPL << EOD
+"Straight easy" 21.095 0.000 50.000 10.934 0.000 30.934
+"Straight medium" 35.367 11.882 63.485 61.262 31.292 89.945
+"Straight hard" 14.267 0.000 31.834 5.360 0.000 16.081
+"Straight avg" 23.576 11.349 37.959 25.852 12.098 40.721
+"Curved easy" 17.454 0.000 35.853 4.245 0.000 12.734
+"Curved medium" 22.164 5.252 42.817 14.971 0.000 37.331
+"Curved hard" 10.790 2.437 21.420 6.718 0.000 18.358
+"Curved avg" 16.803 7.689 27.417 8.645 2.014 16.664
+"All" 20.189 11.983 28.422 17.248 9.278 26.748
+EOD
+set multiplot layout 2,1 title "probe-rgbd3-r1: 10 episodes per category, bars = 95 % intervals"
+set style data histograms
+set style histogram errorbars gap 2 lw 1
+set style fill solid 0.8 border -1
+set boxwidth 0.9
+set yrange [0:105]
+set grid ytics
+set bmargin 4
+set key outside top center horizontal
+set xtics nomirror ("Straight\neasy" 0, "Straight\nmedium" 1, "Straight\nhard" 2, "Straight\navg" 3, "Curved\neasy" 4, "Curved\nmedium" 5, "Curved\nhard" 6, "Curved\navg" 7, "All" 8)
+set ylabel "Success (%)"
+plot $SUCC using 2:3:4 title "rgbd3-r1", \
+     $SUCC using 5:6:7 title "feudal_depth_twin"
+unset key
+set ylabel "SPL (%)"
+plot $SPL using 2:3:4 title "rgbd3-r1", \
+     $SPL using 5:6:7 title "feudal_depth_twin"
+unset multiplot
