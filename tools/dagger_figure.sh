@@ -45,10 +45,11 @@ for line in open(sys.argv[1]):
     print(n, f'"{label}"', 100 * e["same_cell"], succ, 100 * turn, sep="\t")
 PY
   cat "$tsv"
+  title=${TITLE:-"DAgger rounds for FeudalNav's WayNet (RGB-D + MPM; each round trained from scratch on the union)"}
   gnuplot <<GP
 set terminal pngcairo size 820,560 font "sans,11"
 set output "$3"
-set title "${TITLE:-DAgger rounds for FeudalNav's WayNet (RGB-D + MPM; each round trained from scratch on the union)}"
+set title "$title"
 set xlabel "round (0: the demonstrations alone)"
 set ylabel "%"
 set yrange [0:100]
